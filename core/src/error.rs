@@ -1,0 +1,90 @@
+//! The one configuration error type of the core: every fallible constructor returns it, and
+//! every variant names the offending field (for example `NonFinite("kp")`).
+
+use core::fmt;
+
+/// Why a configuration was rejected. `Copy`, no allocation; the `&'static str` is the name of
+/// the field as it appears in the configuration struct (`"omega_h"`, `"eta1"`, …).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum ConfigError {
+    /// The field is NaN or infinite.
+    NonFinite(&'static str),
+    /// The field must be strictly positive (> 0).
+    NotPositive(&'static str),
+    /// The field must be non-negative (≥ 0).
+    Negative(&'static str),
+    /// The field lies outside its documented range.
+    OutOfRange(&'static str),
+    /// A (lower, upper) pair is inverted or empty: lower ≥ upper. Names the pair.
+    InvertedRange(&'static str),
+    /// A frequency lies at or above the Nyquist limit π/T of the sample period T.
+    AboveNyquist(&'static str),
+}
+
+impl ConfigError {
+    /// The name of the offending field.
+    pub const fn field(&self) -> &'static str {
+        match *self {
+            Self::NonFinite(f)
+            | Self::NotPositive(f)
+            | Self::Negative(f)
+            | Self::OutOfRange(f)
+            | Self::InvertedRange(f)
+            | Self::AboveNyquist(f) => f,
+        }
+    }
+}
+
+impl fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match *self {
+            Self::NonFinite(n) => write!(f, "`{n}` is not finite"),
+            Self::NotPositive(n) => write!(f, "`{n}` must be > 0"),
+            Self::Negative(n) => write!(f, "`{n}` must be >= 0"),
+            Self::OutOfRange(n) => write!(f, "`{n}` is out of its range"),
+            Self::InvertedRange(n) => write!(f, "`{n}`: lower bound must be below upper bound"),
+            Self::AboveNyquist(n) => write!(f, "`{n}` is at or above the Nyquist limit pi/T"),
+        }
+    }
+}
+
+impl core::error::Error for ConfigError {}
+
+/// Checks that `v` is finite, naming `field` otherwise.
+pub(crate) fn finite(v: f64, field: &'static str) -> Result<f64, ConfigError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ConfigError::NonFinite(field))
+    }
+}
+
+/// Checks that `v` is finite and > 0, naming `field` otherwise.
+pub(crate) fn positive(v: f64, field: &'static str) -> Result<f64, ConfigError> {
+    if finite(v, field)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(ConfigError::NotPositive(field))
+    }
+}
+
+/// Checks that `v` is finite and ≥ 0, naming `field` otherwise.
+pub(crate) fn non_negative(v: f64, field: &'static str) -> Result<f64, ConfigError> {
+    if finite(v, field)? >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ConfigError::Negative(field))
+    }
+}
+
+/// Checks that `lo < hi` (both finite), naming the pair `field` otherwise.
+pub(crate) fn ordered(lo: f64, hi: f64, field: &'static str) -> Result<(f64, f64), ConfigError> {
+    finite(lo, field)?;
+    finite(hi, field)?;
+    if lo < hi {
+        Ok((lo, hi))
+    } else {
+        Err(ConfigError::InvertedRange(field))
+    }
+}

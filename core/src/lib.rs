@@ -1,0 +1,20 @@
+//! # foaic — adaptive fractional-order impedance control for robot force tracking
+//!
+//! A `no_std`, allocation-free, f32 implementation of the controller of *"Adaptive Impedance
+//! Control for Force Tracking in Manipulators Based on Fractional-Order PID"* (FOAIC), with the
+//! three strategies the paper compares it against (CIC, AIC, VIC).
+//!
+//! Design rules, as in quartiq's `idsp`: values live at run time, shapes live in types.
+//! Every block has immutable `Copy` coefficients built once by a fallible constructor (design
+//! maths in f64 at construction time, errors naming the bad field, see [`ConfigError`]) and a
+//! separate state (`Default`, `reset`) stepped in f32 by a method that cannot fail, never
+//! panics and runs in constant time. Transcendental functions go through `libm` explicitly.
+#![cfg_attr(not(test), no_std)]
+#![forbid(unsafe_code)]
+#![deny(missing_docs)]
+
+pub mod error;
+pub mod strategy;
+
+pub use error::ConfigError;
+pub use strategy::{Command, Rejection, Sample, Status, Strategy};

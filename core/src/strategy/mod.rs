@@ -1,0 +1,83 @@
+//! The interface every force-tracking strategy (CIC, AIC, VIC, FOAIC) implements, and the
+//! per-sample measurement and command types it exchanges with the position loop.
+//!
+//! Sign conventions along the contact axis (paper, Section 3.1): `x` grows *into* the surface,
+//! the contact force `f_e = k_e (x − x_e)` is positive while pressing (eq. 6), `Δf = f_r − f_e`
+//! (eq. 37) and `Δx = x_d − x_r`.
+
+/// One control sample: what the strategy reads from the sensors and the task.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Sample {
+    /// Measured contact force `f_e` along the contact axis, N (positive while pressing).
+    pub f_e: f32,
+    /// Measured end-effector position `x` along the contact axis, m.
+    pub x: f32,
+    /// Desired contact force `f_r`, N.
+    pub f_r: f32,
+}
+
+/// What a strategy commands for one sample, with the internals worth logging.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Command {
+    /// Commanded position `x_d = x_r + Δx` for the inner position loop, m (eq. 3).
+    pub x_d: f32,
+    /// Reference trajectory `x_r`, m (eq. 14 with fixed estimates for CIC, eq. 24 otherwise).
+    pub x_r: f32,
+    /// Current stiffness estimate `k̂_e`, N/m (the fixed initial value for CIC).
+    pub k_e_hat: f32,
+    /// Current surface-position estimate `x̂_e`, m (the fixed initial value for CIC).
+    pub x_e_hat: f32,
+    /// Force input `u` of the impedance model (eq. 4 / 37), N.
+    pub u: f32,
+    /// Flags describing this sample.
+    pub status: Status,
+}
+
+/// Flags of one sample. All `false` is a normal sample out of contact.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct Status {
+    /// The measured force exceeded the contact threshold of the estimator's gating (or is
+    /// positive when no gating is configured).
+    pub in_contact: bool,
+    /// A displacement, velocity, output or estimator bound was active in this sample.
+    pub saturated: bool,
+    /// Why this sample was rejected, if it was (the last good command was held).
+    pub rejected: Option<Rejection>,
+    /// The controller is in its safe state (see [`crate::guard`]).
+    pub safe_state: bool,
+}
+
+/// Why a sample was rejected by the input guard.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum Rejection {
+    /// The measured force was NaN or infinite.
+    ForceNotFinite,
+    /// The measured force was beyond the configured magnitude limit.
+    ForceOutOfRange,
+    /// The measured force changed by more than a real contact can in one sample.
+    ForceJump,
+    /// The measured position was NaN, infinite or outside the configured limits.
+    PositionOutOfRange,
+    /// The desired force was NaN, infinite or outside the configured limits.
+    ReferenceOutOfRange,
+}
+
+/// A force-tracking strategy: immutable coefficients (`self`, `Copy`, built once by a fallible
+/// constructor) stepping a separate state. The step runs in constant time, never allocates and
+/// never panics.
+pub trait Strategy {
+    /// The mutable state; `Default` is the state at t = 0 (estimates at their initial values,
+    /// impedance at rest).
+    type State: Default + Clone + core::fmt::Debug;
+
+    /// Advances one sample period.
+    fn step(&self, state: &mut Self::State, sample: Sample) -> Command;
+
+    /// The command the strategy would issue at t = 0 for the desired force `f_r` before any
+    /// measurement (x_d = x_r(0)): where a simulation starts the arm at rest.
+    fn initial_command(&self, f_r: f32) -> Command;
+}
