@@ -14,7 +14,14 @@
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod fopid;
+pub mod fractional;
 pub mod strategy;
 
 pub use error::ConfigError;
+pub use fopid::{Fopid, FopidConfig, FopidOutput, FopidState};
+pub use fractional::{
+    FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, GrunwaldLetnikov,
+    GrunwaldState, IntegralRealization, Oustaloup, OustaloupConfig, OustaloupForm, OustaloupState,
+};
 pub use strategy::{Command, Rejection, Sample, Status, Strategy};

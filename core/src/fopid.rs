@@ -1,0 +1,341 @@
+//! The fractional-order PID of eq. 36, `C(s) = kp + ki/s^λ + kd s^μ`, with a per-term output
+//! breakdown, output limits with clamping anti-windup on the integral, an optional derivative
+//! roll-off and bumpless retuning.
+//!
+//! # Realization
+//!
+//! - P: `kp e`.
+//! - I: `D^−λ (ki e)` by [`FractionalIntegral`] (literal or split, see [`crate::fractional`]).
+//!   The gain `ki` is applied *before* the operator, so its state is in newtons and a change of
+//!   `ki` only weights future errors (no output jump, as pid-rs stores `ki·e`).
+//! - D: `kd · R(s) · s^μ e` with the Oustaloup of `s^μ` and the optional first-order roll-off
+//!   `R(s) = ω_r/(s + ω_r)` (Tustin prewarped at ω_r). `kd` is applied *after* the operator: a
+//!   change of `kd` then scales a smooth signal instead of feeding a step into a differentiator.
+//!
+//! # Anti-windup: clamping (conditional integration)
+//!
+//! Each sample computes the unsaturated sum `p + i + d`. If it lies above the upper limit and
+//! the integral would grow, or below the lower limit and the integral would shrink, the
+//! integral's state update of this sample is discarded (the integral output holds its previous
+//! value). The output is then clamped to `output_limits` and `saturated` is set. Clamping was
+//! chosen over back-calculation because it needs no tracking gain to tune and holds the
+//! integral state exactly (with a fractional operator a back-calculation feedback would pass
+//! through the long memory of the Oustaloup sections).
+//!
+//! # Bad input
+//!
+//! A non-finite error is replaced by the last finite error (held). If a finite but huge error
+//! makes the unsaturated sum non-finite, the whole sample is discarded: the state is left as it
+//! was and the previous output is returned with `saturated = true`. The state never holds a
+//! non-finite value.
+//!
+//! # Bumpless retuning
+//!
+//! [`Fopid::retune`] keeps every operator state whose design did not change; an operator whose
+//! design changed (new λ, μ, band, T or roll-off) is restarted at its equilibrium for the last
+//! error. It then evaluates the new controller on that error and folds the difference to the
+//! last applied output into the integral (the split accumulator, or for the literal form an
+//! offset that decays at the literal filter's slowest pole, which is what an integral state
+//! of that filter would do). The next `step` with the same error returns the last output.
+
+use crate::error::{finite, non_negative, ConfigError};
+use crate::fractional::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState};
+use crate::fractional::section::Section;
+use crate::fractional::{
+    FractionalIntegral, FractionalIntegralState, IntegralRealization, OustaloupConfig,
+};
+use core::f64::consts::PI;
+
+/// Settings of a fractional-order PID (eq. 36), in physical units. The controller acts on the
+/// force error Δf = f_r − f_e (N, eq. 37) and outputs the impedance input u (N).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct FopidConfig {
+    /// Proportional gain k_p (dimensionless, N/N), finite and ≥ 0.
+    pub kp: f32,
+    /// Integral gain k_i (1/s^λ), finite and ≥ 0.
+    pub ki: f32,
+    /// Derivative gain k_d (s^μ), finite and ≥ 0.
+    pub kd: f32,
+    /// Integral order λ, in (0, 1] (paper, Section 3.4: 0 < λ, μ ≤ 1).
+    pub lambda: f32,
+    /// Derivative order μ, in (0, 1].
+    pub mu: f32,
+    /// Lower Oustaloup band edge ω_b, rad/s (both operators).
+    pub omega_b: f32,
+    /// Upper Oustaloup band edge ω_h, rad/s, below the Nyquist limit π/T.
+    pub omega_h: f32,
+    /// Sample period T, s.
+    pub sample_period: f32,
+    /// Realization of `ki/s^λ`.
+    pub integral: IntegralRealization,
+    /// (lower, upper) output limits, N; finite, lower < upper.
+    pub output_limits: (f32, f32),
+    /// Corner ω_r of the optional derivative roll-off `ω_r/(s + ω_r)`, rad/s (> 0, < π/T);
+    /// `None` = no roll-off (the Oustaloup of s^μ is then flat at ω_h^μ above ω_h).
+    pub derivative_rolloff: Option<f32>,
+}
+
+impl FopidConfig {
+    /// Default output limits, N: ±1 kN, a safety bound that the paper's scenarios never reach
+    /// (their largest term is the derivative's first-sample response to the 12 N reference
+    /// step, about `kd ω_h^μ · 12 N` ≈ 0.3 · 251 · 12 ≈ 900 N with the default band).
+    pub const DEFAULT_OUTPUT_LIMITS: (f32, f32) = (-1000.0, 1000.0);
+
+    /// The paper's parameterization (eq. 36) with the documented defaults for what it leaves
+    /// unstated: ω_b = 1e-3 rad/s, ω_h = 1e3 rad/s (FOMCON's), the default
+    /// [`IntegralRealization`] (split), output limits [`Self::DEFAULT_OUTPUT_LIMITS`] and no
+    /// derivative roll-off (the paper has none). Example, plane scenario:
+    /// `FopidConfig::paper(0.85, 0.1, 0.3, 0.5, 0.8, 2e-4)`.
+    pub fn paper(kp: f32, ki: f32, kd: f32, lambda: f32, mu: f32, sample_period: f32) -> Self {
+        Self {
+            kp,
+            ki,
+            kd,
+            lambda,
+            mu,
+            omega_b: OustaloupConfig::DEFAULT_OMEGA_B,
+            omega_h: OustaloupConfig::DEFAULT_OMEGA_H,
+            sample_period,
+            integral: IntegralRealization::default(),
+            output_limits: Self::DEFAULT_OUTPUT_LIMITS,
+            derivative_rolloff: None,
+        }
+    }
+}
+
+/// One sample of the FOPID: the three terms and their limited sum, N.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct FopidOutput {
+    /// Proportional term `kp e`, N.
+    pub p: f32,
+    /// Integral term `ki D^−λ e` (after anti-windup), N.
+    pub i: f32,
+    /// Derivative term `kd D^μ e` (after the optional roll-off), N.
+    pub d: f32,
+    /// `p + i + d` clamped to the output limits, N.
+    pub total: f32,
+    /// The unsaturated sum was outside the output limits (or the sample was discarded).
+    pub saturated: bool,
+}
+
+/// The fractional-order PID of eq. 36 with `S` Oustaloup sections per operator. `Copy`,
+/// immutable; see the module docs for the realization, anti-windup and retuning.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fopid<const S: usize> {
+    kp: f32,
+    ki: f32,
+    kd: f32,
+    integral: FractionalIntegral<S>,
+    derivative: Oustaloup<S>,
+    rolloff: Option<Section>,
+    lo: f32,
+    hi: f32,
+    /// Per-sample decay distance of the retuning offset (literal form; 0 for split).
+    offset_decay: f32,
+}
+
+/// State of a [`Fopid`]. `Default` is at rest with zero error and zero output.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FopidState<const S: usize> {
+    integral: FractionalIntegralState<S>,
+    derivative: OustaloupState<S>,
+    rolloff: f32,
+    /// Retuning offset of the literal integral, N.
+    offset: f32,
+    last_error: f32,
+    last_i: f32,
+    last_total: f32,
+}
+
+impl<const S: usize> FopidState<S> {
+    /// Back to rest.
+    pub fn reset(&mut self) {
+        *self = Self::default();
+    }
+
+    /// The last applied (limited) output, N.
+    pub fn last_output(&self) -> f32 {
+        self.last_total
+    }
+}
+
+impl<const S: usize> Fopid<S> {
+    /// Builds the controller. Rejects: `kp`, `ki`, `kd` non-finite (`NonFinite`) or negative
+    /// (`Negative`); `lambda`, `mu` outside (0, 1] (`OutOfRange`); every band error of
+    /// [`Oustaloup::new`]; non-finite `output_limits` (`NonFinite("output_limits")`) or
+    /// lower ≥ upper (`InvertedRange("output_limits")`); a roll-off that is not > 0
+    /// (`NotPositive`) or at/above π/T (`AboveNyquist("derivative_rolloff")`).
+    pub fn new(cfg: &FopidConfig) -> Result<Self, ConfigError> {
+        let kp = non_negative(f64::from(cfg.kp), "kp")? as f32;
+        let ki = non_negative(f64::from(cfg.ki), "ki")? as f32;
+        let kd = non_negative(f64::from(cfg.kd), "kd")? as f32;
+        let lambda = finite(f64::from(cfg.lambda), "lambda")?;
+        if !(lambda > 0.0 && lambda <= 1.0) {
+            return Err(ConfigError::OutOfRange("lambda"));
+        }
+        let mu = finite(f64::from(cfg.mu), "mu")?;
+        if !(mu > 0.0 && mu <= 1.0) {
+            return Err(ConfigError::OutOfRange("mu"));
+        }
+        let band = Band::new(cfg.omega_b, cfg.omega_h, cfg.sample_period)?;
+        let (lo, hi) = cfg.output_limits;
+        crate::error::ordered(f64::from(lo), f64::from(hi), "output_limits").map_err(
+            |e| match e {
+                ConfigError::NonFinite(_) => ConfigError::NonFinite("output_limits"),
+                other => other,
+            },
+        )?;
+        let rolloff = match cfg.derivative_rolloff {
+            None => None,
+            Some(w) => {
+                let w = crate::error::positive(f64::from(w), "derivative_rolloff")?;
+                if w >= PI / band.t {
+                    return Err(ConfigError::AboveNyquist("derivative_rolloff"));
+                }
+                let kappa = w / libm::tan(0.5 * w * band.t);
+                Some(Section::tustin_lowpass(w, kappa))
+            }
+        };
+        let integral = FractionalIntegral::design(lambda, &band, cfg.integral);
+        let offset_decay = match cfg.integral {
+            IntegralRealization::Literal => integral.filter().slowest_pole_distance(),
+            IntegralRealization::Split => 0.0,
+        };
+        Ok(Self {
+            kp,
+            ki,
+            kd,
+            integral,
+            derivative: Oustaloup::design(mu, &band, OustaloupForm::Xue),
+            rolloff,
+            lo,
+            hi,
+            offset_decay,
+        })
+    }
+
+    /// The integral operator `D^−λ`.
+    pub fn integral(&self) -> &FractionalIntegral<S> {
+        &self.integral
+    }
+
+    /// The Oustaloup operator of `s^μ`.
+    pub fn derivative(&self) -> &Oustaloup<S> {
+        &self.derivative
+    }
+
+    /// (lower, upper) output limits, N.
+    pub fn output_limits(&self) -> (f32, f32) {
+        (self.lo, self.hi)
+    }
+
+    /// Advances the three operators on `e` without limits: (p, i, d) and the decayed offset.
+    fn advance(&self, state: &mut FopidState<S>, e: f32) -> (f32, f32, f32, f32) {
+        let p = self.kp * e;
+        let offset = state.offset - self.offset_decay * state.offset;
+        let i = self.integral.step(&mut state.integral, self.ki * e) + offset;
+        let raw_d = self.derivative.step(&mut state.derivative, e);
+        let shaped = match &self.rolloff {
+            Some(sec) => sec.step(&mut state.rolloff, raw_d),
+            None => raw_d,
+        };
+        (p, i, self.kd * shaped, offset)
+    }
+
+    /// One control sample on the force error `error` = Δf = f_r − f_e (N). Constant time,
+    /// never fails; see the module docs for anti-windup and the handling of bad input.
+    pub fn step(&self, state: &mut FopidState<S>, error: f32) -> FopidOutput {
+        let e = if error.is_finite() {
+            error
+        } else {
+            state.last_error
+        };
+        let entry = *state;
+        let (p, mut i, d, offset) = self.advance(state, e);
+        let mut unsat = p + i + d;
+        if !(unsat.is_finite() && state.rolloff.is_finite()) {
+            *state = entry;
+            return FopidOutput {
+                p: entry.last_total - entry.last_i,
+                i: entry.last_i,
+                d: 0.0,
+                total: entry.last_total,
+                saturated: true,
+            };
+        }
+        if (unsat > self.hi && i > entry.last_i) || (unsat < self.lo && i < entry.last_i) {
+            // Clamping anti-windup: discard this sample's integral update.
+            state.integral = entry.integral;
+            i = entry.last_i;
+            unsat = p + i + d;
+        } else {
+            state.offset = offset;
+        }
+        let saturated = unsat > self.hi || unsat < self.lo;
+        let total = unsat.max(self.lo).min(self.hi);
+        state.last_error = e;
+        state.last_i = i;
+        state.last_total = total;
+        FopidOutput {
+            p,
+            i,
+            d,
+            total,
+            saturated,
+        }
+    }
+
+    /// Hands the running state over from `self` to `new` without an output jump: after this,
+    /// `new.step(state, last_error)` returns (to rounding) the last output applied by `self`
+    /// (clamped into `new`'s limits). `last_error` is the error of that last sample (N; a
+    /// non-finite value falls back to the error the state remembers). See the module docs.
+    pub fn retune(&self, new: &Self, state: &mut FopidState<S>, last_error: f32) {
+        let e = if last_error.is_finite() {
+            last_error
+        } else {
+            state.last_error
+        };
+        let target = state.last_total.max(new.lo).min(new.hi);
+        if new.integral != self.integral {
+            let acc = match self.integral.realization() {
+                IntegralRealization::Split => state.integral.acc,
+                IntegralRealization::Literal => 0.0,
+            };
+            state.integral = new.integral.steady_state(new.ki * e, acc);
+        }
+        if new.integral.realization() == IntegralRealization::Split {
+            // A split integral holds its offset in the accumulator.
+            state.integral.acc += state.offset;
+            state.offset = 0.0;
+        }
+        if new.derivative != self.derivative {
+            state.derivative = new.derivative.steady_state(e);
+        }
+        if new.rolloff != self.rolloff {
+            let dc = new.derivative.dc_gain() * f64::from(e);
+            let x = match &new.rolloff {
+                Some(sec) => sec.equilibrium(dc).0 as f32,
+                None => 0.0,
+            };
+            state.rolloff = if x.is_finite() { x } else { 0.0 };
+        }
+        // Dry run of the new controller on the last error, then absorb the difference.
+        let mut probe = *state;
+        let (p, i, d, _) = new.advance(&mut probe, e);
+        let delta = target - (p + i + d);
+        if !delta.is_finite() {
+            return;
+        }
+        match new.integral.realization() {
+            IntegralRealization::Split => state.integral.acc += delta,
+            IntegralRealization::Literal => {
+                state.offset += delta / (1.0 - new.offset_decay);
+            }
+        }
+        state.last_i = i + delta;
+        state.last_total = target;
+        state.last_error = e;
+    }
+}

@@ -1,0 +1,319 @@
+//! The Oustaloup approximation of `s^α` (paper eq. 32–33), designed in f64 and realized as a
+//! cascade of `S` first-order Tustin sections stepped in f32.
+
+use super::response::Complex;
+use super::section::Section;
+use crate::error::{finite, ordered, positive, ConfigError};
+use core::f64::consts::PI;
+
+/// Which indexing of the Oustaloup corner frequencies to use.
+///
+/// Both place the corners at `ω_b (ω_h/ω_b)^((j + ½ ∓ α/2)/S)`, j = 0..S−1 (zeros with −,
+/// poles with +), and both use `K = ω_h^α`: with `S` sections the two forms give *the same*
+/// filter. They differ in what "N" means: Xue's N is `S`, FOMCON's N is `(S − 1)/2`, so the
+/// FOMCON form only exists for odd `S`. The variant exists so that a configuration written
+/// against either toolbox maps onto `S` without surprises (tested to coincide).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum OustaloupForm {
+    /// The paper's eq. 32–33 (Xue's `ousta_fod`): `ω_u = sqrt(ω_h/ω_b)`,
+    /// zeros `ω'_k = ω_b ω_u^((2k−1−α)/N)`, poles `ω_k = ω_b ω_u^((2k−1+α)/N)`, `K = ω_h^α`,
+    /// k = 1..N with N = S. The default.
+    #[default]
+    Xue,
+    /// FOMCON's `oustafod`: 2N+1 pairs, k = −N..N,
+    /// zeros `ω_b (ω_h/ω_b)^((k+N+(1−α)/2)/(2N+1))`, poles with `(1+α)`, `K = ω_h^α`.
+    /// Needs `S = 2N + 1` odd; an even `S` is rejected with `OutOfRange("form")`.
+    Fomcon,
+}
+
+/// Settings of one Oustaloup operator `s^α` (paper eq. 32–33), in physical units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct OustaloupConfig {
+    /// Order α, in [−1, 1]: > 0 differentiates, < 0 integrates, 0 is the identity.
+    pub order: f32,
+    /// Lower band edge ω_b, rad/s (> 0, < `omega_h`).
+    pub omega_b: f32,
+    /// Upper band edge ω_h, rad/s (> `omega_b`, < π/T, the Nyquist limit).
+    pub omega_h: f32,
+    /// Sample period T, s (> 0).
+    pub sample_period: f32,
+    /// Indexing of the corners (both give the same filter, see [`OustaloupForm`]).
+    pub form: OustaloupForm,
+}
+
+impl OustaloupConfig {
+    /// Default lower band edge ω_b, rad/s (FOMCON's default; the paper states none).
+    pub const DEFAULT_OMEGA_B: f32 = 1e-3;
+    /// Default upper band edge ω_h, rad/s (FOMCON's default; the paper states none).
+    pub const DEFAULT_OMEGA_H: f32 = 1e3;
+
+    /// `s^order` at sample period `sample_period` (s) with the documented defaults
+    /// ω_b = 1e-3 rad/s, ω_h = 1e3 rad/s (FOMCON's; the paper states none) and the
+    /// [`OustaloupForm::Xue`] form of eq. 32–33. The number of sections is the `S` of
+    /// [`Oustaloup<S>`] (5 is FOMCON's default N).
+    pub fn new(order: f32, sample_period: f32) -> Self {
+        Self {
+            order,
+            omega_b: Self::DEFAULT_OMEGA_B,
+            omega_h: Self::DEFAULT_OMEGA_H,
+            sample_period,
+            form: OustaloupForm::Xue,
+        }
+    }
+}
+
+/// Validated design quantities shared by every operator built on an Oustaloup band.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Band {
+    pub(crate) omega_b: f64,
+    pub(crate) omega_h: f64,
+    pub(crate) t: f64,
+    /// Tustin constant κ (1/s), prewarped at the geometric band centre.
+    pub(crate) kappa: f64,
+}
+
+impl Band {
+    /// Validates `0 < ω_b < ω_h < π/T`, `T > 0`, and computes the prewarped Tustin constant
+    /// `κ = ω_c / tan(ω_c T/2)` at the geometric centre `ω_c = sqrt(ω_b ω_h)`.
+    pub(crate) fn new(omega_b: f32, omega_h: f32, sample_period: f32) -> Result<Self, ConfigError> {
+        let t = positive(f64::from(sample_period), "sample_period")?;
+        let wb = positive(f64::from(omega_b), "omega_b")?;
+        let wh = positive(f64::from(omega_h), "omega_h")?;
+        ordered(wb, wh, "omega_b..omega_h")?;
+        if wh >= PI / t {
+            return Err(ConfigError::AboveNyquist("omega_h"));
+        }
+        let wc = libm::sqrt(wb * wh);
+        let kappa = wc / libm::tan(0.5 * wc * t);
+        Ok(Self {
+            omega_b: wb,
+            omega_h: wh,
+            t,
+            kappa,
+        })
+    }
+}
+
+/// The Oustaloup filter of `s^α` (paper eq. 32–33) as `S` first-order sections.
+///
+/// Discretization: **Tustin, prewarped at the geometric band centre** `ω_c = sqrt(ω_b ω_h)`,
+/// `s = κ (1 − z⁻¹)/(1 + z⁻¹)`, `κ = ω_c/tan(ω_c T/2)`. Why:
+/// - Tustin maps every left-half-plane corner strictly inside the unit circle for *any* T and
+///   any corner up to Nyquist (a matched or Euler map either needs a gain fix-up or goes
+///   unstable near Nyquist), and maps s = 0 to z = 1, so the DC gain of the design (ω_b^α for
+///   the literal integral) is kept exactly;
+/// - the realized response at ω equals the analog design at `κ tan(ωT/2)`, so the power-law
+///   shape survives the warping as a pure frequency rescaling; prewarping at ω_c makes it exact
+///   at the centre of the band, where the approximation is best. For the default band at the
+///   paper's T the prewarp differs from plain Tustin (κ = 2/T) by (ω_c T)²/12 ≈ 3e-9.
+///
+/// The gain `K = ω_h^α` is spread as `K^(1/S)` over the sections. `Copy`, immutable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Oustaloup<const S: usize> {
+    sections: [Section; S],
+    /// Sample period T, s (for [`Oustaloup::frequency_response`]).
+    sample_period: f32,
+}
+
+/// Per-operator state of an [`Oustaloup`] cascade: one f32 per section plus the last finite
+/// input (held in place of a non-finite one). `Default` is at rest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OustaloupState<const S: usize> {
+    pub(crate) x: [f32; S],
+    pub(crate) last_input: f32,
+}
+
+impl<const S: usize> Default for OustaloupState<S> {
+    fn default() -> Self {
+        Self {
+            x: [0.0; S],
+            last_input: 0.0,
+        }
+    }
+}
+
+impl<const S: usize> OustaloupState<S> {
+    /// Back to rest (all section states and the held input at 0).
+    pub fn reset(&mut self) {
+        *self = Self::default();
+    }
+}
+
+impl<const S: usize> Oustaloup<S> {
+    const NONZERO: () = assert!(S >= 1, "an Oustaloup cascade needs at least one section");
+
+    /// Designs the filter in f64 and stores it in f32.
+    ///
+    /// Rejects: non-finite fields (`NonFinite`), `order` outside [−1, 1] (`OutOfRange("order")`),
+    /// non-positive `sample_period`, `omega_b`, `omega_h` (`NotPositive`), `omega_b ≥ omega_h`
+    /// (`InvertedRange("omega_b..omega_h")`), `omega_h ≥ π/T` (`AboveNyquist("omega_h")`),
+    /// [`OustaloupForm::Fomcon`] with an even `S` (`OutOfRange("form")`).
+    pub fn new(cfg: &OustaloupConfig) -> Result<Self, ConfigError> {
+        let alpha = finite(f64::from(cfg.order), "order")?;
+        if !(-1.0..=1.0).contains(&alpha) {
+            return Err(ConfigError::OutOfRange("order"));
+        }
+        let band = Band::new(cfg.omega_b, cfg.omega_h, cfg.sample_period)?;
+        if cfg.form == OustaloupForm::Fomcon && S % 2 == 0 {
+            return Err(ConfigError::OutOfRange("form"));
+        }
+        Ok(Self::design(alpha, &band, cfg.form))
+    }
+
+    /// The design proper, on a validated band (`alpha` in [−1, 1]).
+    pub(crate) fn design(alpha: f64, band: &Band, form: OustaloupForm) -> Self {
+        let () = Self::NONZERO;
+        let (wb, wh) = (band.omega_b, band.omega_h);
+        let n = S as f64;
+        // Gain K = ω_h^α spread evenly: K^(1/S) per section.
+        let share = libm::exp(alpha * libm::log(wh) / n);
+        let mut sections = [Section::IDENTITY; S];
+        for (j, sec) in sections.iter_mut().enumerate() {
+            let (zero, pole) = match form {
+                OustaloupForm::Xue => {
+                    // eq. 33, k = j + 1: ω_b ω_u^((2k − 1 ∓ α)/N), ω_u = sqrt(ω_h/ω_b).
+                    let wu = libm::sqrt(wh / wb);
+                    let k = (j + 1) as f64;
+                    (
+                        wb * libm::pow(wu, (2.0 * k - 1.0 - alpha) / n),
+                        wb * libm::pow(wu, (2.0 * k - 1.0 + alpha) / n),
+                    )
+                }
+                OustaloupForm::Fomcon => {
+                    // k = j − N, N = (S − 1)/2: ω_b (ω_h/ω_b)^((k + N + (1 ∓ α)/2)/(2N + 1)).
+                    let half = ((S - 1) / 2) as f64;
+                    let k = j as f64 - half;
+                    let mu = wh / wb;
+                    (
+                        wb * libm::pow(mu, (k + half + 0.5 * (1.0 - alpha)) / (2.0 * half + 1.0)),
+                        wb * libm::pow(mu, (k + half + 0.5 * (1.0 + alpha)) / (2.0 * half + 1.0)),
+                    )
+                }
+            };
+            *sec = Section::tustin(zero, pole, band.kappa, share);
+        }
+        Self {
+            sections,
+            sample_period: band.t as f32,
+        }
+    }
+
+    /// One sample of `y ≈ D^α u` (u in any unit, y in that unit·s^−α).
+    ///
+    /// Constant time (3S multiplies), no design work. Recovery rules: a non-finite `u` is
+    /// replaced by the last finite input (zero-order hold over the dropout); if a finite but
+    /// huge `u` would overflow a section state, the state is reset to rest and 0 returned. The
+    /// state is never written with a non-finite value.
+    pub fn step(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
+        let u = if u.is_finite() { u } else { state.last_input };
+        let mut x = state.x;
+        let mut y = u;
+        let mut ok = true;
+        for (sec, xs) in self.sections.iter().zip(x.iter_mut()) {
+            y = sec.step(xs, y);
+            ok &= xs.is_finite();
+        }
+        if ok && y.is_finite() {
+            state.x = x;
+            state.last_input = u;
+            y
+        } else {
+            state.reset();
+            0.0
+        }
+    }
+
+    /// The same recursion in f64 on the same f32-stored coefficients (state `x`, one entry per
+    /// section): the reference for the f32-vs-f64 realization tests and for host references.
+    pub fn step_f64(&self, x: &mut [f64; S], u: f64) -> f64 {
+        let mut y = u;
+        for (sec, xs) in self.sections.iter().zip(x.iter_mut()) {
+            y = sec.step_f64(xs, y);
+        }
+        y
+    }
+
+    /// Magnitude (linear) and phase (rad, unwrapped as the sum of the section phases) of the
+    /// *realized* discrete filter at `z = e^{jωT}`, `omega` in rad/s (0 ≤ ω < π/T), evaluated in
+    /// f64 from the stored f32 coefficients.
+    pub fn frequency_response(&self, omega: f64) -> (f64, f64) {
+        let theta = omega * f64::from(self.sample_period);
+        self.response_theta(theta)
+    }
+
+    fn response_theta(&self, theta: f64) -> (f64, f64) {
+        let mut mag = 1.0;
+        let mut phase = 0.0;
+        for sec in &self.sections {
+            let h: Complex = sec.response(theta);
+            mag *= h.abs();
+            phase += h.arg();
+        }
+        (mag, phase)
+    }
+
+    /// Sample period T, s.
+    pub fn sample_period(&self) -> f32 {
+        self.sample_period
+    }
+
+    /// DC gain of the realized filter (at z = 1): `Π g d_z/d_p`.
+    pub fn dc_gain(&self) -> f64 {
+        self.sections.iter().map(|s| s.equilibrium(1.0).1).product()
+    }
+
+    /// z-plane poles of the realized sections (real), `1 − d_p` from the stored distances.
+    pub fn poles(&self) -> [f64; S] {
+        let mut p = [0.0; S];
+        for (pi, s) in p.iter_mut().zip(self.sections.iter()) {
+            *pi = s.pole();
+        }
+        p
+    }
+
+    /// z-plane zeros of the realized sections (real).
+    pub fn zeros(&self) -> [f64; S] {
+        let mut z = [0.0; S];
+        for (zi, s) in z.iter_mut().zip(self.sections.iter()) {
+            *zi = s.zero();
+        }
+        z
+    }
+
+    /// Pole distances `d_p = 1 − p` as stored (f32), for precision checks.
+    pub fn pole_distances(&self) -> [f32; S] {
+        let mut d = [0.0; S];
+        for (di, s) in d.iter_mut().zip(self.sections.iter()) {
+            *di = s.pole_distance;
+        }
+        d
+    }
+
+    /// The state at rest under the constant input `u`: stepping it with `u` returns
+    /// `dc_gain() · u` and leaves it (up to rounding) unchanged. Used for bumpless retuning.
+    pub fn steady_state(&self, u: f32) -> OustaloupState<S> {
+        let mut st = OustaloupState::<S>::default();
+        let mut v = f64::from(u);
+        for (sec, xs) in self.sections.iter().zip(st.x.iter_mut()) {
+            let (x, y) = sec.equilibrium(v);
+            *xs = x as f32;
+            v = y;
+        }
+        if st.x.iter().all(|x| x.is_finite()) {
+            st.last_input = u;
+            st
+        } else {
+            OustaloupState::default()
+        }
+    }
+
+    /// The smallest pole distance (slowest mode), for decay rates derived from this filter.
+    pub(crate) fn slowest_pole_distance(&self) -> f32 {
+        self.sections
+            .iter()
+            .map(|s| s.pole_distance)
+            .fold(f32::INFINITY, f32::min)
+    }
+}
