@@ -12,10 +12,18 @@
 #![cfg_attr(not(test), no_std)]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
+// Negated comparisons such as `!(x <= limit)` are deliberate throughout: they send NaN down the
+// safe branch, which `x > limit` would not.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod error;
+pub mod estimator;
 pub mod fopid;
 pub mod fractional;
+pub mod guard;
+pub mod impedance;
+pub mod paper;
+pub mod stability;
 pub mod strategy;
 
 pub use error::ConfigError;

@@ -4,6 +4,24 @@
 //! Sign conventions along the contact axis (paper, Section 3.1): `x` grows *into* the surface,
 //! the contact force `f_e = k_e (x − x_e)` is positive while pressing (eq. 6), `Δf = f_r − f_e`
 //! (eq. 37) and `Δx = x_d − x_r`.
+//!
+//! | strategy | reference `x_r` | force law `u(Δf)` | source |
+//! |---|---|---|---|
+//! | [`Cic`] | fixed, eq. 14 with the initial estimates | `Δf` | paper, Section 3.1 |
+//! | [`Aic`] | adaptive, eq. 24 | `Δf` | reconstruction of ref. [20] |
+//! | [`Vic`] | adaptive, eq. 24 | `Δf + bΦ`, `k = 0` (variable damping) | Duan et al. 2018, for ref. [22] |
+//! | [`Foaic`] | adaptive, eq. 24 | FOPID of `Δf`, eq. 37 | the paper, Section 4 |
+
+mod aic;
+mod cic;
+mod foaic;
+mod loop_core;
+mod vic;
+
+pub use aic::{Aic, AicConfig, AicState};
+pub use cic::{Cic, CicConfig, CicState};
+pub use foaic::{Foaic, FoaicConfig, FoaicState};
+pub use vic::{Vic, VicConfig, VicState};
 
 /// One control sample: what the strategy reads from the sensors and the task.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]

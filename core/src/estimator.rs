@@ -1,0 +1,317 @@
+//! The online environment estimator of Section 3.2 (eqs. 16–26) and the adaptive reference
+//! trajectory of eq. 24.
+//!
+//! Model: `f̂_e = k̂_e (x − x̂_e)` (eq. 16, with the measured `x`). Update law, eq. 23:
+//!
+//! ```text
+//! k̂_e' = −η1 · x · (f̂_e − f_e)
+//! x̂_e' = +(f̂_e − f_e) / k̂_e · (η1 · x · x̂_e + η2)
+//! ```
+//!
+//! **Eq. 25 is a typo.** As printed it integrates `x̂_e' = −(f̂_e − f_e)/k̂_e · (…)`; the
+//! Lyapunov derivation (eqs. 19–22, `V̇ = −2 (f̂_e − f_e)² ≤ 0`) gives eq. 23's plus sign.
+//! Simulated literally on the paper's plane scenario the printed sign diverges (x̂_e runs away
+//! and the force is lost); [`EstimatorLaw::Eq25Printed`] exists only so a test can show it.
+//!
+//! Integration: forward Euler at the sample period. The estimation error obeys
+//! `φ̇ = −Γ⁻¹ [x, −1]ᵀ [x, −1] φ`, whose only non-zero rate is `η1 x² + η2` ≈ 20 1/s for the
+//! paper's values: at T = 0.2 ms that is `|λT|` ≈ 4e-3, far inside Euler's stability limit of 2.
+//! Both estimates are accumulated with Kahan compensation: the per-sample increment of `k̂_e`
+//! (`T η1 x e` ≈ 4.5e-3·e N/m) is below half an f32 ulp of 4500 N/m (2.4e-4) once |e| < 0.05 N,
+//! and a plain sum would freeze the adaptation exactly where it matters.
+//!
+//! A projection clamps `k̂_e` and `x̂_e` into configured bounds after every update (the law and
+//! eq. 24 divide by `k̂_e`, so its lower bound must be > 0). Optional contact gating freezes the
+//! adaptation while the measured force is below a threshold (off by default, as in the paper).
+//! With a single regressor `[x, −1]` and an almost constant `x`, `k_e` and `x_e` are not
+//! separately identifiable: `f̂_e → f_e`, but `k̂_e` need not reach `k_e`.
+
+use crate::error::{finite, ordered, positive, ConfigError};
+
+/// Which sign the `x̂_e` update uses.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum EstimatorLaw {
+    /// Eq. 23: `x̂_e' = +(f̂_e − f_e)/k̂_e · (η1 x x̂_e + η2)`, the sign the Lyapunov derivation gives.
+    #[default]
+    Eq23,
+    /// Eq. 25 exactly as printed (a minus sign): diverges. For demonstrating the typo only.
+    Eq25Printed,
+}
+
+/// Parameters of the environment estimator (Section 3.2).
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct EstimatorConfig {
+    /// Adaptation rate `η1 = 1/r1`, 1/(m·s) per N … (eq. 26), > 0. Paper: 75.
+    pub eta1: f32,
+    /// Adaptation rate `η2 = 1/r2` (eq. 25), > 0. Paper: 13.
+    pub eta2: f32,
+    /// Initial stiffness estimate `k̂_e(0)`, N/m. Paper: 4500.
+    pub k_e_hat0: f32,
+    /// Initial surface-position estimate `x̂_e(0)`, m. Paper: 0.295.
+    pub x_e_hat0: f32,
+    /// Projection bounds `(min, max)` of `k̂_e`, N/m; `min > 0`.
+    pub k_e_bounds: (f32, f32),
+    /// Projection bounds `(min, max)` of `x̂_e`, m.
+    pub x_e_bounds: (f32, f32),
+    /// Sample period `T`, s.
+    pub sample_period: f32,
+    /// Contact gating: adapt only while the measured force exceeds this threshold, N.
+    /// `None` (the paper's behaviour) always adapts.
+    pub contact_threshold: Option<f32>,
+    /// Sign of the `x̂_e` update: eq. 23 (correct) or eq. 25 as printed.
+    pub law: EstimatorLaw,
+}
+
+/// Coefficients of the estimator (validated [`EstimatorConfig`] with products precomputed).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EnvironmentEstimator {
+    t_eta1: f32,
+    t_eta2: f32,
+    sign: f32,
+    k0: f32,
+    x0: f32,
+    k_bounds: (f32, f32),
+    x_bounds: (f32, f32),
+    threshold: Option<f32>,
+    config: EstimatorConfig,
+}
+
+/// Estimator state, stored as deviations from the initial estimates so that `Default` is the
+/// state at t = 0 and f32 resolution is spent on the change, not on the 0.3 m offset.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct EstimatorState {
+    dk: f32,
+    dk_lo: f32,
+    dxe: f32,
+    dxe_lo: f32,
+}
+
+impl EstimatorState {
+    /// Back to the initial estimates.
+    pub fn reset(&mut self) {
+        *self = Self::default();
+    }
+}
+
+/// The estimates after one update.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Estimate {
+    /// `k̂_e`, N/m.
+    pub k_e_hat: f32,
+    /// `x̂_e`, m.
+    pub x_e_hat: f32,
+    /// The projection was active in this update.
+    pub projected: bool,
+    /// The measured force was above the gating threshold (or positive without gating).
+    pub in_contact: bool,
+}
+
+impl Estimate {
+    /// Reference trajectory of eq. 24, `x_r = x̂_e + f_r / k̂_e`, m.
+    pub fn reference(&self, f_r: f32) -> f32 {
+        self.x_e_hat + f_r / self.k_e_hat
+    }
+}
+
+/// Kahan-compensated `sum += inc`.
+fn kahan(sum: &mut f32, lo: &mut f32, inc: f32) {
+    let y = inc - *lo;
+    let s = *sum + y;
+    *lo = (s - *sum) - y;
+    *sum = s;
+}
+
+impl EnvironmentEstimator {
+    /// Validates the configuration: `eta1`, `eta2`, `sample_period` finite and > 0; both bound
+    /// pairs ordered; `k_e_bounds.0 > 0`; the initial estimates finite and inside their bounds;
+    /// a gating threshold, if any, finite.
+    pub fn new(config: &EstimatorConfig) -> Result<Self, ConfigError> {
+        let eta1 = positive(config.eta1.into(), "eta1")?;
+        let eta2 = positive(config.eta2.into(), "eta2")?;
+        let t = positive(config.sample_period.into(), "sample_period")?;
+        let (k_lo, k_hi) = ordered(
+            config.k_e_bounds.0.into(),
+            config.k_e_bounds.1.into(),
+            "k_e_bounds",
+        )?;
+        positive(k_lo, "k_e_bounds")?;
+        let (x_lo, x_hi) = ordered(
+            config.x_e_bounds.0.into(),
+            config.x_e_bounds.1.into(),
+            "x_e_bounds",
+        )?;
+        let k0 = finite(config.k_e_hat0.into(), "k_e_hat0")?;
+        let x0 = finite(config.x_e_hat0.into(), "x_e_hat0")?;
+        if !(k_lo..=k_hi).contains(&k0) {
+            return Err(ConfigError::OutOfRange("k_e_hat0"));
+        }
+        if !(x_lo..=x_hi).contains(&x0) {
+            return Err(ConfigError::OutOfRange("x_e_hat0"));
+        }
+        if let Some(th) = config.contact_threshold {
+            finite(th.into(), "contact_threshold")?;
+        }
+        Ok(Self {
+            t_eta1: (t * eta1) as f32,
+            t_eta2: (t * eta2) as f32,
+            sign: match config.law {
+                EstimatorLaw::Eq23 => 1.0,
+                EstimatorLaw::Eq25Printed => -1.0,
+            },
+            k0: config.k_e_hat0,
+            x0: config.x_e_hat0,
+            k_bounds: config.k_e_bounds,
+            x_bounds: config.x_e_bounds,
+            threshold: config.contact_threshold,
+            config: *config,
+        })
+    }
+
+    /// The configuration this estimator was built from.
+    pub fn config(&self) -> &EstimatorConfig {
+        &self.config
+    }
+
+    /// The current estimates without updating them.
+    pub fn estimate(&self, state: &EstimatorState) -> Estimate {
+        Estimate {
+            k_e_hat: self.k0 + state.dk,
+            x_e_hat: self.x0 + state.dxe,
+            projected: false,
+            in_contact: false,
+        }
+    }
+
+    /// One Euler step of eq. 23 with the measured force `f_e` (N) and position `x` (m), then the
+    /// projection. Non-finite inputs leave the state unchanged (the guard upstream rejects them).
+    pub fn step(&self, state: &mut EstimatorState, f_e: f32, x: f32) -> Estimate {
+        let before = self.estimate(state);
+        let in_contact = match self.threshold {
+            Some(th) => f_e > th,
+            None => f_e > 0.0,
+        };
+        let gated = self.threshold.is_some() && !in_contact;
+        if gated || !f_e.is_finite() || !x.is_finite() {
+            return Estimate {
+                in_contact,
+                ..before
+            };
+        }
+        let (k, xe) = (before.k_e_hat, before.x_e_hat);
+        let e = k * (x - xe) - f_e; // f̂_e − f_e (eq. 17)
+        let inc_k = -self.t_eta1 * x * e;
+        let inc_x = self.sign * e / k * (self.t_eta1 * x * xe + self.t_eta2);
+        kahan(&mut state.dk, &mut state.dk_lo, inc_k);
+        kahan(&mut state.dxe, &mut state.dxe_lo, inc_x);
+        let mut projected = false;
+        let k_new = self.k0 + state.dk;
+        if !(k_new >= self.k_bounds.0 && k_new <= self.k_bounds.1) {
+            let k_c = if k_new > self.k_bounds.1 {
+                self.k_bounds.1
+            } else {
+                self.k_bounds.0
+            };
+            state.dk = k_c - self.k0;
+            state.dk_lo = 0.0;
+            projected = true;
+        }
+        let x_new = self.x0 + state.dxe;
+        if !(x_new >= self.x_bounds.0 && x_new <= self.x_bounds.1) {
+            let x_c = if x_new > self.x_bounds.1 {
+                self.x_bounds.1
+            } else {
+                self.x_bounds.0
+            };
+            state.dxe = x_c - self.x0;
+            state.dxe_lo = 0.0;
+            projected = true;
+        }
+        Estimate {
+            projected,
+            in_contact,
+            ..self.estimate(state)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    pub(crate) fn paper(law: EstimatorLaw) -> EstimatorConfig {
+        EstimatorConfig {
+            eta1: 75.0,
+            eta2: 13.0,
+            k_e_hat0: 4500.0,
+            x_e_hat0: 0.295,
+            k_e_bounds: (100.0, 1.0e6),
+            x_e_bounds: (-10.0, 10.0),
+            sample_period: 2e-4,
+            contact_threshold: None,
+            law,
+        }
+    }
+
+    #[test]
+    fn first_samples_match_hand_derived_values() {
+        // x = 0.3, f_e = 10 N: f̂ = 4500·0.005 = 22.5, e = 12.5;
+        // Δk̂ = −T η1 x e = −2e-4·75·0.3·12.5 = −0.05625;
+        // Δx̂ = +e/k̂ (T η1 x x̂ + T η2) = 12.5/4500·(2e-4·75·0.3·0.295 + 2e-4·13) = 1.091875e-5.
+        let est = EnvironmentEstimator::new(&paper(EstimatorLaw::Eq23)).unwrap();
+        let mut st = EstimatorState::default();
+        let e = est.step(&mut st, 10.0, 0.3);
+        // f32 of 4500 has ulp 4.9e-4: the hand value must be met to that ulp.
+        assert!(
+            (e.k_e_hat - (4500.0 - 0.05625)).abs() < 5e-4,
+            "{}",
+            e.k_e_hat
+        );
+        // x̂ near 0.295 has ulp 3e-8.
+        assert!(
+            (e.x_e_hat - (0.295 + 1.091875e-5)).abs() < 3e-8,
+            "{}",
+            e.x_e_hat
+        );
+        assert!((e.reference(12.0) - (e.x_e_hat + 12.0 / e.k_e_hat)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn gating_freezes_adaptation_out_of_contact() {
+        let mut cfg = paper(EstimatorLaw::Eq23);
+        cfg.contact_threshold = Some(0.5);
+        let est = EnvironmentEstimator::new(&cfg).unwrap();
+        let mut st = EstimatorState::default();
+        let e = est.step(&mut st, 0.0, 0.29);
+        assert_eq!((e.k_e_hat, e.x_e_hat, e.in_contact), (4500.0, 0.295, false));
+    }
+
+    #[test]
+    fn rejects_bad_fields_by_name() {
+        let mut c = paper(EstimatorLaw::Eq23);
+        c.eta1 = -1.0;
+        assert_eq!(
+            EnvironmentEstimator::new(&c),
+            Err(ConfigError::NotPositive("eta1"))
+        );
+        let mut c = paper(EstimatorLaw::Eq23);
+        c.k_e_bounds = (5000.0, 100.0);
+        assert_eq!(
+            EnvironmentEstimator::new(&c),
+            Err(ConfigError::InvertedRange("k_e_bounds"))
+        );
+        let mut c = paper(EstimatorLaw::Eq23);
+        c.k_e_bounds = (0.0, 100.0);
+        assert_eq!(
+            EnvironmentEstimator::new(&c),
+            Err(ConfigError::NotPositive("k_e_bounds"))
+        );
+        let mut c = paper(EstimatorLaw::Eq23);
+        c.x_e_hat0 = 20.0;
+        assert_eq!(
+            EnvironmentEstimator::new(&c),
+            Err(ConfigError::OutOfRange("x_e_hat0"))
+        );
+    }
+}

@@ -1,0 +1,287 @@
+//! The impedance (admittance) model of eq. 4 / 37, `m Δẍ + b Δẋ + k Δx = u`, discretized by an
+//! exact zero-order hold, with displacement and velocity limits on the commanded correction.
+//!
+//! Discretization: the state `z = [Δx, Δẋ]` obeys `ż = A z + B u` with
+//! `A = [[0, 1], [−k/m, −b/m]]`, `B = [0, 1/m]`. With `u` held over a sample period `T`,
+//! `z[n+1] = Φ z[n] + Γ u[n]`, `Φ = e^{AT}`, `Γ = ∫₀ᵀ e^{As} ds · B`, computed once at
+//! construction in f64 from the exponential of the augmented matrix `[[A, B], [0, 0]]`
+//! (scaling and squaring with a Taylor series). The map is exact for piecewise-constant `u`,
+//! so it is stable for every `T > 0` whenever `m, b > 0, k ≥ 0` — unlike explicit Euler, which
+//! needs `T < 2m/b` (1 ms for the paper's m = 0.15, b = 300, whose fast pole is near −2000 rad/s).
+//! `Φ − I` is stored instead of `Φ` so that the slow pole (≈ −0.27 rad/s, `Φ₁₁ ≈ 1 − 5e-5`)
+//! keeps its full f32 precision.
+
+use crate::error::{non_negative, positive, ConfigError};
+
+/// Physical parameters of the impedance model (eq. 4 / 37) and its safety bounds.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct ImpedanceConfig {
+    /// Desired inertia `m_r`, kg (> 0). Paper: 0.15.
+    pub m: f32,
+    /// Desired damping `b_r`, N·s/m (> 0). Paper: 300.
+    pub b: f32,
+    /// Desired stiffness `k_r`, N/m (≥ 0; 0 removes the steady-state error of CIC, eq. 13). Paper: 80.
+    pub k: f32,
+    /// Sample period `T`, s (> 0).
+    pub sample_period: f32,
+    /// Bound on `|Δx|`, the commanded correction around the reference, m (> 0).
+    pub max_displacement: f32,
+    /// Bound on `|Δẋ|`, m/s (> 0).
+    pub max_velocity: f32,
+}
+
+/// Exact-ZOH coefficients of the impedance model. Immutable and `Copy`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImpedanceModel {
+    /// `Φ − I`, row-major, dimensionless / 1/s / s.
+    phi_minus_i: [[f32; 2]; 2],
+    /// `Γ = [Γ₁, Γ₂]`, m/N and m/(N·s).
+    gamma: [f32; 2],
+    max_displacement: f32,
+    max_velocity: f32,
+    config: ImpedanceConfig,
+}
+
+/// State of the impedance model: the correction `Δx = x_d − x_r` (m) and its rate (m/s).
+///
+/// `Δx` is accumulated with Kahan compensation: near equilibrium the per-sample increment of
+/// the slow mode (`(1 − e^{−0.27 T}) · error` ≈ 5e-5 · error) falls below half an f32 ulp of
+/// `Δx`, and a plain sum stalls 7e-4 short of the static gain `u/k` (measured, see the tests).
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ImpedanceState {
+    /// `Δx`, m.
+    pub dx: f32,
+    /// `Δẋ`, m/s.
+    pub dv: f32,
+    /// Kahan compensation of `dx` (the low-order part lost by the last addition), m.
+    dx_lo: f32,
+}
+
+impl ImpedanceState {
+    /// Back to rest (`Δx = Δẋ = 0`).
+    pub fn reset(&mut self) {
+        *self = Self::default();
+    }
+}
+
+/// Output of one impedance step.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct ImpedanceOutput {
+    /// `Δx` after the step, m.
+    pub dx: f32,
+    /// `true` if a displacement or velocity bound was active.
+    pub saturated: bool,
+}
+
+impl ImpedanceModel {
+    /// Designs the exact-ZOH model. Rejects non-finite or non-positive `m`, `b`,
+    /// `sample_period`, `max_displacement`, `max_velocity`, and negative `k`.
+    pub fn new(config: &ImpedanceConfig) -> Result<Self, ConfigError> {
+        let m = positive(config.m.into(), "m")?;
+        let b = positive(config.b.into(), "b")?;
+        let k = non_negative(config.k.into(), "k")?;
+        let t = positive(config.sample_period.into(), "sample_period")?;
+        positive(config.max_displacement.into(), "max_displacement")?;
+        positive(config.max_velocity.into(), "max_velocity")?;
+        let (phi, gamma) = zoh(m, b, k, t);
+        let f = |v: f64| v as f32;
+        Ok(Self {
+            phi_minus_i: [
+                [f(phi[0][0] - 1.0), f(phi[0][1])],
+                [f(phi[1][0]), f(phi[1][1] - 1.0)],
+            ],
+            gamma: [f(gamma[0]), f(gamma[1])],
+            max_displacement: config.max_displacement,
+            max_velocity: config.max_velocity,
+            config: *config,
+        })
+    }
+
+    /// The configuration this model was built from.
+    pub fn config(&self) -> &ImpedanceConfig {
+        &self.config
+    }
+
+    /// Advances one period with the force input `u` (N) held: `z ← z + (Φ − I) z + Γ u`,
+    /// then clamps `|Δẋ| ≤ max_velocity` and `|Δx| ≤ max_displacement` (at the displacement
+    /// bound the velocity pushing outward is zeroed, so the state does not wind up).
+    /// A non-finite `u` is treated as 0 (documented safe behaviour: the model coasts).
+    pub fn step(&self, state: &mut ImpedanceState, u: f32) -> ImpedanceOutput {
+        let u = if u.is_finite() { u } else { 0.0 };
+        let [[a11, a12], [a21, a22]] = self.phi_minus_i;
+        let ddx = a11 * state.dx + a12 * state.dv + self.gamma[0] * u;
+        let ddv = a21 * state.dx + a22 * state.dv + self.gamma[1] * u;
+        // Kahan: add the increment together with the part of earlier increments that was lost.
+        let y = ddx - state.dx_lo;
+        let mut dx = state.dx + y;
+        let mut dx_lo = (dx - state.dx) - y;
+        let mut dv = state.dv + ddv;
+        let mut saturated = false;
+        if !(dv.abs() <= self.max_velocity) {
+            dv = if dv > 0.0 {
+                self.max_velocity
+            } else {
+                -self.max_velocity
+            };
+            saturated = true;
+        }
+        if !(dx.abs() <= self.max_displacement) {
+            dx = if dx > 0.0 {
+                self.max_displacement
+            } else {
+                -self.max_displacement
+            };
+            if dv * dx > 0.0 {
+                dv = 0.0;
+            }
+            dx_lo = 0.0;
+            saturated = true;
+        }
+        state.dx_lo = dx_lo;
+        state.dx = dx;
+        state.dv = dv;
+        ImpedanceOutput { dx, saturated }
+    }
+}
+
+type M3 = [[f64; 3]; 3];
+
+fn mat_mul(a: &M3, b: &M3) -> M3 {
+    let mut c = [[0.0; 3]; 3];
+    for (ci, ai) in c.iter_mut().zip(a.iter()) {
+        for (j, cij) in ci.iter_mut().enumerate() {
+            *cij = ai
+                .iter()
+                .zip(b.iter())
+                .map(|(aik, bk)| aik * bk.get(j).copied().unwrap_or(0.0))
+                .sum();
+        }
+    }
+    c
+}
+
+/// `(Φ, Γ)` of the exact ZOH of `m ẍ + b ẋ + k x = u` at period `t`, in f64.
+fn zoh(m: f64, b: f64, k: f64, t: f64) -> ([[f64; 2]; 2], [f64; 2]) {
+    // Augmented matrix M = [[A, B], [0, 0]] · t; e^M = [[Φ, Γ], [0, 1]].
+    let a: M3 = [
+        [0.0, t, 0.0],
+        [-k / m * t, -b / m * t, t / m],
+        [0.0, 0.0, 0.0],
+    ];
+    let norm = a
+        .iter()
+        .map(|r| r.iter().map(|v| libm::fabs(*v)).sum::<f64>())
+        .fold(0.0, f64::max);
+    // Scale so that ‖M / 2^s‖ ≤ 0.5, sum 20 Taylor terms (error < 0.5^21 / 21!), square s times.
+    let mut s = 0u32;
+    let mut scale = 1.0;
+    while norm * scale > 0.5 && s < 200 {
+        scale *= 0.5;
+        s += 1;
+    }
+    let a_s = a.map(|r| r.map(|v| v * scale));
+    let mut e: M3 = [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+    let mut term = e;
+    for n in 1..=20 {
+        term = mat_mul(&term, &a_s).map(|r| r.map(|v| v / f64::from(n)));
+        for (er, tr) in e.iter_mut().zip(term.iter()) {
+            for (ev, tv) in er.iter_mut().zip(tr.iter()) {
+                *ev += tv;
+            }
+        }
+    }
+    for _ in 0..s {
+        e = mat_mul(&e, &e);
+    }
+    let [[p11, p12, g1], [p21, p22, g2], _] = e;
+    ([[p11, p12], [p21, p22]], [g1, g2])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn paper(t: f32) -> ImpedanceConfig {
+        ImpedanceConfig {
+            m: 0.15,
+            b: 300.0,
+            k: 80.0,
+            sample_period: t,
+            max_displacement: 1.0,
+            max_velocity: 10.0,
+        }
+    }
+
+    #[test]
+    fn zoh_matches_the_closed_form_of_a_pure_damper() {
+        // m ẍ + b ẋ = u: Φ12 = (m/b)(1 − e^{−bT/m}), Γ1 = (T − Φ12)/b exactly.
+        let (m, b, t) = (0.15, 300.0, 2e-4);
+        let (phi, gamma) = zoh(m, b, 0.0, t);
+        let e = libm::exp(-b * t / m);
+        let p12 = m / b * (1.0 - e);
+        assert!((phi[0][1] - p12).abs() < 1e-15, "{} vs {}", phi[0][1], p12);
+        assert!((phi[1][1] - e).abs() < 1e-14);
+        assert!((gamma[0] - (t - p12) / b).abs() < 1e-16);
+        assert!((gamma[1] - (1.0 - e) / b).abs() < 1e-15);
+    }
+
+    #[test]
+    fn static_gain_is_one_over_k() {
+        // Constant u: Δx → u/k. 50 s at T = 0.2 ms reaches it to within e^{−0.27·50} ≈ 1.4e-6.
+        let model = ImpedanceModel::new(&paper(2e-4)).unwrap();
+        let mut st = ImpedanceState::default();
+        for _ in 0..250_000 {
+            model.step(&mut st, 8.0);
+        }
+        // Without compensation this stalls at 0.09993 (7e-4 short). With it the residue is the
+        // f32 rounding of the coefficients, Φ−I and Γ (≈1e-7 relative each): 1e-6 m is 1e-5
+        // relative, an order above that and 70× below the uncompensated stall.
+        assert!((st.dx - 0.1).abs() < 1e-6, "dx = {}", st.dx);
+    }
+
+    #[test]
+    fn stable_for_periods_far_beyond_the_euler_limit() {
+        // Explicit Euler diverges for T > 2m/b = 1 ms; the exact ZOH must not, even at 50 ms.
+        for t in [1e-3, 5e-3, 5e-2] {
+            let model = ImpedanceModel::new(&paper(t)).unwrap();
+            let mut st = ImpedanceState::default();
+            for _ in 0..10_000 {
+                model.step(&mut st, 1.0);
+            }
+            assert!(
+                st.dx.is_finite() && (st.dx - 1.0 / 80.0).abs() < 1e-3,
+                "T={t}: {}",
+                st.dx
+            );
+        }
+    }
+
+    #[test]
+    fn bounds_clamp_and_do_not_wind_up() {
+        let mut cfg = paper(2e-4);
+        cfg.max_displacement = 0.01;
+        let model = ImpedanceModel::new(&cfg).unwrap();
+        let mut st = ImpedanceState::default();
+        let mut sat = false;
+        for _ in 0..100_000 {
+            sat |= model.step(&mut st, 100.0).saturated;
+        }
+        assert!(sat && st.dx == 0.01 && st.dv == 0.0);
+        let out = model.step(&mut st, f32::NAN);
+        assert!(out.dx.is_finite());
+    }
+
+    #[test]
+    fn rejects_bad_fields_by_name() {
+        let mut c = paper(2e-4);
+        c.m = 0.0;
+        assert_eq!(ImpedanceModel::new(&c), Err(ConfigError::NotPositive("m")));
+        let mut c = paper(2e-4);
+        c.k = -1.0;
+        assert_eq!(ImpedanceModel::new(&c), Err(ConfigError::Negative("k")));
+        let mut c = paper(2e-4);
+        c.b = f32::NAN;
+        assert_eq!(ImpedanceModel::new(&c), Err(ConfigError::NonFinite("b")));
+    }
+}

@@ -1,0 +1,158 @@
+//! The paper's parameter sets (Section 5.2), as ready-made configurations, and the values this
+//! crate chose where the paper states none. Everything here is plain data: build the
+//! strategies with their `new` constructors.
+//!
+//! Stated by the paper: T = 0.2 ms; m = 0.15, b = 300, k = 80; x̂_e(0) = 0.295 m,
+//! k̂_e(0) = 4500 N/m, η1 = 75, η2 = 13; the FOAIC gains per surface ([`fopid`]); CIC with
+//! `k_r = 0` on the plane (Section 5.2.2, Fig. 9a).
+//!
+//! Chosen here (not in the paper), each with its reason:
+//! - Oustaloup band [1e-3, 1e3] rad/s, N = 5: FOMCON's defaults.
+//! - Impedance safety bounds |Δx| ≤ 0.5 m, |Δẋ| ≤ 1 m/s: beyond anything the paper's scenarios
+//!   need (they never bind on the ideal plant except for CIC on moving surfaces), small enough to
+//!   stop a runaway inside a 1 m workspace.
+//! - Estimator projection k̂_e ∈ [100, 1e6] N/m, x̂_e ∈ [0, 1] m: the arm's reach along x.
+//! - VIC's σ = [`VIC_SIGMA`]; FOPID output limits ±[`FOPID_OUTPUT_LIMIT`] N.
+//! - Guard limits in [`guard`].
+
+use crate::estimator::{EstimatorConfig, EstimatorLaw};
+use crate::fopid::FopidConfig;
+use crate::guard::GuardConfig;
+use crate::impedance::ImpedanceConfig;
+use crate::strategy::{AicConfig, CicConfig, FoaicConfig, VicConfig};
+
+/// Control period of every simulation in the paper, s.
+pub const SAMPLE_PERIOD: f32 = 2e-4;
+
+/// VIC damping-adaptation rate σ (per sample). Not stated by the paper. Chosen as the value whose
+/// contact overshoot on the sine and complex surfaces (33 %, 33 %, ideal plant, start at x_r(0))
+/// is closest to the VIC overshoots the paper quotes (33.4 %, 39.2 %). Measured: no σ ≥ 0
+/// reproduces the paper's Table 2–3 VIC rows, which are *worse* than AIC; with σ → 0 VIC tends to
+/// AIC with k = 0, and any σ > 3e-5 only improves tracking (at σ = 1e-3 the sine MAE is 0.014 N
+/// against the paper's 0.0994). Must stay below `b T / m` = 0.4.
+pub const VIC_SIGMA: f32 = 1e-3;
+
+/// Output limit of the FOPID force law, N: 20× the largest desired force in the paper (100 N
+/// in the robustness tests), so it only binds on a fault.
+pub const FOPID_OUTPUT_LIMIT: f32 = 2000.0;
+
+/// The surfaces of Section 5.2.2, each with its own FOAIC gain set.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub enum PaperSurface {
+    /// `x_e = 0.3` m (also used by the robustness tests of Table 1).
+    Plane,
+    /// `x_e = 0.3 + 0.05 t` m.
+    Incline,
+    /// `x_e = 0.3 + 0.01 sin(2πt/7)` m.
+    Sine,
+    /// `x_e = 0.3 + 0.015 t sin(πt/2) e^(−t/2)` m.
+    Complex,
+}
+
+/// The impedance model of Section 5.2.2: m = 0.15, b = 300, k = 80, T = 0.2 ms.
+pub fn impedance() -> ImpedanceConfig {
+    ImpedanceConfig {
+        m: 0.15,
+        b: 300.0,
+        k: 80.0,
+        sample_period: SAMPLE_PERIOD,
+        max_displacement: 0.5,
+        max_velocity: 1.0,
+    }
+}
+
+/// The estimator of Section 5.2.2 (η1 = 75, η2 = 13, k̂_e(0) = 4500 N/m, x̂_e(0) = 0.295 m),
+/// eq. 23's sign, no contact gating.
+pub fn estimator() -> EstimatorConfig {
+    EstimatorConfig {
+        eta1: 75.0,
+        eta2: 13.0,
+        k_e_hat0: 4500.0,
+        x_e_hat0: 0.295,
+        k_e_bounds: (100.0, 1.0e6),
+        x_e_bounds: (0.0, 1.0),
+        sample_period: SAMPLE_PERIOD,
+        contact_threshold: None,
+        law: EstimatorLaw::Eq23,
+    }
+}
+
+/// The FOAIC gains `(kp, ki, kd, λ, μ)` the paper gives for `surface`.
+pub fn fopid_gains(surface: PaperSurface) -> (f32, f32, f32, f32, f32) {
+    match surface {
+        PaperSurface::Plane => (0.85, 0.1, 0.3, 0.5, 0.8),
+        PaperSurface::Incline => (0.95, 0.15, 0.3, 0.5, 0.8),
+        PaperSurface::Sine => (0.9, 0.23, 0.25, 0.8, 0.8),
+        PaperSurface::Complex => (0.96, 0.3, 0.3, 0.6, 0.8),
+    }
+}
+
+/// The FOPID of `surface` with the crate's defaults for the unstated parts.
+pub fn fopid(surface: PaperSurface) -> FopidConfig {
+    let (kp, ki, kd, lambda, mu) = fopid_gains(surface);
+    let mut c = FopidConfig::paper(kp, ki, kd, lambda, mu, SAMPLE_PERIOD);
+    c.output_limits = (-FOPID_OUTPUT_LIMIT, FOPID_OUTPUT_LIMIT);
+    c
+}
+
+/// CIC: the paper's impedance with `k_r = 0` (Fig. 9a), fixed reference from the initial estimates.
+pub fn cic() -> CicConfig {
+    let e = estimator();
+    CicConfig {
+        impedance: ImpedanceConfig {
+            k: 0.0,
+            ..impedance()
+        },
+        k_e_hat: e.k_e_hat0,
+        x_e_hat: e.x_e_hat0,
+    }
+}
+
+/// AIC (reconstruction, see [`crate::strategy::Aic`]).
+pub fn aic() -> AicConfig {
+    AicConfig {
+        impedance: impedance(),
+        estimator: estimator(),
+    }
+}
+
+/// VIC (reconstruction of Duan et al. 2018, see [`crate::strategy::Vic`]): `k = 0`, σ = [`VIC_SIGMA`].
+pub fn vic() -> VicConfig {
+    VicConfig {
+        impedance: ImpedanceConfig {
+            k: 0.0,
+            ..impedance()
+        },
+        estimator: estimator(),
+        sigma: VIC_SIGMA,
+        max_adaptive_force: FOPID_OUTPUT_LIMIT,
+    }
+}
+
+/// FOAIC with the gains of `surface`.
+pub fn foaic(surface: PaperSurface) -> FoaicConfig {
+    FoaicConfig {
+        impedance: impedance(),
+        estimator: estimator(),
+        fopid: fopid(surface),
+    }
+}
+
+/// Guard limits for the paper's scenarios: |f_e| ≤ 1000 N; 10 N per sample (a 50 000 N/m
+/// surface approached at 1 m/s changes the force by 10 N in 0.2 ms); x ∈ [0, 1] m;
+/// f_r ∈ [0, 500] N; safe state after 100 rejected samples (20 ms: longer than the 10 ms NaN
+/// burst of the fault tests, short enough that the arm is not driven blind for long);
+/// retraction 10 mm at 20 mm/s.
+pub fn guard() -> GuardConfig {
+    GuardConfig {
+        force_limit: 1000.0,
+        max_force_step: 10.0,
+        position_bounds: (0.0, 1.0),
+        force_ref_bounds: (0.0, 500.0),
+        max_rejected: 100,
+        retract_speed: 0.02,
+        retract_distance: 0.01,
+        sample_period: SAMPLE_PERIOD,
+    }
+}

@@ -1,0 +1,65 @@
+//! AIC, "adaptive hybrid impedance control" (the paper's ref. [20], Zhou H et al.).
+//!
+//! **A reconstruction**: the paper does not give this law. We use the adaptive reference of
+//! Section 3.2 (eqs. 23–24) with the plain impedance of eq. 4 (`u = Δf`), i.e. FOAIC without the
+//! FOPID. In a 1-D check (ideal position control) this reproduces the paper's Table 3 AIC row
+//! within about 1 % (`../shared/notes/numerics.md`; our own figures are in REPRODUCTION.md).
+
+use crate::error::ConfigError;
+use crate::estimator::{EnvironmentEstimator, EstimatorConfig};
+use crate::impedance::{ImpedanceConfig, ImpedanceModel};
+use crate::strategy::loop_core::{LoopCore, LoopCoreState, Reference};
+use crate::strategy::{Command, Sample, Strategy};
+
+/// Configuration of [`Aic`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "defmt", derive(defmt::Format))]
+pub struct AicConfig {
+    /// The impedance model (eq. 4).
+    pub impedance: ImpedanceConfig,
+    /// The environment estimator (Section 3.2).
+    pub estimator: EstimatorConfig,
+}
+
+/// Adaptive impedance control with plain impedance. Coefficients: immutable, `Copy`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Aic {
+    core: LoopCore,
+}
+
+/// State of [`Aic`]: estimator and impedance model.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct AicState {
+    core: LoopCoreState,
+}
+
+impl AicState {
+    /// Back to the initial estimates, at rest.
+    pub fn reset(&mut self) {
+        *self = Self::default();
+    }
+}
+
+impl Aic {
+    /// Validates the configuration (see [`ImpedanceModel::new`], [`EnvironmentEstimator::new`]).
+    pub fn new(config: &AicConfig) -> Result<Self, ConfigError> {
+        Ok(Self {
+            core: LoopCore {
+                reference: Reference::Adaptive(EnvironmentEstimator::new(&config.estimator)?),
+                impedance: ImpedanceModel::new(&config.impedance)?,
+            },
+        })
+    }
+}
+
+impl Strategy for Aic {
+    type State = AicState;
+
+    fn step(&self, state: &mut AicState, sample: Sample) -> Command {
+        self.core.step(&mut state.core, sample, |df| (df, false))
+    }
+
+    fn initial_command(&self, f_r: f32) -> Command {
+        self.core.initial_command(f_r)
+    }
+}

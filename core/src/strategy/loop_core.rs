@@ -1,0 +1,101 @@
+//! What the four strategies share: a reference trajectory (fixed for CIC, adaptive for the
+//! others), the impedance model of eq. 4 / 37 driven by a force law `u(Δf)`, and the assembly of
+//! the [`Command`](crate::Command). One sample, in order:
+//!
+//! 1. update the estimates from the measured `f_e`, `x` (adaptive strategies, eq. 23);
+//! 2. reference `x_r = x̂_e + f_r / k̂_e` (eq. 24; eq. 14 with the fixed estimates for CIC);
+//! 3. force error `Δf = f_r − f_e` and the strategy's force law `u = law(Δf)`;
+//! 4. impedance step with `u` held over the next period (exact ZOH) → `Δx`;
+//! 5. `x_d = x_r + Δx` (eq. 3), the position the inner loop should reach by the next sample.
+
+use crate::estimator::{EnvironmentEstimator, Estimate, EstimatorState};
+use crate::impedance::{ImpedanceModel, ImpedanceState};
+use crate::strategy::{Command, Sample, Status};
+
+/// Where the reference trajectory comes from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) enum Reference {
+    /// Fixed estimates `(k̂_e, x̂_e)` (CIC).
+    Fixed { k_e_hat: f32, x_e_hat: f32 },
+    /// The online estimator of Section 3.2.
+    Adaptive(EnvironmentEstimator),
+}
+
+/// Reference source + impedance model.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct LoopCore {
+    pub(crate) reference: Reference,
+    pub(crate) impedance: ImpedanceModel,
+}
+
+/// State of [`LoopCore`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub(crate) struct LoopCoreState {
+    pub(crate) estimator: EstimatorState,
+    pub(crate) impedance: ImpedanceState,
+}
+
+impl LoopCore {
+    fn estimate(&self, state: &mut LoopCoreState, sample: &Sample) -> Estimate {
+        match &self.reference {
+            Reference::Fixed { k_e_hat, x_e_hat } => Estimate {
+                k_e_hat: *k_e_hat,
+                x_e_hat: *x_e_hat,
+                projected: false,
+                in_contact: sample.f_e > 0.0,
+            },
+            Reference::Adaptive(est) => est.step(&mut state.estimator, sample.f_e, sample.x),
+        }
+    }
+
+    /// The estimates at the current state, without an update.
+    pub(crate) fn current(&self, state: &LoopCoreState) -> Estimate {
+        match &self.reference {
+            Reference::Fixed { k_e_hat, x_e_hat } => Estimate {
+                k_e_hat: *k_e_hat,
+                x_e_hat: *x_e_hat,
+                ..Estimate::default()
+            },
+            Reference::Adaptive(est) => est.estimate(&state.estimator),
+        }
+    }
+
+    /// One sample with the force law `law(Δf) -> (u, saturated)`.
+    pub(crate) fn step(
+        &self,
+        state: &mut LoopCoreState,
+        sample: Sample,
+        law: impl FnOnce(f32) -> (f32, bool),
+    ) -> Command {
+        let est = self.estimate(state, &sample);
+        let x_r = est.reference(sample.f_r);
+        let (u, law_saturated) = law(sample.f_r - sample.f_e);
+        let out = self.impedance.step(&mut state.impedance, u);
+        Command {
+            x_d: x_r + out.dx,
+            x_r,
+            k_e_hat: est.k_e_hat,
+            x_e_hat: est.x_e_hat,
+            u,
+            status: Status {
+                in_contact: est.in_contact,
+                saturated: out.saturated || law_saturated || est.projected,
+                rejected: None,
+                safe_state: false,
+            },
+        }
+    }
+
+    /// The command at rest at t = 0: `x_d = x_r(0)`.
+    pub(crate) fn initial_command(&self, f_r: f32) -> Command {
+        let est = self.current(&LoopCoreState::default());
+        let x_r = est.reference(f_r);
+        Command {
+            x_d: x_r,
+            x_r,
+            k_e_hat: est.k_e_hat,
+            x_e_hat: est.x_e_hat,
+            ..Command::default()
+        }
+    }
+}
