@@ -16,6 +16,7 @@
 // safe branch, which `x > limit` would not.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod cartesian;
 pub mod error;
 pub mod estimator;
 pub mod fopid;

@@ -1,0 +1,309 @@
+//! The strategies' laws against hand-derived values, the equivalences between them, bumpless
+//! retuning, several axes, the estimator's Lyapunov function (eq. 19) and convergence over
+//! random admissible parameters (ideal position control, constant plane).
+
+#![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
+use foaic::cartesian::{Cartesian, CartesianState};
+use foaic::estimator::{EnvironmentEstimator, EstimatorState};
+use foaic::paper::{self, PaperSurface};
+use foaic::strategy::{Aic, Cic, Foaic, Vic};
+use foaic::{Sample, Strategy};
+use proptest::prelude::*;
+
+const T: f64 = 2e-4;
+
+/// 1-D loop with ideal position control on a plane; returns the true force per sample.
+fn run_plane<S: Strategy>(
+    s: &S,
+    st: &mut S::State,
+    x0: f64,
+    n: usize,
+    k_e: f64,
+    x_e: f64,
+    f_r: f64,
+) -> (Vec<f64>, f64) {
+    let mut x = x0;
+    let mut forces = Vec::with_capacity(n);
+    for _ in 0..n {
+        let f_e = (k_e * (x - x_e)).max(0.0);
+        forces.push(f_e);
+        x = f64::from(
+            s.step(
+                st,
+                Sample {
+                    f_e: f_e as f32,
+                    x: x as f32,
+                    f_r: f_r as f32,
+                },
+            )
+            .x_d,
+        );
+    }
+    (forces, x)
+}
+
+#[test]
+fn cic_matches_the_hand_derived_mass_damper_response() {
+    // CIC (k = 0) held out of contact (f_e = 0) with f_r = 12: u = 12 N constant, so
+    // Δx(t) = (u/b)(t − (m/b)(1 − e^{−bt/m})) exactly at the sample instants (exact ZOH);
+    // x_r = 0.295 + 12/4500 (eq. 14 with the initial estimates).
+    let cic = Cic::new(&paper::cic()).unwrap();
+    let mut st = Default::default();
+    let (m, b, u) = (0.15f64, 300.0f64, 12.0f64);
+    for n in 1..=1000 {
+        let c = cic.step(
+            &mut st,
+            Sample {
+                f_e: 0.0,
+                x: 0.29,
+                f_r: 12.0,
+            },
+        );
+        assert_eq!(c.u, 12.0);
+        if n % 250 == 0 {
+            let t = n as f64 * T;
+            let dx = u / b * (t - m / b * (1.0 - (-b * t / m).exp()));
+            let x_r = 0.295 + 12.0 / 4500.0;
+            // x_r and x_d are f32 near 0.3 m: resolution 3e-8 m each.
+            assert!((f64::from(c.x_r) - x_r).abs() < 3e-8);
+            assert!(
+                (f64::from(c.x_d) - (x_r + dx)).abs() < 6e-8,
+                "t = {t}: {} vs {}",
+                c.x_d,
+                x_r + dx
+            );
+        }
+    }
+}
+
+#[test]
+fn vic_adds_sigma_times_the_previous_force_error() {
+    let vic = Vic::new(&paper::vic()).unwrap();
+    let mut st = Default::default();
+    let s = Sample {
+        f_e: 2.0,
+        x: 0.3,
+        f_r: 12.0,
+    };
+    let c1 = vic.step(&mut st, s);
+    assert_eq!(c1.u, 10.0); // Φ(0) = 0: u = Δf
+    let c2 = vic.step(&mut st, s);
+    // u = Δf + bΦ, bΦ = σ Δf(t − T) = 1e-3 · 10 N (f32: exact to an ulp of 10).
+    assert!(
+        (c2.u - (10.0 + paper::VIC_SIGMA * 10.0)).abs() < 2e-6,
+        "{}",
+        c2.u
+    );
+}
+
+#[test]
+fn foaic_with_only_kp_one_is_aic() {
+    // kp = 1, ki = kd = 0 reduces eq. 37 to eq. 4: the commands must be identical bit for bit.
+    let mut cfg = paper::foaic(PaperSurface::Plane);
+    cfg.fopid.kp = 1.0;
+    cfg.fopid.ki = 0.0;
+    cfg.fopid.kd = 0.0;
+    let fo = Foaic::<5>::new(&cfg).unwrap();
+    let aic = Aic::new(&paper::aic()).unwrap();
+    let (mut sf, mut sa) = (Default::default(), Default::default());
+    let mut x = f64::from(aic.initial_command(12.0).x_d);
+    for _ in 0..20_000 {
+        let f_e = (5000.0 * (x - 0.3)).max(0.0) as f32;
+        let s = Sample {
+            f_e,
+            x: x as f32,
+            f_r: 12.0,
+        };
+        let (a, f) = (aic.step(&mut sa, s), fo.step(&mut sf, s));
+        assert_eq!(a.x_d.to_bits(), f.x_d.to_bits());
+        x = f64::from(a.x_d);
+    }
+}
+
+#[test]
+fn retuning_foaic_between_samples_does_not_jump() {
+    // 0.3 s into the plane run with the plane's gains (mid-transient, integral state large), switch
+    // to the sine's gains (other kp, ki, kd, λ). The impedance input u is compared across the
+    // switch: x_d itself moves by Γ1·Δu ≈ 1e-10 m per N, below its f32 resolution.
+    let old = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
+    let new = Foaic::<5>::new(&paper::foaic(PaperSurface::Sine)).unwrap();
+    let mut st = Default::default();
+    let mut x = f64::from(old.initial_command(12.0).x_d);
+    let mut last = old.initial_command(12.0);
+    let mut last_df = 0.0;
+    let sample = |x: f64| Sample {
+        f_e: (5000.0 * (x - 0.3)).max(0.0) as f32,
+        x: x as f32,
+        f_r: 12.0,
+    };
+    for _ in 0..1500 {
+        let s = sample(x);
+        last_df = s.f_r - s.f_e;
+        last = old.step(&mut st, s);
+        x = f64::from(last.x_d);
+    }
+    // The contract of `retune`: replayed on the last sample, the new coefficients reproduce the
+    // last command (so the switch itself makes no step; what follows is the new gains' response
+    // to new errors). Replaying the last sample means the same measurement and estimator input.
+    let s = Sample {
+        f_e: 12.0 - last_df,
+        ..sample(x)
+    };
+    let naive = (new.step(&mut st.clone(), s).u - last.u).abs(); // new gains on the old state
+    let mut retuned = st.clone();
+    old.retune(&new, &mut retuned, last_df);
+    let bumpless = (new.step(&mut retuned, s).u - last.u).abs();
+    println!(
+        "u step at the switch: naive {naive:.3e} N, retuned {bumpless:.3e} N (u = {:.3} N)",
+        last.u
+    );
+    // f32 rounding of u (≈ 12 N: ulp 1e-6) through ~10 operations: 2e-5 N. The naive switch
+    // must be far from that, or this test would check nothing.
+    assert!(naive > 1e-3, "naive {naive}");
+    assert!(bumpless < 2e-5, "bumpless {bumpless}");
+}
+
+#[test]
+fn cartesian_axes_are_independent_copies() {
+    // D = 3 with three different strategies-of-one-kind must equal three separate runs; D = 1 too.
+    let axes = [
+        Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap(),
+        Foaic::<5>::new(&paper::foaic(PaperSurface::Sine)).unwrap(),
+        Foaic::<5>::new(&paper::foaic(PaperSurface::Complex)).unwrap(),
+    ];
+    let cart = Cartesian::new(axes);
+    let mut cs: CartesianState<_, 3> = CartesianState::default();
+    let mut singles: [_; 3] = Default::default();
+    let one = Cartesian::new([axes[0]]);
+    let mut one_st: CartesianState<_, 1> = CartesianState::default();
+    let mut x = cart
+        .initial_command([12.0, 20.0, 5.0])
+        .map(|c| f64::from(c.x_d));
+    for _ in 0..5_000 {
+        let samples: [Sample; 3] = core::array::from_fn(|i| {
+            let fr = [12.0, 20.0, 5.0][i];
+            Sample {
+                f_e: (5000.0 * (x[i] - 0.3)).max(0.0) as f32,
+                x: x[i] as f32,
+                f_r: fr,
+            }
+        });
+        let out = cart.step(&mut cs, samples);
+        for i in 0..3 {
+            let single = axes[i].step(&mut singles[i], samples[i]);
+            assert_eq!(out[i], single);
+        }
+        assert_eq!(one.step(&mut one_st, [samples[0]])[0], out[0]);
+        x = out.map(|c| f64::from(c.x_d));
+    }
+}
+
+#[test]
+fn state_sizes_are_as_documented() {
+    use core::mem::size_of;
+    let sizes = [
+        ("CicState", size_of::<foaic::strategy::CicState>()),
+        ("AicState", size_of::<foaic::strategy::AicState>()),
+        ("VicState", size_of::<foaic::strategy::VicState>()),
+        ("FoaicState<5>", size_of::<foaic::strategy::FoaicState<5>>()),
+        ("Foaic<5> (coefficients)", size_of::<Foaic<5>>()),
+    ];
+    for (n, s) in sizes {
+        println!("{n}: {s} bytes");
+    }
+    // The budget: controller state ≤ 256 bytes per axis.
+    assert!(size_of::<foaic::strategy::FoaicState<5>>() <= 256);
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 32, ..ProptestConfig::default() })]
+
+    /// Eq. 19–21: along the estimator's trajectory in a constant environment,
+    /// V = φᵀΓφ, Γ = diag(1/η1, 1/η2), φ = [k̂ − k_e, k̂x̂ − k_e x_e], does not increase
+    /// (at T = 1e-5 s, beyond the f32 rounding of the estimates themselves).
+    #[test]
+    fn lyapunov_function_does_not_increase(
+        eta1 in 1.0f32..200.0, eta2 in 1.0f32..50.0,
+        k_e in 2000.0f64..20000.0, x_e in 0.25f64..0.35,
+        k_rel in 0.6f64..1.4, x_off in -0.005f64..0.005, depth in 0.001f64..0.005,
+    ) {
+        let t = 1e-5f32;
+        let mut cfg = paper::estimator();
+        cfg.eta1 = eta1;
+        cfg.eta2 = eta2;
+        cfg.sample_period = t;
+        cfg.k_e_hat0 = (k_e * k_rel) as f32;
+        cfg.x_e_hat0 = (x_e + x_off) as f32;
+        let est = EnvironmentEstimator::new(&cfg).unwrap();
+        let mut st = EstimatorState::default();
+        let v = |k: f64, xh: f64| {
+            let (pk, px) = (k - k_e, k * xh - k_e * x_e);
+            pk * pk / f64::from(eta1) + px * px / f64::from(eta2)
+        };
+        let e0 = est.estimate(&st);
+        let mut v_prev = v(f64::from(e0.k_e_hat), f64::from(e0.x_e_hat));
+        let v0 = v_prev;
+        for n in 0..20_000 {
+            // x pressed `depth` into the surface with a slow wobble (persistent excitation).
+            let x = x_e + depth * (1.0 + 0.3 * (n as f64 * 1e-3).sin());
+            let f_e = k_e * (x - x_e);
+            let e = est.step(&mut st, f_e as f32, x as f32);
+            let (k, xh) = (f64::from(e.k_e_hat), f64::from(e.x_e_hat));
+            let v_now = v(k, xh);
+            // Rounding allowance: the reported k̂, x̂ are f32, so φ carries an error of
+            // δk = ulp(k̂), δφx = |k̂| ulp(x̂) + |x̂| ulp(k̂); V can appear to rise by 2|φ|δφ·Γ.
+            let (uk, ux) = (f64::from(e.k_e_hat) * 1.2e-7, f64::from(e.x_e_hat).abs() * 1.2e-7);
+            let (pk, px) = ((k - k_e).abs(), (k * xh - k_e * x_e).abs());
+            let dpx = k * ux + xh.abs() * uk;
+            let allow = 2.0 * (pk * uk + uk * uk) / f64::from(eta1) + 2.0 * (px * dpx + dpx * dpx) / f64::from(eta2);
+            prop_assert!(v_now <= v_prev + allow, "step {n}: V {v_prev} -> {v_now} (allow {allow})");
+            v_prev = v_now;
+        }
+        prop_assert!(v_prev <= v0);
+    }
+
+    /// With ideal position control on a constant plane every strategy converges to f_r, and
+    /// FOAIC's steady-state error is below 1e-3 f_r, for random admissible parameters.
+    #[test]
+    fn every_strategy_converges_on_random_planes(
+        k_e in 2000.0f64..20000.0, x_e in 0.28f64..0.32, f_r in 5.0f64..50.0,
+        k_rel in 0.7f64..1.3, x_off in -0.003f64..0.003,
+    ) {
+        let mut e = paper::estimator();
+        e.k_e_hat0 = (k_e * k_rel) as f32;
+        e.x_e_hat0 = (x_e + x_off) as f32;
+        let mut cc = paper::cic();
+        cc.k_e_hat = e.k_e_hat0;
+        cc.x_e_hat = e.x_e_hat0;
+        let mut ac = paper::aic();
+        ac.estimator = e;
+        let mut vc = paper::vic();
+        vc.estimator = e;
+        let mut fc = paper::foaic(PaperSurface::Plane);
+        fc.estimator = e;
+        let n = 50_000; // 10 s
+        let check = |name: &str, forces: Vec<f64>, tol: f64| -> Result<(), TestCaseError> {
+            let last = *forces.last().unwrap();
+            prop_assert!(forces.iter().all(|f| f.is_finite()));
+            prop_assert!((last - f_r).abs() < tol * f_r, "{name}: f_e(10 s) = {last}, f_r = {f_r}");
+            Ok(())
+        };
+        let cic = Cic::new(&cc).unwrap();
+        let aic = Aic::new(&ac).unwrap();
+        let vic = Vic::new(&vc).unwrap();
+        let fo = Foaic::<5>::new(&fc).unwrap();
+        let x0 = |c: foaic::Command| f64::from(c.x_d);
+        // 1 % for the plain-impedance strategies (CIC is the slowest: its only integral action
+        // is the k = 0 impedance); 1e-3 for FOAIC, the requirement.
+        check("cic", run_plane(&cic, &mut Default::default(), x0(cic.initial_command(f_r as f32)), n, k_e, x_e, f_r).0, 1e-2)?;
+        check("aic", run_plane(&aic, &mut Default::default(), x0(aic.initial_command(f_r as f32)), n, k_e, x_e, f_r).0, 1e-2)?;
+        check("vic", run_plane(&vic, &mut Default::default(), x0(vic.initial_command(f_r as f32)), n, k_e, x_e, f_r).0, 1e-2)?;
+        // FOAIC converges algebraically, not exponentially: the split integral's fractional
+        // part s^(1−λ) has power-law memory, and with k̂_e settling away from k_e (one regressor,
+        // no excitation) the integral state must bleed off through it. Measured worst case in
+        // this space: 1.5e-3 f_r at 10 s, 6e-4 f_r at 30 s. The steady state is therefore
+        // judged at 40 s.
+        check("foaic", run_plane(&fo, &mut Default::default(), x0(fo.initial_command(f_r as f32)), 4 * n, k_e, x_e, f_r).0, 1e-3)?;
+    }
+}
