@@ -150,8 +150,8 @@ fn retuning_foaic_between_samples_does_not_jump() {
         f_e: 12.0 - last_df,
         ..sample(x)
     };
-    let naive = (new.step(&mut st.clone(), s).u - last.u).abs(); // new gains on the old state
-    let mut retuned = st.clone();
+    let naive = (new.step(&mut { st }, s).u - last.u).abs(); // new gains on the old state
+    let mut retuned = st;
     old.retune(&new, &mut retuned, last_df);
     let bumpless = (new.step(&mut retuned, s).u - last.u).abs();
     println!(
