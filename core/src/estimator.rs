@@ -28,6 +28,11 @@
 
 use crate::error::{finite, ordered, positive, ConfigError};
 
+/// Smallest admissible lower projection bound of `k̂_e`, N/m. The reference `x_r = x̂_e + f_r/k̂_e`
+/// divides by `k̂_e`: a bound near zero (a subnormal, say) turns a finite `f_r` into an infinite
+/// command. No contact worth controlling is softer than 1 N/m.
+pub const MIN_STIFFNESS_BOUND: f32 = 1.0;
+
 /// Which sign the `x̂_e` update uses.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
@@ -125,7 +130,7 @@ fn kahan(sum: &mut f32, lo: &mut f32, inc: f32) {
 
 impl EnvironmentEstimator {
     /// Validates the configuration: `eta1`, `eta2`, `sample_period` finite and > 0; both bound
-    /// pairs ordered; `k_e_bounds.0 > 0`; the initial estimates finite and inside their bounds;
+    /// pairs ordered; `k_e_bounds.0 ≥` [`MIN_STIFFNESS_BOUND`]; the initial estimates finite and inside their bounds;
     /// a gating threshold, if any, finite.
     pub fn new(config: &EstimatorConfig) -> Result<Self, ConfigError> {
         let eta1 = positive(config.eta1.into(), "eta1")?;
@@ -137,6 +142,9 @@ impl EnvironmentEstimator {
             "k_e_bounds",
         )?;
         positive(k_lo, "k_e_bounds")?;
+        if k_lo < f64::from(MIN_STIFFNESS_BOUND) {
+            return Err(ConfigError::OutOfRange("k_e_bounds"));
+        }
         let (x_lo, x_hi) = ordered(
             config.x_e_bounds.0.into(),
             config.x_e_bounds.1.into(),

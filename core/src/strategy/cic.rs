@@ -41,9 +41,14 @@ impl CicState {
 }
 
 impl Cic {
-    /// Validates the configuration (see [`ImpedanceModel::new`]; `k_e_hat` > 0, `x_e_hat` finite).
+    /// Validates the configuration (see [`ImpedanceModel::new`]; `k_e_hat` ≥
+    /// [`MIN_STIFFNESS_BOUND`](crate::estimator::MIN_STIFFNESS_BOUND), `x_e_hat` finite).
     pub fn new(config: &CicConfig) -> Result<Self, ConfigError> {
-        positive(config.k_e_hat.into(), "k_e_hat")?;
+        if positive(config.k_e_hat.into(), "k_e_hat")?
+            < f64::from(crate::estimator::MIN_STIFFNESS_BOUND)
+        {
+            return Err(ConfigError::OutOfRange("k_e_hat"));
+        }
         finite(config.x_e_hat.into(), "x_e_hat")?;
         Ok(Self {
             core: LoopCore {
