@@ -259,6 +259,22 @@ impl<const S: usize> Oustaloup<S> {
         self.sample_period
     }
 
+    /// Upper bound on the peak gain of the realized filter: the product over the sections of
+    /// the ℓ1 norms of their impulse responses, `Π |g| (1 + |e|/(1 − |p_d|))`. For any input
+    /// with `|u| ≤ U`, exact arithmetic on the stored coefficients gives `|y| ≤ bound · U`
+    /// (bounded-input bounded-output; finite because every pole is strictly inside the unit
+    /// circle). Useful for sizing output limits on the target.
+    pub fn peak_gain_bound(&self) -> f64 {
+        self.sections
+            .iter()
+            .map(|s| {
+                let pd = s.pole();
+                libm::fabs(f64::from(s.gain))
+                    * (1.0 + libm::fabs(f64::from(s.feed)) / (1.0 - libm::fabs(pd)))
+            })
+            .product()
+    }
+
     /// DC gain of the realized filter (at z = 1): `Π g d_z/d_p`.
     pub fn dc_gain(&self) -> f64 {
         self.sections.iter().map(|s| s.equilibrium(1.0).1).product()
