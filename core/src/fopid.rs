@@ -12,15 +12,20 @@
 //!   `R(s) = ω_r/(s + ω_r)` (Tustin prewarped at ω_r). `kd` is applied *after* the operator: a
 //!   change of `kd` then scales a smooth signal instead of feeding a step into a differentiator.
 //!
-//! # Anti-windup: clamping (conditional integration)
+//! # Anti-windup: clamping the integral to the room the limits leave
 //!
-//! Each sample computes the unsaturated sum `p + i + d`. If it lies above the upper limit and
-//! the integral would grow, or below the lower limit and the integral would shrink, the
-//! integral's state update of this sample is discarded (the integral output holds its previous
-//! value). The output is then clamped to `output_limits` and `saturated` is set. Clamping was
-//! chosen over back-calculation because it needs no tracking gain to tune and holds the
-//! integral state exactly (with a fractional operator a back-calculation feedback would pass
-//! through the long memory of the Oustaloup sections).
+//! Each sample first computes P and D, then the room `[lo − p − d, hi − p − d]` the output
+//! limits leave for the integral term. If the integral would leave that room in the direction
+//! it is moving, it is limited to the room's edge (never pushed back past its previous
+//! value): the split form clamps its integrator accumulator (the Oustaloup part before it
+//! keeps running); the literal form, being linear in its input, takes the step on the largest
+//! fraction of the error that keeps it inside the room (fraction 0: the state evolves with no
+//! new input). The output is then clamped to `output_limits` and `saturated` set. A plain
+//! "hold the integral state" rule was tried first and measured to lock up: the held
+//! Oustaloup state repeats the same first-sample transient for ever, so the output parked
+//! 1.4 N below a 10 N limit in a 20 s saturation test. Clamping was chosen over
+//! back-calculation because it needs no tracking gain to tune and cannot feed a correction
+//! through the long memory of the fractional sections.
 //!
 //! # Bad input
 //!
@@ -32,8 +37,10 @@
 //! # Bumpless retuning
 //!
 //! [`Fopid::retune`] keeps every operator state whose design did not change; an operator whose
-//! design changed (new λ, μ, band, T or roll-off) is restarted at its equilibrium for the last
-//! error. It then evaluates the new controller on that error and folds the difference to the
+//! design changed (new λ, μ, band, T or roll-off) is restarted: the derivative, the roll-off
+//! and the s^(1−λ) part of a split integral at their equilibrium for the last error (small DC
+//! gains, no first-sample kick), a literal integral at rest (its equilibrium ω_b^−λ·ki·e
+//! would need an equally large cancelling offset). It then evaluates the new controller on that error and folds the difference to the
 //! last applied output into the integral (the split accumulator, or for the literal form an
 //! offset that decays at the literal filter's slowest pole, which is what an integral state
 //! of that filter would do). The next `step` with the same error returns the last output.
@@ -116,7 +123,8 @@ pub struct FopidOutput {
     pub d: f32,
     /// `p + i + d` clamped to the output limits, N.
     pub total: f32,
-    /// The unsaturated sum was outside the output limits (or the sample was discarded).
+    /// The output limits acted in this sample: the unsaturated sum was outside them, or the
+    /// anti-windup limited the integral to the room they leave (or the sample was discarded).
     pub saturated: bool,
 }
 
@@ -231,17 +239,23 @@ impl<const S: usize> Fopid<S> {
         (self.lo, self.hi)
     }
 
-    /// Advances the three operators on `e` without limits: (p, i, d) and the decayed offset.
-    fn advance(&self, state: &mut FopidState<S>, e: f32) -> (f32, f32, f32, f32) {
+    /// P and D terms on `e` (advancing the derivative state) and the decayed offset.
+    fn p_d(&self, state: &mut FopidState<S>, e: f32) -> (f32, f32, f32) {
         let p = self.kp * e;
         let offset = state.offset - self.offset_decay * state.offset;
-        let i = self.integral.step(&mut state.integral, self.ki * e) + offset;
         let raw_d = self.derivative.step(&mut state.derivative, e);
         let shaped = match &self.rolloff {
             Some(sec) => sec.step(&mut state.rolloff, raw_d),
             None => raw_d,
         };
-        (p, i, self.kd * shaped, offset)
+        (p, self.kd * shaped, offset)
+    }
+
+    /// Advances the three operators on `e` without limits: (p, i, d).
+    fn advance(&self, state: &mut FopidState<S>, e: f32) -> (f32, f32, f32) {
+        let (p, d, offset) = self.p_d(state, e);
+        let i = self.integral.step(&mut state.integral, self.ki * e) + offset;
+        (p, i, d)
     }
 
     /// One control sample on the force error `error` = Δf = f_r − f_e (N). Constant time,
@@ -253,8 +267,19 @@ impl<const S: usize> Fopid<S> {
             state.last_error
         };
         let entry = *state;
-        let (p, mut i, d, offset) = self.advance(state, e);
-        let mut unsat = p + i + d;
+        let (p, d, offset) = self.p_d(state, e);
+        // Room the limits leave for the integral term, given this sample's P and D.
+        let room_hi = self.hi - p - d - offset;
+        let room_lo = self.lo - p - d - offset;
+        let (raw_i, limited) = self.integral.step_limited(
+            &mut state.integral,
+            self.ki * e,
+            entry.last_i - offset,
+            room_lo,
+            room_hi,
+        );
+        let i = raw_i + offset;
+        let unsat = p + i + d;
         if !(unsat.is_finite() && state.rolloff.is_finite()) {
             *state = entry;
             return FopidOutput {
@@ -265,15 +290,8 @@ impl<const S: usize> Fopid<S> {
                 saturated: true,
             };
         }
-        if (unsat > self.hi && i > entry.last_i) || (unsat < self.lo && i < entry.last_i) {
-            // Clamping anti-windup: discard this sample's integral update.
-            state.integral = entry.integral;
-            i = entry.last_i;
-            unsat = p + i + d;
-        } else {
-            state.offset = offset;
-        }
-        let saturated = unsat > self.hi || unsat < self.lo;
+        state.offset = offset;
+        let saturated = limited || unsat > self.hi || unsat < self.lo;
         let total = unsat.max(self.lo).min(self.hi);
         state.last_error = e;
         state.last_i = i;
@@ -303,7 +321,7 @@ impl<const S: usize> Fopid<S> {
                 IntegralRealization::Split => state.integral.acc,
                 IntegralRealization::Literal => 0.0,
             };
-            state.integral = new.integral.steady_state(new.ki * e, acc);
+            state.integral = new.integral.restart_state(new.ki * e, acc);
         }
         if new.integral.realization() == IntegralRealization::Split {
             // A split integral holds its offset in the accumulator.
@@ -323,7 +341,7 @@ impl<const S: usize> Fopid<S> {
         }
         // Dry run of the new controller on the last error, then absorb the difference.
         let mut probe = *state;
-        let (p, i, d, _) = new.advance(&mut probe, e);
+        let (p, i, d) = new.advance(&mut probe, e);
         let delta = target - (p + i + d);
         if !delta.is_finite() {
             return;

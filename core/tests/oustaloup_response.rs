@@ -188,6 +188,16 @@ proptest! {
         prop_assert!((mx / mf).ln().abs() <= 1e-5 && (px - pf).abs() <= 1e-5);
     }
 
+    /// The realized DC gain is the design's K Π ω'_k/ω_k = ω_b^α exactly (Tustin keeps
+    /// s = 0 at z = 1), up to the f32 rounding of the coefficients (`quantization_bound`).
+    #[test]
+    fn dc_gain_is_omega_b_to_the_alpha((alpha, t, wb, wh) in design_space()) {
+        let o = Oustaloup::<5>::new(&cfg(alpha, t, wb, wh)).unwrap();
+        let expected = f64::from(wb).powf(f64::from(alpha));
+        let err = (o.dc_gain() / expected).ln().abs();
+        prop_assert!(err <= quantization_bound(&o), "{} vs {expected}: {err:e}", o.dc_gain());
+    }
+
     /// α = 0 is the identity, exactly, for any input.
     #[test]
     fn order_zero_is_the_identity((_, t, wb, wh) in design_space(), u in proptest::collection::vec(-1e6f32..1e6, 1..200)) {

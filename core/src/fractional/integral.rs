@@ -144,6 +144,70 @@ impl<const S: usize> FractionalIntegral<S> {
         }
     }
 
+    /// One sample of `D^−λ u` whose output may not move beyond `[room_lo, room_hi]` in the
+    /// direction it is moving from `last` (clamping anti-windup, used by the FOPID):
+    /// - split form: the Oustaloup part always advances; the accumulator is clamped to the
+    ///   room (never pushed back past `last`), and its Kahan compensation cleared;
+    /// - literal form: the operator is linear in its input, so the step is taken on the
+    ///   largest fraction `s` in [0, 1] of `u` that keeps the output inside the room (s = 0
+    ///   lets the state evolve freely with no new input); the state is the same interpolation
+    ///   of the zero-input and full-input successor states.
+    ///
+    /// Returns the output and whether the limit acted.
+    pub(crate) fn step_limited(
+        &self,
+        state: &mut FractionalIntegralState<S>,
+        u: f32,
+        last: f32,
+        room_lo: f32,
+        room_hi: f32,
+    ) -> (f32, bool) {
+        let entry = *state;
+        let y = self.step(state, u);
+        let over = y > room_hi && y > last;
+        let under = y < room_lo && y < last;
+        if !(over || under) {
+            return (y, false);
+        }
+        let room = if over { room_hi } else { room_lo };
+        match self.realization {
+            IntegralRealization::Split => {
+                let held = if over {
+                    y.min(entry.acc.max(room))
+                } else {
+                    y.max(entry.acc.min(room))
+                };
+                state.acc = held;
+                state.comp = 0.0;
+                (held, true)
+            }
+            IntegralRealization::Literal => {
+                let full = *state;
+                let mut free = entry;
+                let y0 = self.step(&mut free, 0.0);
+                let span = y - y0;
+                let frac = if span != 0.0 {
+                    ((room - y0) / span).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let mut blended = full;
+                for ((b, f0), f1) in blended
+                    .filter
+                    .x
+                    .iter_mut()
+                    .zip(free.filter.x.iter())
+                    .zip(full.filter.x.iter())
+                {
+                    *b = f0 + frac * (f1 - f0);
+                }
+                blended.filter.last_input = full.filter.last_input;
+                *state = blended;
+                (y0 + frac * span, true)
+            }
+        }
+    }
+
     /// The same operator in f64 on the same coefficients (`x` section states, `prev_acc` =
     /// (previous filter output, accumulator)): reference for the f32-vs-f64 tests.
     pub fn step_f64(&self, x: &mut [f64; S], prev_acc: &mut (f64, f64), u: f64) -> f64 {
@@ -158,24 +222,23 @@ impl<const S: usize> FractionalIntegral<S> {
         }
     }
 
-    /// The state at rest under the constant input `u`, keeping the accumulator `acc` of the
-    /// split form (the literal form has none). Used for bumpless retuning.
-    pub(crate) fn steady_state(&self, u: f32, acc: f32) -> FractionalIntegralState<S> {
-        let filter = self.filter.steady_state(u);
-        let prev = (self.filter.dc_gain() * f64::from(u)) as f32;
+    /// The state a retuned integral restarts from, keeping the split accumulator `acc`:
+    /// split form: its s^(1−λ) part at equilibrium for the constant input `u` (DC gain
+    /// ω_b^(1−λ) ≤ 1, so this feeds the integrator what a long-constant input would, with no
+    /// first-sample transient); literal form: at rest (its equilibrium would be
+    /// ω_b^−λ · u, 31.6 u for λ = ½, to be cancelled by an equally large offset).
+    pub(crate) fn restart_state(&self, u: f32, acc: f32) -> FractionalIntegralState<S> {
         match self.realization {
-            IntegralRealization::Literal => FractionalIntegralState {
-                filter,
-                prev: 0.0,
-                acc: 0.0,
-                comp: 0.0,
-            },
-            IntegralRealization::Split => FractionalIntegralState {
-                filter,
-                prev: if prev.is_finite() { prev } else { 0.0 },
-                acc,
-                comp: 0.0,
-            },
+            IntegralRealization::Literal => FractionalIntegralState::default(),
+            IntegralRealization::Split => {
+                let prev = (self.filter.dc_gain() * f64::from(u)) as f32;
+                FractionalIntegralState {
+                    filter: self.filter.steady_state(u),
+                    prev: if prev.is_finite() { prev } else { 0.0 },
+                    acc,
+                    comp: 0.0,
+                }
+            }
         }
     }
 }

@@ -203,9 +203,12 @@ impl<const S: usize> Oustaloup<S> {
     /// One sample of `y ≈ D^α u` (u in any unit, y in that unit·s^−α).
     ///
     /// Constant time (3S multiplies), no design work. Recovery rules: a non-finite `u` is
-    /// replaced by the last finite input (zero-order hold over the dropout); if a finite but
-    /// huge `u` would overflow a section state, the state is reset to rest and 0 returned. The
-    /// state is never written with a non-finite value.
+    /// replaced by the last finite input (zero-order hold over the dropout); a finite `u` so
+    /// large that a section would overflow discards the sample (the state is left unchanged)
+    /// and the output saturates at ±`f32::MAX` (0 when its sign is undefined). The state is
+    /// never written with a non-finite value, so the filter continues normally afterwards.
+    /// Inputs of physically impossible size must be rejected upstream (see the input guard);
+    /// this rule only keeps the arithmetic finite.
     pub fn step(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
         let u = if u.is_finite() { u } else { state.last_input };
         let mut x = state.x;
@@ -219,9 +222,10 @@ impl<const S: usize> Oustaloup<S> {
             state.x = x;
             state.last_input = u;
             y
-        } else {
-            state.reset();
+        } else if y.is_nan() {
             0.0
+        } else {
+            y.clamp(-f32::MAX, f32::MAX)
         }
     }
 

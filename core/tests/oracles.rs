@@ -1,0 +1,219 @@
+//! Analytic oracles of fractional calculus against the realized f32 operators (default band
+//! [1e-3, 1e3] rad/s, S = N = 5 sections, T = 1 ms and the paper's 0.2 ms):
+//! D^−λ of a unit step is t^λ/Γ(1+λ), of a unit ramp t^(1+λ)/Γ(2+λ); D^μ of a ramp is
+//! t^(1−μ)/Γ(2−μ). Also: literal vs split integral (the measured basis of the default), the
+//! f32-vs-f64 drift of long runs, and the Grünwald–Letnikov operator on the same oracles.
+//!
+//! Documented accuracy (the bounds asserted below; measured maxima in parentheses, over
+//! λ, μ in {0.2, 0.5, 0.8, 1.0}, both realizations, both T):
+//! relative error ≤ 2.5 % on t in [0.1, 5] s (2.00 %) and ≤ 1.7 % on [1, 5] s (1.64 %).
+
+use foaic::{
+    FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, GrunwaldLetnikov,
+    GrunwaldState, IntegralRealization, Oustaloup, OustaloupConfig, OustaloupState,
+};
+use libm::{pow, tgamma};
+
+/// Documented bound on [0.1, 5] s (measured max 2.00 %, λ = 1 literal ramp at 0.1 s).
+const BOUND_EARLY: f64 = 0.025;
+/// Documented bound on [1, 5] s (measured max 1.64 %, λ = 0.5 step).
+const BOUND_LATE: f64 = 0.017;
+
+/// Steps `f` on `input(t)` for t = nT up to 5 s and returns the worst relative errors
+/// against `exact(t)` on [0.1, 5] s and on [1, 5] s.
+fn worst(
+    t: f32,
+    mut f: impl FnMut(f32) -> f32,
+    input: impl Fn(f64) -> f64,
+    exact: impl Fn(f64) -> f64,
+) -> (f64, f64) {
+    let (mut early, mut late) = (0.0f64, 0.0f64);
+    let n_end = (5.0 / f64::from(t)).round() as usize;
+    for n in 0..=n_end {
+        let tt = n as f64 * f64::from(t);
+        let y = f64::from(f(input(tt) as f32));
+        let rel = ((y - exact(tt)) / exact(tt)).abs();
+        if tt >= 0.1 - 1e-9 {
+            early = early.max(rel);
+        }
+        if tt >= 1.0 - 1e-9 {
+            late = late.max(rel);
+        }
+    }
+    (early, late)
+}
+
+fn integral(lambda: f32, t: f32, r: IntegralRealization) -> FractionalIntegral<5> {
+    FractionalIntegral::new(&FractionalIntegralConfig {
+        realization: r,
+        ..FractionalIntegralConfig::new(lambda, t)
+    })
+    .expect("valid integral")
+}
+
+#[test]
+fn fractional_integral_of_step_and_ramp() {
+    for t in [1e-3f32, 2e-4] {
+        for lambda in [0.2f32, 0.5, 0.8, 1.0] {
+            let l = f64::from(lambda);
+            for r in [IntegralRealization::Literal, IntegralRealization::Split] {
+                let op = integral(lambda, t, r);
+                let mut st = FractionalIntegralState::default();
+                let step = worst(
+                    t,
+                    |u| op.step(&mut st, u),
+                    |_| 1.0,
+                    |x| pow(x, l) / tgamma(1.0 + l),
+                );
+                let mut st = FractionalIntegralState::default();
+                let ramp = worst(
+                    t,
+                    |u| op.step(&mut st, u),
+                    |x| x,
+                    |x| pow(x, 1.0 + l) / tgamma(2.0 + l),
+                );
+                println!(
+                    "T={t} λ={lambda} {r:?}: step {:.4}/{:.4}, ramp {:.4}/{:.4}",
+                    step.0, step.1, ramp.0, ramp.1
+                );
+                for (e, late) in [step, ramp] {
+                    assert!(
+                        e <= BOUND_EARLY && late <= BOUND_LATE,
+                        "T={t} λ={lambda} {r:?}: {e} {late}"
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn fractional_derivative_of_ramp() {
+    for t in [1e-3f32, 2e-4] {
+        for mu in [0.2f32, 0.5, 0.8, 1.0] {
+            let m = f64::from(mu);
+            let op = Oustaloup::<5>::new(&OustaloupConfig::new(mu, t)).expect("valid");
+            let mut st = OustaloupState::default();
+            let (e, late) = worst(
+                t,
+                |u| op.step(&mut st, u),
+                |x| x,
+                |x| pow(x, 1.0 - m) / tgamma(2.0 - m),
+            );
+            println!("T={t} μ={mu}: ramp {e:.4}/{late:.4}");
+            assert!(
+                e <= BOUND_EARLY && late <= BOUND_LATE,
+                "T={t} μ={mu}: {e} {late}"
+            );
+        }
+    }
+}
+
+/// Why the split realization is the default: with a constant input the literal form settles
+/// at its finite DC gain ω_b^−λ (no integral action below ω_b), the split form keeps
+/// integrating (slope ω_b^(1−λ) per second once t ≫ 1/ω_b). Band [0.1, 1e3] rad/s so that
+/// 1/ω_b = 10 s and 100 s (10 time constants) of simulation show the asymptote.
+#[test]
+fn literal_settles_split_keeps_integrating() {
+    let t = 1e-3f32;
+    let lambda = 0.5f32;
+    let make = |r| {
+        FractionalIntegral::<5>::new(&FractionalIntegralConfig {
+            omega_b: 0.1,
+            realization: r,
+            ..FractionalIntegralConfig::new(lambda, t)
+        })
+        .expect("valid")
+    };
+    let lit = make(IntegralRealization::Literal);
+    let spl = make(IntegralRealization::Split);
+    let (mut sl, mut ss) = (
+        FractionalIntegralState::default(),
+        FractionalIntegralState::default(),
+    );
+    let (mut y_lit, mut y_spl, mut y_spl_50) = (0.0f32, 0.0f32, 0.0f32);
+    for n in 1..=100_000 {
+        y_lit = lit.step(&mut sl, 1.0);
+        y_spl = spl.step(&mut ss, 1.0);
+        if n == 50_000 {
+            y_spl_50 = y_spl;
+        }
+    }
+    let dc = lit.filter().dc_gain();
+    println!("literal {y_lit} (DC gain {dc}), split {y_spl} (at 50 s: {y_spl_50})");
+    // Literal: at its DC gain after 100 s. Its slowest pole sits at
+    // ω_b (ω_h/ω_b)^((1 − λ)/(2N)) = 0.1·10^0.2 = 0.158 rad/s, so 100 s are 16 time constants
+    // (e^−16 ≈ 1e-7 of the transient left); 1e-4 allows for f32 rounding of the states.
+    assert!(
+        (f64::from(y_lit) / dc - 1.0).abs() < 1e-4,
+        "{y_lit} vs {dc}"
+    );
+    // Split: over the last 50 s the s^0.5 filter sat at its DC gain ω_b^0.5 (slowest pole
+    // 0.1·10^0.6 = 0.4 rad/s, settled), so the integrator rose by exactly that per second;
+    // 1e-3 allows for the f32 accumulator (Kahan-compensated) over 5e4 samples.
+    let slope = f64::from(y_spl - y_spl_50) / 50.0;
+    let dc_split = spl.filter().dc_gain();
+    assert!(
+        (slope / dc_split - 1.0).abs() < 1e-3,
+        "slope {slope} vs {dc_split}"
+    );
+    assert!(y_spl > 3.0 * y_lit);
+}
+
+/// Long run in f32 against the same operator in f64 (same coefficients), 10^6 samples of a
+/// unit step at T = 1 ms (1000 s). Documented drift: ≤ 3e-3 relative (measured 1.6e-3 split,
+/// 1.2e-3 literal; the split accumulator is Kahan-compensated, without it the drift measured
+/// 1.6e-2 here). The 2× margin covers the seed-free but platform-dependent libm rounding.
+#[test]
+fn long_run_f32_tracks_f64() {
+    for r in [IntegralRealization::Literal, IntegralRealization::Split] {
+        let op = integral(0.5, 1e-3, r);
+        let mut st = FractionalIntegralState::default();
+        let (mut x, mut pa) = ([0.0f64; 5], (0.0f64, 0.0f64));
+        let (mut y32, mut y64) = (0.0f64, 0.0f64);
+        for _ in 0..1_000_000 {
+            y32 = f64::from(op.step(&mut st, 1.0));
+            y64 = op.step_f64(&mut x, &mut pa, 1.0);
+        }
+        let drift = (y32 / y64 - 1.0).abs();
+        println!("{r:?}: f32 {y32}, f64 {y64}, drift {drift:.2e}");
+        assert!(drift <= 3e-3, "{r:?}: {drift}");
+    }
+}
+
+/// Grünwald–Letnikov with a memory covering the whole horizon (L T = 5 s) is accurate on
+/// the step oracle (measured ≤ 0.37 % for λ = 0.5, 0.72 % for λ = 0.8; bound 1 %, the
+/// O(T) truncation of the GL sum at T = 1 ms); with a memory of 1 s it forgets: the error
+/// at 5 s exceeds 20 % (measured 55 % for λ = 0.5).
+#[test]
+fn grunwald_letnikov_on_the_step_oracle() {
+    let t = 1e-3f32;
+    for lambda in [0.5f64, 0.8] {
+        let exact = |x: f64| pow(x, lambda) / tgamma(1.0 + lambda);
+        let full = GrunwaldLetnikov::<5001>::new(-lambda as f32, t).expect("valid");
+        let mut st = GrunwaldState::default();
+        let (e, _) = worst(t, |u| full.step(&mut st, u), |_| 1.0, exact);
+        let short = GrunwaldLetnikov::<1000>::new(-lambda as f32, t).expect("valid");
+        let mut st = GrunwaldState::default();
+        let mut y = 0.0;
+        for _ in 0..=5000 {
+            y = f64::from(short.step(&mut st, 1.0));
+        }
+        let forgot = (y / exact(5.0) - 1.0).abs();
+        println!("GL λ={lambda}: L T = 5 s max rel err {e:.4}; L T = 1 s error at 5 s {forgot:.3}");
+        assert!(e <= 0.01, "{e}");
+        assert!(forgot > 0.2, "{forgot}");
+    }
+}
+
+/// GL of order 1 is the backward difference and of order −1 the rectangle sum, exactly.
+#[test]
+fn grunwald_letnikov_integer_orders() {
+    let t = 0.01f32;
+    let d = GrunwaldLetnikov::<8>::new(1.0, t).expect("valid");
+    assert_eq!(d.weights()[0], 100.0);
+    assert_eq!(d.weights()[1], -100.0);
+    assert!(d.weights()[2..].iter().all(|w| *w == 0.0));
+    let i = GrunwaldLetnikov::<8>::new(-1.0, t).expect("valid");
+    assert!(i.weights().iter().all(|w| *w == 0.01));
+}
