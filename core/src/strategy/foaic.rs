@@ -2,6 +2,13 @@
 //! `m Δẍ + b Δẋ + k Δx = kp Δf + ki D^−λ Δf + kd D^μ Δf`, around the adaptive reference of
 //! eq. 24. The FOPID is [`crate::fopid::Fopid`] with `S` first-order sections per fractional
 //! operator (the simulator and the firmware use `S = 5`, the Oustaloup order N of eq. 32).
+//!
+//! Convergence is algebraic, not exponential: the Oustaloup sections of `D^−λ` and `D^μ` have
+//! poles down to ω_b (1e-3 rad/s by default, time constants up to 1000 s), the discrete image of
+//! the fractional operators' power-law memory. On a plane the force error after the contact
+//! transient falls quickly to ~1e-3 f_r and then slowly (measured worst case on random planes:
+//! 1.3e-3 f_r at 20 s, 9.8e-4 at 90 s, 7.2e-4 at 200 s; `core/tests/strategies.rs`). A contact
+//! impact that saturates the FOPID leaves a longer tail (0.8 % of f_r for tens of seconds).
 
 use crate::error::ConfigError;
 use crate::estimator::{EnvironmentEstimator, EstimatorConfig};
