@@ -12,6 +12,7 @@
 
 mod support;
 
+use criterion::measurement::Measurement;
 use criterion::Criterion;
 use foaic::{
     FractionalIntegral, FractionalIntegralConfig, GrunwaldLetnikov, GrunwaldState, Oustaloup,
@@ -112,7 +113,7 @@ fn accuracy() {
     println!();
 }
 
-fn costs(c: &mut Criterion) {
+fn costs<M: Measurement>(c: &mut Criterion<M>) {
     let input = waveform(4096);
     let mut g = c.benchmark_group("fractional_step");
 
@@ -198,7 +199,5 @@ fn costs(c: &mut Criterion) {
 
 fn main() {
     accuracy();
-    let mut c = support::criterion();
-    costs(&mut c);
-    c.final_summary();
+    run_benches!(costs);
 }

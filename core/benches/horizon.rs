@@ -17,6 +17,7 @@
 
 mod support;
 
+use criterion::measurement::Measurement;
 use criterion::{BenchmarkId, Criterion};
 use foaic::{FractionalIntegral, FractionalIntegralConfig, GrunwaldLetnikov, GrunwaldState};
 use plotters::prelude::*;
@@ -45,7 +46,7 @@ fn samples(horizon: f64) -> usize {
     (horizon / T).round() as usize
 }
 
-fn horizon(c: &mut Criterion) {
+fn horizon<M: Measurement>(c: &mut Criterion<M>) {
     let mut u = Cycle::new(waveform(4096));
     let mut g = c.benchmark_group(GROUP);
     for h in HORIZONS {
@@ -189,9 +190,7 @@ fn plot(points: &[Point], path: &std::path::Path) -> Result<(), Box<dyn std::err
 }
 
 fn main() {
-    let mut c = support::criterion();
-    horizon(&mut c);
-    c.final_summary();
+    run_benches!(horizon);
     // `cargo bench --no-run`/`--test` and filtered runs measure nothing (or a part): only a
     // full timing run rewrites the published CSV and plot.
     let args: Vec<String> = std::env::args().collect();

@@ -13,8 +13,7 @@ count() { # strategy steps -> "Ir Bcm Bim"
   valgrind --tool=cachegrind --cache-sim=no --branch-sim=yes --cachegrind-out-file=/dev/null \
     "$BIN" "$1" "$2" 2>&1 >/dev/null |
     awk '/I *refs:/ {gsub(",","",$4); ir=$4}
-         /Mispred rate/ {next}
-         /Mispreds:/ {gsub(",","",$4); mp=$4}
+         /Mispredicts:/ {gsub(",","",$3); mp=$3}
          END {print ir, mp}'
 }
 echo "| strategy | instructions / step | branch mispredictions / step (cachegrind's simulated predictor) |"

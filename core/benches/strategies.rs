@@ -12,7 +12,8 @@
 
 mod support;
 
-use criterion::{BenchmarkId, Criterion};
+use criterion::measurement::Measurement;
+use criterion::{BenchmarkGroup, BenchmarkId, Criterion};
 use foaic::estimator::EnvironmentEstimator;
 use foaic::guard::Guarded;
 use foaic::impedance::ImpedanceModel;
@@ -34,18 +35,20 @@ fn foaic<const S: usize>() -> Foaic<S> {
     Foaic::<S>::new(&paper::foaic(SURFACE)).expect("paper FOAIC configuration")
 }
 
-type Group<'a> = criterion::BenchmarkGroup<'a, criterion::measurement::WallTime>;
-
 /// Times `s.step` inside the closed loop, after printing the loop's tracking error (sanity: the
 /// timed loop is a working force controller, not a diverged one taking other branches).
-fn bench_loop<S: Strategy>(g: &mut Group<'_>, name: impl core::fmt::Display, s: S) {
+fn bench_loop<M: Measurement, S: Strategy>(
+    g: &mut BenchmarkGroup<'_, M>,
+    name: impl core::fmt::Display,
+    s: S,
+) {
     let mut lp = ClosedLoop::new(s, WARM_UP);
     let mae = lp.mean_abs_error(WARM_UP);
     eprintln!("{name}: mean |f_e - f_r| over the loop's second second = {mae:.3e} N");
     g.bench_function(BenchmarkId::from_parameter(name), |b| b.iter(|| lp.step()));
 }
 
-fn steps(c: &mut Criterion) {
+fn steps<M: Measurement>(c: &mut Criterion<M>) {
     let mut g = c.benchmark_group("step");
     bench_loop(&mut g, "plant_only", PlantOnly);
     bench_loop(&mut g, "cic", Cic::new(&paper::cic()).expect("paper CIC"));
@@ -67,7 +70,7 @@ macro_rules! foaic_per_section_count {
     };
 }
 
-fn sections(c: &mut Criterion) {
+fn sections<M: Measurement>(c: &mut Criterion<M>) {
     let mut g = c.benchmark_group("foaic_sections");
     foaic_per_section_count!(g, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12);
     g.finish();
@@ -75,7 +78,7 @@ fn sections(c: &mut Criterion) {
 
 /// FOAIC (S = 5)'s parts, each stepped on the inputs it sees in the closed loop (recorded from
 /// one period of the sine-surface run), for the flop-floor comparison.
-fn components(c: &mut Criterion) {
+fn components<M: Measurement>(c: &mut Criterion<M>) {
     let mut lp = ClosedLoop::new(foaic::<5>(), WARM_UP);
     let trace = lp.record(35_000);
     let mut g = c.benchmark_group("foaic_s5_parts");
@@ -123,10 +126,25 @@ fn components(c: &mut Criterion) {
     g.finish();
 }
 
+/// Clock calibration, in the same run: 1000 steps of `x = x · (x | 1)` on u64, a dependency
+/// chain of one `or` (1 cycle latency) and one `imul` (3 cycles) per step on every Intel core
+/// since Sandy Bridge, which the compiler cannot reassociate or shorten (unlike a linear
+/// congruential step, whose unrolled iterations it folds). ns per step / 4 = ns per cycle,
+/// i.e. the core clock the other figures ran at (the KVM guest only reports 2.6 GHz nominal).
+fn calibration<M: Measurement>(c: &mut Criterion<M>) {
+    let mut g = c.benchmark_group("calibration");
+    g.bench_function("or_imul_chain_1000", |b| {
+        b.iter(|| {
+            let mut x = black_box(0x9e37_79b9_7f4a_7c15u64);
+            for _ in 0..1000 {
+                x = x.wrapping_mul(x | 1);
+            }
+            x
+        })
+    });
+    g.finish();
+}
+
 fn main() {
-    let mut c = support::criterion();
-    steps(&mut c);
-    sections(&mut c);
-    components(&mut c);
-    c.final_summary();
+    run_benches!(calibration, steps, sections, components);
 }
