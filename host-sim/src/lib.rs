@@ -1,2 +1,20 @@
 //! `foaic-sim`: the host harness of the `foaic` core — a two-link arm in f64, contact surfaces,
-//! the paper's Section 5 scenarios, metrics, plots, and f64 reference models.
+//! the paper's Section 5 scenarios, metrics, plots, and the command-line interface.
+//!
+//! One concept per module: [`arm`] (dynamics and kinematics of eq. 44), [`integrator`] (RK4),
+//! [`servo`] (inner computed-torque loop), [`plant`] (ideal or two-link), [`surface`] and
+//! [`contact`] (environment), [`reference`] (desired force), [`sensor`] (noise, bias, delay,
+//! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
+//! [`metrics`].
+
+pub mod arm;
+pub mod contact;
+pub mod integrator;
+pub mod metrics;
+pub mod plant;
+pub mod reference;
+pub mod scenario;
+pub mod sensor;
+pub mod servo;
+pub mod sim;
+pub mod surface;

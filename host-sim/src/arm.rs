@@ -1,0 +1,192 @@
+//! The two-link planar arm of the paper's eq. 44 in a vertical plane with gravity: closed-form
+//! inertia M0(q), Coriolis/centrifugal C0(q, q̇) q̇, gravity G0(q), Jacobian, forward and inverse
+//! kinematics, and kinetic energy. All f64, SI units.
+//!
+//! Frame: the shoulder joint sits at the origin, x is horizontal (the contact axis of the paper,
+//! growing into the surface), y points up, gravity acts along −y. q1 is the angle of link 1 from
+//! +x, q2 the angle of link 2 relative to link 1 (both counter-clockwise, rad).
+//!
+//! Model (Spong, Hutchinson & Vidyasagar, *Robot Modeling and Control*, the planar elbow arm):
+//! link i has mass m_i, length l_i, centre of mass at l_ci from its joint, inertia I_i about it.
+//! ```text
+//! M11 = m1 lc1² + m2 (l1² + lc2² + 2 l1 lc2 cos q2) + I1 + I2
+//! M12 = M21 = m2 (lc2² + l1 lc2 cos q2) + I2,   M22 = m2 lc2² + I2
+//! C0 q̇ = [ −h (2 q̇1 q̇2 + q̇2²),  h q̇1² ],      h = m2 l1 lc2 sin q2
+//! G0 = [ (m1 lc1 + m2 l1) g cos q1 + m2 lc2 g cos(q1+q2),  m2 lc2 g cos(q1+q2) ]
+//! ```
+//! The default values ([`ArmParams::lewis`]) are the point-mass two-link arm of Lewis, Dawson &
+//! Abdallah, *Robot Manipulator Control: Theory and Practice* (2nd ed., 2004), used in its
+//! computed-torque examples: masses m1 = m2 = 1 kg concentrated at the link tips
+//! (lc_i = l_i, I_i = 0), a1 = a2 = 1 m, g = 9.8 m/s². Its reach (0 to 2 m) covers the paper's
+//! contact axis x ∈ [0.25, 0.6] m on the line y = −1 m used by the simulator, with the elbow
+//! between 105° and 120°, far from both singularities (q2 = 0, π).
+
+/// Mass and geometry of the arm (SI units: kg, m, kg·m², m/s²).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ArmParams {
+    /// Length of link 1, m.
+    pub l1: f64,
+    /// Length of link 2, m.
+    pub l2: f64,
+    /// Distance from joint 1 to the centre of mass of link 1, m.
+    pub lc1: f64,
+    /// Distance from joint 2 to the centre of mass of link 2, m.
+    pub lc2: f64,
+    /// Mass of link 1, kg.
+    pub m1: f64,
+    /// Mass of link 2 (with the tool), kg.
+    pub m2: f64,
+    /// Inertia of link 1 about its centre of mass, kg·m².
+    pub i1: f64,
+    /// Inertia of link 2 about its centre of mass, kg·m².
+    pub i2: f64,
+    /// Gravitational acceleration along −y, m/s² (0 disables gravity).
+    pub g: f64,
+}
+
+impl ArmParams {
+    /// The point-mass arm of Lewis, Dawson & Abdallah (2004): m1 = m2 = 1 kg at the tips of
+    /// links of 1 m, g = 9.8 m/s².
+    pub const fn lewis() -> Self {
+        Self { l1: 1.0, l2: 1.0, lc1: 1.0, lc2: 1.0, m1: 1.0, m2: 1.0, i1: 0.0, i2: 0.0, g: 9.8 }
+    }
+}
+
+impl Default for ArmParams {
+    fn default() -> Self {
+        Self::lewis()
+    }
+}
+
+/// A 2-vector (joint or Cartesian).
+pub type Vec2 = [f64; 2];
+/// A 2×2 matrix, row-major.
+pub type Mat2 = [[f64; 2]; 2];
+
+/// Solves `a · x = b` for a 2×2 matrix by Cramer's rule; `None` if `a` is singular
+/// (|det| below 1e-12 of the squared matrix norm).
+pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
+    let [[a11, a12], [a21, a22]] = *a;
+    let det = a11 * a22 - a12 * a21;
+    let scale = a11.abs().max(a12.abs()).max(a21.abs()).max(a22.abs());
+    if !det.is_finite() || det.abs() <= 1e-12 * scale * scale {
+        return None;
+    }
+    Some([(b[0] * a22 - a12 * b[1]) / det, (a11 * b[1] - b[0] * a21) / det])
+}
+
+/// `a · v` for a 2×2 matrix.
+pub fn mul2(a: &Mat2, v: Vec2) -> Vec2 {
+    [a[0][0] * v[0] + a[0][1] * v[1], a[1][0] * v[0] + a[1][1] * v[1]]
+}
+
+/// `aᵀ · v` for a 2×2 matrix.
+pub fn mul2_t(a: &Mat2, v: Vec2) -> Vec2 {
+    [a[0][0] * v[0] + a[1][0] * v[1], a[0][1] * v[0] + a[1][1] * v[1]]
+}
+
+/// The two-link arm: its dynamics (eq. 44) and kinematics.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TwoLinkArm {
+    /// Mass and geometry.
+    pub params: ArmParams,
+}
+
+impl TwoLinkArm {
+    /// An arm with the given parameters.
+    pub const fn new(params: ArmParams) -> Self {
+        Self { params }
+    }
+
+    /// Inertia matrix M0(q), kg·m².
+    pub fn inertia(&self, q: Vec2) -> Mat2 {
+        let p = &self.params;
+        let c2 = q[1].cos();
+        let m22 = p.m2 * p.lc2 * p.lc2 + p.i2;
+        let m12 = p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.i2;
+        let m11 = p.m1 * p.lc1 * p.lc1
+            + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + 2.0 * p.l1 * p.lc2 * c2)
+            + p.i1
+            + p.i2;
+        [[m11, m12], [m12, m22]]
+    }
+
+    /// Coriolis and centrifugal torques C0(q, q̇) q̇, N·m.
+    pub fn coriolis(&self, q: Vec2, qd: Vec2) -> Vec2 {
+        let p = &self.params;
+        let h = p.m2 * p.l1 * p.lc2 * q[1].sin();
+        [-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]]
+    }
+
+    /// Gravity torques G0(q), N·m.
+    pub fn gravity(&self, q: Vec2) -> Vec2 {
+        let p = &self.params;
+        let c1 = q[0].cos();
+        let c12 = (q[0] + q[1]).cos();
+        let g2 = p.m2 * p.lc2 * p.g * c12;
+        [(p.m1 * p.lc1 + p.m2 * p.l1) * p.g * c1 + g2, g2]
+    }
+
+    /// Tool-tip position (x, y), m.
+    pub fn forward(&self, q: Vec2) -> Vec2 {
+        let p = &self.params;
+        let q12 = q[0] + q[1];
+        [p.l1 * q[0].cos() + p.l2 * q12.cos(), p.l1 * q[0].sin() + p.l2 * q12.sin()]
+    }
+
+    /// Jacobian ∂(x, y)/∂q, m/rad.
+    pub fn jacobian(&self, q: Vec2) -> Mat2 {
+        let p = &self.params;
+        let (s1, c1) = q[0].sin_cos();
+        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        [[-p.l1 * s1 - p.l2 * s12, -p.l2 * s12], [p.l1 * c1 + p.l2 * c12, p.l2 * c12]]
+    }
+
+    /// The velocity product J̇(q, q̇) q̇, m/s² (the part of the tip acceleration not due to q̈).
+    pub fn jacobian_dot_qd(&self, q: Vec2, qd: Vec2) -> Vec2 {
+        let p = &self.params;
+        let (s1, c1) = q[0].sin_cos();
+        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        let w1 = qd[0] * qd[0];
+        let w12 = (qd[0] + qd[1]) * (qd[0] + qd[1]);
+        [-p.l1 * c1 * w1 - p.l2 * c12 * w12, -p.l1 * s1 * w1 - p.l2 * s12 * w12]
+    }
+
+    /// Inverse kinematics of the tip position `p`: the branch with q2 > 0 when `positive_elbow`,
+    /// q2 < 0 otherwise. `None` when `p` is out of reach.
+    pub fn inverse(&self, p: Vec2, positive_elbow: bool) -> Option<Vec2> {
+        let a = &self.params;
+        let r2 = p[0] * p[0] + p[1] * p[1];
+        let c2 = (r2 - a.l1 * a.l1 - a.l2 * a.l2) / (2.0 * a.l1 * a.l2);
+        if !(-1.0..=1.0).contains(&c2) {
+            return None;
+        }
+        let s2 = (1.0 - c2 * c2).sqrt() * if positive_elbow { 1.0 } else { -1.0 };
+        let q2 = s2.atan2(c2);
+        let q1 = p[1].atan2(p[0]) - (a.l2 * s2).atan2(a.l1 + a.l2 * c2);
+        Some([q1, q2])
+    }
+
+    /// Kinetic energy ½ q̇ᵀ M0(q) q̇, J.
+    pub fn kinetic_energy(&self, q: Vec2, qd: Vec2) -> f64 {
+        let mq = mul2(&self.inertia(q), qd);
+        0.5 * (qd[0] * mq[0] + qd[1] * mq[1])
+    }
+
+    /// Potential energy of gravity relative to y = 0, J.
+    pub fn potential_energy(&self, q: Vec2) -> f64 {
+        let p = &self.params;
+        let y1 = p.lc1 * q[0].sin();
+        let y2 = p.l1 * q[0].sin() + p.lc2 * (q[0] + q[1]).sin();
+        p.g * (p.m1 * y1 + p.m2 * y2)
+    }
+
+    /// Joint accelerations q̈ = M0⁻¹ (τ − C0 q̇ − G0) for the joint torques `tau` (control plus
+    /// the external torque Jᵀ F of the contact), rad/s². `None` if M0 is singular (only for
+    /// degenerate parameters).
+    pub fn forward_dynamics(&self, q: Vec2, qd: Vec2, tau: Vec2) -> Option<Vec2> {
+        let c = self.coriolis(q, qd);
+        let g = self.gravity(q);
+        solve2(&self.inertia(q), [tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]])
+    }
+}

@@ -1,0 +1,182 @@
+//! The plant seen by the force controller: either the ideal position loop of the paper's
+//! Sections 3–4 (x = x_d, held between samples) or the two-link arm of eq. 44 under its
+//! computed-torque inner loop, integrated with RK4 sub-steps inside each control period.
+//!
+//! Sampled data: the command x_d computed at t_k is held (zero-order hold) over [t_k, t_k + T).
+//! A non-finite x_d never reaches the servo: the drive keeps the last finite set-point (real
+//! drives reject NaN set-points too); the trace still records what the controller commanded.
+
+use crate::arm::{mul2, mul2_t, ArmParams, TwoLinkArm, Vec2};
+use crate::contact::Environment;
+use crate::integrator::rk4_step;
+use crate::servo::{ServoGains, TaskSpaceServo};
+use serde::{Deserialize, Serialize};
+
+/// Which plant to simulate.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "kebab-case")]
+pub enum PlantKind {
+    /// Perfect position control, x = x_d (the model of the paper's Sections 3–4).
+    Ideal,
+    /// The two-link arm in a vertical plane under task-space computed torque.
+    TwoLink,
+}
+
+impl PlantKind {
+    /// The CLI / CSV name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Ideal => "ideal",
+            Self::TwoLink => "two-link",
+        }
+    }
+}
+
+/// Where the two-link arm works: the contact line y = `y_hold` and the elbow branch.
+pub const Y_HOLD: f64 = -1.0;
+
+/// The state of the two-link plant.
+#[derive(Debug, Clone)]
+pub struct TwoLinkPlant {
+    /// The arm (plant dynamics).
+    pub arm: TwoLinkArm,
+    /// The inner loop.
+    pub servo: TaskSpaceServo,
+    /// Joint angles and rates [q1, q2, q̇1, q̇2], rad and rad/s.
+    pub state: [f64; 4],
+    /// Last joint torques applied, N·m.
+    pub tau: Vec2,
+    /// True when a torque limit clipped the command during the last period.
+    pub torque_saturated: bool,
+    last_x_d: f64,
+}
+
+/// The ideal plant: x follows the held x_d exactly.
+#[derive(Debug, Clone, Copy)]
+pub struct IdealPlant {
+    /// Tool position, m.
+    pub x: f64,
+    /// Tool velocity over the last period (backward difference), m/s.
+    pub xd: f64,
+}
+
+/// A plant of either kind.
+#[derive(Debug, Clone)]
+pub enum Plant {
+    /// x = x_d.
+    Ideal(IdealPlant),
+    /// The two-link arm.
+    TwoLink(Box<TwoLinkPlant>),
+}
+
+impl Plant {
+    /// A plant at rest with its tool at x = `x0` (and y = [`Y_HOLD`] for the arm). `Err` if the
+    /// arm cannot reach the start point.
+    pub fn new(kind: PlantKind, x0: f64, gains: ServoGains) -> Result<Self, String> {
+        match kind {
+            PlantKind::Ideal => Ok(Self::Ideal(IdealPlant { x: x0, xd: 0.0 })),
+            PlantKind::TwoLink => {
+                let arm = TwoLinkArm::new(ArmParams::lewis());
+                let q = arm
+                    .inverse([x0, Y_HOLD], true)
+                    .ok_or_else(|| format!("start point x = {x0} m is out of the arm's reach"))?;
+                Ok(Self::TwoLink(Box::new(TwoLinkPlant {
+                    arm,
+                    servo: TaskSpaceServo { arm, gains, y_hold: Y_HOLD },
+                    state: [q[0], q[1], 0.0, 0.0],
+                    tau: arm.gravity(q),
+                    torque_saturated: false,
+                    last_x_d: x0,
+                })))
+            }
+        }
+    }
+
+    /// Tool position along the contact axis, m.
+    pub fn x(&self) -> f64 {
+        match self {
+            Self::Ideal(p) => p.x,
+            Self::TwoLink(p) => p.arm.forward([p.state[0], p.state[1]])[0],
+        }
+    }
+
+    /// Tool velocity along the contact axis, m/s.
+    pub fn x_rate(&self) -> f64 {
+        match self {
+            Self::Ideal(p) => p.xd,
+            Self::TwoLink(p) => {
+                let q = [p.state[0], p.state[1]];
+                mul2(&p.arm.jacobian(q), [p.state[2], p.state[3]])[0]
+            }
+        }
+    }
+
+    /// Tool position across the contact axis (y), m (the ideal plant has none: 0).
+    pub fn y(&self) -> f64 {
+        match self {
+            Self::Ideal(_) => 0.0,
+            Self::TwoLink(p) => p.arm.forward([p.state[0], p.state[1]])[1],
+        }
+    }
+
+    /// Last joint torques (zero for the ideal plant), N·m.
+    pub fn torques(&self) -> Vec2 {
+        match self {
+            Self::Ideal(_) => [0.0, 0.0],
+            Self::TwoLink(p) => p.tau,
+        }
+    }
+
+    /// Advances from `t` over one control period `dt` holding the command `x_d`.
+    pub fn advance(&mut self, t: f64, dt: f64, x_d: f64, env: &Environment) {
+        match self {
+            Self::Ideal(p) => {
+                if x_d.is_finite() {
+                    p.xd = (x_d - p.x) / dt;
+                    p.x = x_d;
+                } else {
+                    p.xd = 0.0;
+                }
+            }
+            Self::TwoLink(p) => p.advance(t, dt, x_d, env),
+        }
+    }
+}
+
+impl TwoLinkPlant {
+    fn advance(&mut self, t: f64, dt: f64, x_d: f64, env: &Environment) {
+        let x_d = if x_d.is_finite() { x_d } else { self.last_x_d };
+        // Feed-forward velocity of the staircase set-point by a backward difference over one
+        // control period. No acceleration feed-forward: the second difference of a staircase is
+        // an impulse train, and for the paper's surfaces the lag it would remove is a_d/ω_n²
+        // < 1e-7 m.
+        let v_d = (x_d - self.last_x_d) / dt;
+        self.last_x_d = x_d;
+        let n = self.servo.gains.substeps.max(1);
+        let h = dt / n as f64;
+        let arm = self.arm;
+        self.torque_saturated = false;
+        for i in 0..n {
+            let ts = t + i as f64 * h;
+            let q = [self.state[0], self.state[1]];
+            let qd = [self.state[2], self.state[3]];
+            let (tau, clipped) = self.servo.torque(q, qd, x_d, v_d, 0.0);
+            self.tau = tau;
+            self.torque_saturated |= clipped;
+            let mut f = |tt: f64, s: &[f64; 4]| -> [f64; 4] {
+                let q = [s[0], s[1]];
+                let qd = [s[2], s[3]];
+                let j = arm.jacobian(q);
+                let p = arm.forward(q);
+                let pd = mul2(&j, qd);
+                let fe = env.force(tt, p[0], pd[0]);
+                let ext = mul2_t(&j, [-fe, 0.0]);
+                let qdd = arm
+                    .forward_dynamics(q, qd, [tau[0] + ext[0], tau[1] + ext[1]])
+                    .unwrap_or([f64::NAN, f64::NAN]);
+                [s[2], s[3], qdd[0], qdd[1]]
+            };
+            self.state = rk4_step(&mut f, ts, &self.state, h);
+        }
+    }
+}

@@ -1,0 +1,109 @@
+//! Tests of the two-link arm model: energy conservation under RK4 (which fails if C0 is not
+//! consistent with M0), Jacobian and J̇q̇ against finite differences, inverse kinematics, and the
+//! workspace covering the contact axis.
+
+use foaic_sim::arm::{mul2, ArmParams, TwoLinkArm};
+use foaic_sim::integrator::rk4_step;
+
+fn simulate_free(arm: &TwoLinkArm, q0: [f64; 2], qd0: [f64; 2], h: f64, steps: usize) -> Vec<[f64; 4]> {
+    let mut s = [q0[0], q0[1], qd0[0], qd0[1]];
+    let mut out = vec![s];
+    let mut f = |_t: f64, s: &[f64; 4]| {
+        let qdd = arm.forward_dynamics([s[0], s[1]], [s[2], s[3]], [0.0, 0.0]).unwrap_or([f64::NAN; 2]);
+        [s[2], s[3], qdd[0], qdd[1]]
+    };
+    for k in 0..steps {
+        s = rk4_step(&mut f, k as f64 * h, &s, h);
+        out.push(s);
+    }
+    out
+}
+
+fn distributed() -> ArmParams {
+    // A link with distributed mass exercises lc != l and I != 0 (values of the same order as
+    // the Pelican arm of Kelly et al.; only consistency matters here).
+    ArmParams { l1: 0.6, l2: 0.5, lc1: 0.25, lc2: 0.2, m1: 6.5, m2: 2.0, i1: 0.12, i2: 0.013, g: 0.0 }
+}
+
+#[test]
+fn kinetic_energy_is_conserved_without_torque_or_gravity() {
+    for params in [ArmParams { g: 0.0, ..ArmParams::lewis() }, distributed()] {
+        let arm = TwoLinkArm::new(params);
+        // 2 s at the simulator's sub-step (50 us), joint rates of a few rad/s.
+        let h = 5e-5;
+        let traj = simulate_free(&arm, [0.3, 1.2], [1.5, -2.0], h, 40_000);
+        let e0 = arm.kinetic_energy([0.3, 1.2], [1.5, -2.0]);
+        let worst = traj
+            .iter()
+            .map(|s| (arm.kinetic_energy([s[0], s[1]], [s[2], s[3]]) - e0).abs() / e0)
+            .fold(0.0, f64::max);
+        println!("relative kinetic-energy drift over 2 s: {worst:.3e} (E0 = {e0:.4} J)");
+        // RK4's global error is O((w h)^4) with w ~ 5 rad/s, h = 5e-5 s: ~4e-15 per unit time;
+        // round-off over 40 000 steps adds ~1e-12 (measured: 3e-14). 1e-9 is far above both and
+        // far below the 0.16 drift measured with the sign of the Coriolis term flipped.
+        assert!(worst < 1e-9, "kinetic energy drifted by {worst:e}");
+    }
+}
+
+#[test]
+fn total_energy_is_conserved_with_gravity() {
+    let arm = TwoLinkArm::new(ArmParams::lewis());
+    let h = 5e-5;
+    let traj = simulate_free(&arm, [-0.8, 1.9], [0.0, 0.0], h, 40_000);
+    let e = |s: &[f64; 4]| arm.kinetic_energy([s[0], s[1]], [s[2], s[3]]) + arm.potential_energy([s[0], s[1]]);
+    let e0 = e(&traj[0]);
+    // Scale: the largest kinetic energy reached, so a wrong gravity term (which converts
+    // potential energy wrongly) is measured against the energy actually exchanged.
+    let swing = traj.iter().map(|s| arm.kinetic_energy([s[0], s[1]], [s[2], s[3]])).fold(0.0, f64::max);
+    let worst = traj.iter().map(|s| (e(s) - e0).abs()).fold(0.0, f64::max) / swing;
+    println!("relative total-energy drift with gravity over 2 s: {worst:.3e} (swing {swing:.3} J)");
+    assert!(swing > 1.0, "the arm should fall and gain kinetic energy");
+    // Same reasoning as above; a falling 2 kg arm reaches ~10 rad/s, so allow 1e-8
+    // (measured: 3e-14; with the Coriolis sign flipped: 0.96).
+    assert!(worst < 1e-8, "total energy drifted by {worst:e}");
+}
+
+#[test]
+fn jacobian_and_velocity_product_match_finite_differences() {
+    let arm = TwoLinkArm::new(distributed());
+    let q = [0.4, 1.1];
+    let qd = [0.7, -1.3];
+    let j = arm.jacobian(q);
+    let eps = 1e-6;
+    for i in 0..2 {
+        let mut qp = q;
+        let mut qm = q;
+        qp[i] += eps;
+        qm[i] -= eps;
+        let (p, m) = (arm.forward(qp), arm.forward(qm));
+        for r in 0..2 {
+            let fd = (p[r] - m[r]) / (2.0 * eps);
+            // Central difference error ~ eps^2 * |x'''| ~ 1e-12; 1e-8 covers round-off (1e-16/eps).
+            assert!((fd - j[r][i]).abs() < 1e-8, "J[{r}][{i}] = {} vs {fd}", j[r][i]);
+        }
+    }
+    // d/dt (J q̇) at constant q̇ = J̇ q̇.
+    let dt = 1e-6;
+    let qa = [q[0] + qd[0] * dt, q[1] + qd[1] * dt];
+    let qb = [q[0] - qd[0] * dt, q[1] - qd[1] * dt];
+    let (va, vb) = (mul2(&arm.jacobian(qa), qd), mul2(&arm.jacobian(qb), qd));
+    let jdqd = arm.jacobian_dot_qd(q, qd);
+    for r in 0..2 {
+        let fd = (va[r] - vb[r]) / (2.0 * dt);
+        assert!((fd - jdqd[r]).abs() < 1e-6, "Jdot qdot[{r}] = {} vs {fd}", jdqd[r]);
+    }
+}
+
+#[test]
+fn inverse_kinematics_round_trips_over_the_contact_axis() {
+    let arm = TwoLinkArm::new(ArmParams::lewis());
+    for i in 0..=35 {
+        let x = 0.25 + 0.01 * f64::from(i);
+        let q = arm.inverse([x, foaic_sim::plant::Y_HOLD], true).expect("x in [0.25, 0.6] m is reachable");
+        let p = arm.forward(q);
+        // Pure trigonometry in f64: 1e-12 m is round-off level for unit-length links.
+        assert!((p[0] - x).abs() < 1e-12 && (p[1] - foaic_sim::plant::Y_HOLD).abs() < 1e-12);
+        // Away from both singularities (sin q2 = 0), so the Jacobian stays well conditioned.
+        assert!(q[1].sin().abs() > 0.8, "elbow at {} rad for x = {x}", q[1]);
+    }
+}
