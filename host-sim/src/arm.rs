@@ -48,7 +48,17 @@ impl ArmParams {
     /// The point-mass arm of Lewis, Dawson & Abdallah (2004): m1 = m2 = 1 kg at the tips of
     /// links of 1 m, g = 9.8 m/s².
     pub const fn lewis() -> Self {
-        Self { l1: 1.0, l2: 1.0, lc1: 1.0, lc2: 1.0, m1: 1.0, m2: 1.0, i1: 0.0, i2: 0.0, g: 9.8 }
+        Self {
+            l1: 1.0,
+            l2: 1.0,
+            lc1: 1.0,
+            lc2: 1.0,
+            m1: 1.0,
+            m2: 1.0,
+            i1: 0.0,
+            i2: 0.0,
+            g: 9.8,
+        }
     }
 }
 
@@ -72,17 +82,26 @@ pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
     if !det.is_finite() || det.abs() <= 1e-12 * scale * scale {
         return None;
     }
-    Some([(b[0] * a22 - a12 * b[1]) / det, (a11 * b[1] - b[0] * a21) / det])
+    Some([
+        (b[0] * a22 - a12 * b[1]) / det,
+        (a11 * b[1] - b[0] * a21) / det,
+    ])
 }
 
 /// `a · v` for a 2×2 matrix.
 pub fn mul2(a: &Mat2, v: Vec2) -> Vec2 {
-    [a[0][0] * v[0] + a[0][1] * v[1], a[1][0] * v[0] + a[1][1] * v[1]]
+    [
+        a[0][0] * v[0] + a[0][1] * v[1],
+        a[1][0] * v[0] + a[1][1] * v[1],
+    ]
 }
 
 /// `aᵀ · v` for a 2×2 matrix.
 pub fn mul2_t(a: &Mat2, v: Vec2) -> Vec2 {
-    [a[0][0] * v[0] + a[1][0] * v[1], a[0][1] * v[0] + a[1][1] * v[1]]
+    [
+        a[0][0] * v[0] + a[1][0] * v[1],
+        a[0][1] * v[0] + a[1][1] * v[1],
+    ]
 }
 
 /// The two-link arm: its dynamics (eq. 44) and kinematics.
@@ -115,7 +134,10 @@ impl TwoLinkArm {
     pub fn coriolis(&self, q: Vec2, qd: Vec2) -> Vec2 {
         let p = &self.params;
         let h = p.m2 * p.l1 * p.lc2 * q[1].sin();
-        [-h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]), h * qd[0] * qd[0]]
+        [
+            -h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]),
+            h * qd[0] * qd[0],
+        ]
     }
 
     /// Gravity torques G0(q), N·m.
@@ -131,7 +153,10 @@ impl TwoLinkArm {
     pub fn forward(&self, q: Vec2) -> Vec2 {
         let p = &self.params;
         let q12 = q[0] + q[1];
-        [p.l1 * q[0].cos() + p.l2 * q12.cos(), p.l1 * q[0].sin() + p.l2 * q12.sin()]
+        [
+            p.l1 * q[0].cos() + p.l2 * q12.cos(),
+            p.l1 * q[0].sin() + p.l2 * q12.sin(),
+        ]
     }
 
     /// Jacobian ∂(x, y)/∂q, m/rad.
@@ -139,7 +164,10 @@ impl TwoLinkArm {
         let p = &self.params;
         let (s1, c1) = q[0].sin_cos();
         let (s12, c12) = (q[0] + q[1]).sin_cos();
-        [[-p.l1 * s1 - p.l2 * s12, -p.l2 * s12], [p.l1 * c1 + p.l2 * c12, p.l2 * c12]]
+        [
+            [-p.l1 * s1 - p.l2 * s12, -p.l2 * s12],
+            [p.l1 * c1 + p.l2 * c12, p.l2 * c12],
+        ]
     }
 
     /// The velocity product J̇(q, q̇) q̇, m/s² (the part of the tip acceleration not due to q̈).
@@ -149,7 +177,10 @@ impl TwoLinkArm {
         let (s12, c12) = (q[0] + q[1]).sin_cos();
         let w1 = qd[0] * qd[0];
         let w12 = (qd[0] + qd[1]) * (qd[0] + qd[1]);
-        [-p.l1 * c1 * w1 - p.l2 * c12 * w12, -p.l1 * s1 * w1 - p.l2 * s12 * w12]
+        [
+            -p.l1 * c1 * w1 - p.l2 * c12 * w12,
+            -p.l1 * s1 * w1 - p.l2 * s12 * w12,
+        ]
     }
 
     /// Inverse kinematics of the tip position `p`: the branch with q2 > 0 when `positive_elbow`,
@@ -187,6 +218,9 @@ impl TwoLinkArm {
     pub fn forward_dynamics(&self, q: Vec2, qd: Vec2, tau: Vec2) -> Option<Vec2> {
         let c = self.coriolis(q, qd);
         let g = self.gravity(q);
-        solve2(&self.inertia(q), [tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]])
+        solve2(
+            &self.inertia(q),
+            [tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]],
+        )
     }
 }

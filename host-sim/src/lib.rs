@@ -5,13 +5,19 @@
 //! [`servo`] (inner computed-torque loop), [`plant`] (ideal or two-link), [`surface`] and
 //! [`contact`] (environment), [`reference`] (desired force), [`sensor`] (noise, bias, delay,
 //! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
-//! [`metrics`].
+//! [`metrics`], [`controllers`] (the four strategies from a scenario), [`plot`], [`compare`],
+//! [`operator`] (fractional operators and Bode sweeps), [`cli`].
 
 pub mod arm;
+pub mod cli;
+pub mod compare;
 pub mod contact;
+pub mod controllers;
 pub mod integrator;
 pub mod metrics;
+pub mod operator;
 pub mod plant;
+pub mod plot;
 pub mod reference;
 pub mod scenario;
 pub mod sensor;

@@ -1,5 +1,5 @@
-//! `foaic-sim`: the host simulator's command-line entry point.
+//! `foaic-sim`: the host simulator's command-line entry point (see `foaic_sim::cli`).
 
-fn main() {
-    println!("foaic-sim: not yet implemented");
+fn main() -> std::process::ExitCode {
+    foaic_sim::cli::main()
 }

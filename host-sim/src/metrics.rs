@@ -45,8 +45,12 @@ pub const STEADY_STATE_FRACTION: f64 = 0.1;
 /// f_e (N) and desired force f_r (N), with the eq. 45 window `[t0, t1]` (s).
 pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics {
     // (t, f_e, f_r) triples; the shortest slice sets the length.
-    let samples: Vec<(f64, f64, f64)> =
-        t.iter().zip(f_e).zip(f_r).map(|((&t, &e), &r)| (t, e, r)).collect();
+    let samples: Vec<(f64, f64, f64)> = t
+        .iter()
+        .zip(f_e)
+        .zip(f_r)
+        .map(|((&t, &e), &r)| (t, e, r))
+        .collect();
     if samples.is_empty() || samples.iter().any(|s| !s.1.is_finite()) {
         return Metrics {
             overshoot_pct: f64::NAN,
@@ -75,7 +79,11 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
     let t_start = samples.first().map_or(0.0, |s| s.0);
     let t_end = samples.last().map_or(0.0, |s| s.0);
     let ss_from = t_end - STEADY_STATE_FRACTION * (t_end - t_start);
-    let ss: Vec<f64> = samples.iter().filter(|s| s.0 >= ss_from).map(|s| s.1 - s.2).collect();
+    let ss: Vec<f64> = samples
+        .iter()
+        .filter(|s| s.0 >= ss_from)
+        .map(|s| s.1 - s.2)
+        .collect();
     let steady_state_error = mean(&ss);
 
     let win: Vec<f64> = samples
@@ -87,7 +95,10 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
     let mse = mean(&win.iter().map(|e| e * e).collect::<Vec<_>>());
     let rmse = mse.sqrt();
 
-    let peak_force = samples.iter().map(|s| s.1).fold(f64::NEG_INFINITY, f64::max);
+    let peak_force = samples
+        .iter()
+        .map(|s| s.1)
+        .fold(f64::NEG_INFINITY, f64::max);
     let time_to_first_contact_s = samples.iter().find(|s| s.1 > 0.0).map_or(f64::NAN, |s| s.0);
 
     Metrics {

@@ -82,7 +82,11 @@ impl Plant {
                     .ok_or_else(|| format!("start point x = {x0} m is out of the arm's reach"))?;
                 Ok(Self::TwoLink(Box::new(TwoLinkPlant {
                     arm,
-                    servo: TaskSpaceServo { arm, gains, y_hold: Y_HOLD },
+                    servo: TaskSpaceServo {
+                        arm,
+                        gains,
+                        y_hold: Y_HOLD,
+                    },
                     state: [q[0], q[1], 0.0, 0.0],
                     tau: arm.gravity(q),
                     torque_saturated: false,
@@ -150,7 +154,8 @@ impl TwoLinkPlant {
         // control period. No acceleration feed-forward: the second difference of a staircase is
         // an impulse train, and for the paper's surfaces the lag it would remove is a_d/ω_n²
         // < 1e-7 m.
-        let v_d = (x_d - self.last_x_d) / dt;
+        let vmax = self.servo.gains.max_feedforward_speed;
+        let v_d = ((x_d - self.last_x_d) / dt).clamp(-vmax, vmax);
         self.last_x_d = x_d;
         let n = self.servo.gains.substeps.max(1);
         let h = dt / n as f64;

@@ -12,21 +12,60 @@ use std::path::Path;
 
 /// The built-in scenarios: (name, TOML text).
 pub const BUILTIN: &[(&str, &str)] = &[
-    ("stiffness-step", include_str!("../scenarios/stiffness-step.toml")),
-    ("position-step", include_str!("../scenarios/position-step.toml")),
+    (
+        "stiffness-step",
+        include_str!("../scenarios/stiffness-step.toml"),
+    ),
+    (
+        "position-step",
+        include_str!("../scenarios/position-step.toml"),
+    ),
     ("force-step", include_str!("../scenarios/force-step.toml")),
-    ("plane-constant", include_str!("../scenarios/plane-constant.toml")),
-    ("plane-variable", include_str!("../scenarios/plane-variable.toml")),
-    ("incline-constant", include_str!("../scenarios/incline-constant.toml")),
-    ("incline-variable", include_str!("../scenarios/incline-variable.toml")),
-    ("sine-constant", include_str!("../scenarios/sine-constant.toml")),
-    ("sine-variable", include_str!("../scenarios/sine-variable.toml")),
-    ("complex-constant", include_str!("../scenarios/complex-constant.toml")),
-    ("complex-variable", include_str!("../scenarios/complex-variable.toml")),
-    ("fault-nan-burst", include_str!("../scenarios/fault-nan-burst.toml")),
+    (
+        "plane-constant",
+        include_str!("../scenarios/plane-constant.toml"),
+    ),
+    (
+        "plane-variable",
+        include_str!("../scenarios/plane-variable.toml"),
+    ),
+    (
+        "incline-constant",
+        include_str!("../scenarios/incline-constant.toml"),
+    ),
+    (
+        "incline-variable",
+        include_str!("../scenarios/incline-variable.toml"),
+    ),
+    (
+        "sine-constant",
+        include_str!("../scenarios/sine-constant.toml"),
+    ),
+    (
+        "sine-variable",
+        include_str!("../scenarios/sine-variable.toml"),
+    ),
+    (
+        "complex-constant",
+        include_str!("../scenarios/complex-constant.toml"),
+    ),
+    (
+        "complex-variable",
+        include_str!("../scenarios/complex-variable.toml"),
+    ),
+    (
+        "fault-nan-burst",
+        include_str!("../scenarios/fault-nan-burst.toml"),
+    ),
     ("fault-spike", include_str!("../scenarios/fault-spike.toml")),
-    ("fault-contact-loss", include_str!("../scenarios/fault-contact-loss.toml")),
-    ("fault-stiffness-jump", include_str!("../scenarios/fault-stiffness-jump.toml")),
+    (
+        "fault-contact-loss",
+        include_str!("../scenarios/fault-contact-loss.toml"),
+    ),
+    (
+        "fault-stiffness-jump",
+        include_str!("../scenarios/fault-stiffness-jump.toml"),
+    ),
 ];
 
 /// Why a scenario could not be loaded. Every variant names where it came from.
@@ -138,11 +177,28 @@ pub struct ControllerSection {
     /// VIC's adaptation gain σ (default: the core's `paper::vic()` value).
     #[serde(default)]
     pub vic_sigma: Option<f64>,
+    /// Corner ω_r of FOAIC's optional derivative roll-off ω_r/(s + ω_r), rad/s (default none,
+    /// as in the paper).
+    #[serde(default)]
+    pub derivative_rolloff: Option<f64>,
+    /// Realization of FOAIC's fractional integral D^−λ (default: the core's default).
+    #[serde(default)]
+    pub integral: Option<IntegralChoice>,
     /// Wrap every strategy in the core's input guard (default true).
     #[serde(default = "default_true")]
     pub guard: bool,
     /// FOAIC's FOPID gains.
     pub fopid: FopidSection,
+}
+
+/// How FOAIC realizes D^−λ (mirrors `foaic::IntegralRealization`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum IntegralChoice {
+    /// The Oustaloup of s^−λ (finite DC gain ω_b^−λ).
+    Literal,
+    /// (1/s)·s^(1−λ): true integral action.
+    Split,
 }
 
 /// Optional overrides of the two-link arm's inner loop.
@@ -155,6 +211,8 @@ pub struct ServoSection {
     pub zeta: Option<f64>,
     /// Joint torque limits, N·m.
     pub torque_limit: Option<[f64; 2]>,
+    /// Bound on the fed-forward set-point speed, m/s.
+    pub max_feedforward_speed: Option<f64>,
     /// Servo updates per control period.
     pub substeps: Option<usize>,
 }
@@ -235,8 +293,11 @@ impl Scenario {
         if let Some((name, text)) = BUILTIN.iter().find(|(n, _)| *n == arg) {
             return Self::from_toml(text, &format!("builtin:{name}"));
         }
-        let text = std::fs::read_to_string(Path::new(arg))
-            .map_err(|source| ScenarioError::NotFound { arg: arg.to_owned(), source })?;
+        let text =
+            std::fs::read_to_string(Path::new(arg)).map_err(|source| ScenarioError::NotFound {
+                arg: arg.to_owned(),
+                source,
+            })?;
         Self::from_toml(&text, arg)
     }
 
@@ -250,7 +311,10 @@ impl Scenario {
 
     /// Every built-in scenario, in the order of [`BUILTIN`].
     pub fn all_builtin() -> Result<Vec<Self>, ScenarioError> {
-        BUILTIN.iter().map(|(n, t)| Self::from_toml(t, &format!("builtin:{n}"))).collect()
+        BUILTIN
+            .iter()
+            .map(|(n, t)| Self::from_toml(t, &format!("builtin:{n}")))
+            .collect()
     }
 
     /// Parses and validates TOML `text`; `origin` names the source in errors.
@@ -268,7 +332,10 @@ impl Scenario {
             if v.is_finite() && v > 0.0 {
                 Ok(())
             } else {
-                Err(invalid(key, format!("must be a finite number > 0, got {v}")))
+                Err(invalid(
+                    key,
+                    format!("must be a finite number > 0, got {v}"),
+                ))
             }
         };
         let finite = |key: &str, v: f64| {
@@ -285,24 +352,41 @@ impl Scenario {
         }
         let [w0, w1] = file.error_window;
         if !(w0.is_finite() && w1.is_finite() && 0.0 <= w0 && w0 < w1) {
-            return Err(invalid("error_window", format!("must be [t0, t1] with 0 <= t0 < t1, got [{w0}, {w1}]")));
+            return Err(invalid(
+                "error_window",
+                format!("must be [t0, t1] with 0 <= t0 < t1, got [{w0}, {w1}]"),
+            ));
         }
         if !(file.approach_distance.is_finite() && file.approach_distance >= 0.0) {
-            return Err(invalid("approach_distance", format!("must be a finite number >= 0 m, got {}", file.approach_distance)));
+            return Err(invalid(
+                "approach_distance",
+                format!(
+                    "must be a finite number >= 0 m, got {}",
+                    file.approach_distance
+                ),
+            ));
         }
         let s = &file.surface;
         finite("surface.x0", s.x0)?;
         positive("surface.stiffness", s.stiffness)?;
         if !(s.damping.is_finite() && s.damping >= 0.0) {
-            return Err(invalid("surface.damping", format!("must be a finite number >= 0, got {}", s.damping)));
+            return Err(invalid(
+                "surface.damping",
+                format!("must be a finite number >= 0, got {}", s.damping),
+            ));
         }
-        s.shape.validate().map_err(|p| invalid("surface.shape", p))?;
-        let position =
-            Schedule::new(s.x0, &s.position_steps).map_err(|p| invalid("surface.position_steps", p))?;
+        s.shape
+            .validate()
+            .map_err(|p| invalid("surface.shape", p))?;
+        let position = Schedule::new(s.x0, &s.position_steps)
+            .map_err(|p| invalid("surface.position_steps", p))?;
         let stiffness = Schedule::new(s.stiffness, &s.stiffness_steps)
             .map_err(|p| invalid("surface.stiffness_steps", p))?;
         if let Some(bad) = s.stiffness_steps.iter().find(|st| st.value <= 0.0) {
-            return Err(invalid("surface.stiffness_steps", format!("stiffness must be > 0, got {} at t = {}", bad.value, bad.t)));
+            return Err(invalid(
+                "surface.stiffness_steps",
+                format!("stiffness must be > 0, got {} at t = {}", bad.value, bad.t),
+            ));
         }
         let r = &file.reference;
         finite("reference.f0", r.f0)?;
@@ -332,20 +416,30 @@ impl Scenario {
         ] {
             finite(key, v)?;
         }
-        for (key, v) in [("controller.fopid.lambda", c.fopid.lambda), ("controller.fopid.mu", c.fopid.mu)] {
+        for (key, v) in [
+            ("controller.fopid.lambda", c.fopid.lambda),
+            ("controller.fopid.mu", c.fopid.mu),
+        ] {
             if !(v > 0.0 && v <= 1.0) {
                 return Err(invalid(key, format!("order must lie in (0, 1], got {v}")));
             }
         }
         if c.omega_b >= c.omega_h {
-            return Err(invalid("controller.omega_b", format!("must be below omega_h = {}, got {}", c.omega_h, c.omega_b)));
+            return Err(invalid(
+                "controller.omega_b",
+                format!("must be below omega_h = {}, got {}", c.omega_h, c.omega_b),
+            ));
+        }
+        if let Some(w) = c.derivative_rolloff {
+            positive("controller.derivative_rolloff", w)?;
         }
         if let Some(sig) = c.vic_sigma {
             finite("controller.vic_sigma", sig)?;
         }
         file.sensor.validate().map_err(|p| invalid("sensor", p))?;
         for (i, f) in file.faults.iter().enumerate() {
-            f.validate().map_err(|p| invalid(&format!("faults[{i}]"), p))?;
+            f.validate()
+                .map_err(|p| invalid(&format!("faults[{i}]"), p))?;
         }
         let mut servo = ServoGains::default();
         let sv = &file.servo;
@@ -362,15 +456,42 @@ impl Scenario {
             positive("servo.torque_limit", l[1])?;
             servo.torque_limit = l;
         }
+        if let Some(v) = sv.max_feedforward_speed {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(invalid(
+                    "servo.max_feedforward_speed",
+                    format!("must be a finite number >= 0 m/s, got {v}"),
+                ));
+            }
+            servo.max_feedforward_speed = v;
+        }
         if let Some(n) = sv.substeps {
             if !(1..=1000).contains(&n) {
-                return Err(invalid("servo.substeps", format!("must lie in 1..=1000, got {n}")));
+                return Err(invalid(
+                    "servo.substeps",
+                    format!("must lie in 1..=1000, got {n}"),
+                ));
             }
             servo.substeps = n;
         }
-        let environment = Environment { position, shape: s.shape, stiffness, damping: s.damping };
-        let reference = ForceReference { base, shape: r.shape };
-        Ok(Self { origin: origin.to_owned(), text: text.to_owned(), file, environment, reference, servo })
+        let environment = Environment {
+            position,
+            shape: s.shape,
+            stiffness,
+            damping: s.damping,
+        };
+        let reference = ForceReference {
+            base,
+            shape: r.shape,
+        };
+        Ok(Self {
+            origin: origin.to_owned(),
+            text: text.to_owned(),
+            file,
+            environment,
+            reference,
+            servo,
+        })
     }
 
     /// The scenario's name.

@@ -28,7 +28,13 @@ pub struct SensorConfig {
 
 impl Default for SensorConfig {
     fn default() -> Self {
-        Self { seed: 1, noise_std: 0.0, bias: 0.0, delay: 0.0, dropout_probability: 0.0 }
+        Self {
+            seed: 1,
+            noise_std: 0.0,
+            bias: 0.0,
+            delay: 0.0,
+            dropout_probability: 0.0,
+        }
     }
 }
 
@@ -36,13 +42,19 @@ impl SensorConfig {
     /// Checks the fields; `Err` names the bad one.
     pub fn validate(&self) -> Result<(), String> {
         if !(self.noise_std.is_finite() && self.noise_std >= 0.0) {
-            return Err(format!("`noise_std` must be a finite number >= 0 N, got {}", self.noise_std));
+            return Err(format!(
+                "`noise_std` must be a finite number >= 0 N, got {}",
+                self.noise_std
+            ));
         }
         if !self.bias.is_finite() {
             return Err(format!("`bias` must be a finite number, got {}", self.bias));
         }
         if !(self.delay.is_finite() && self.delay >= 0.0) {
-            return Err(format!("`delay` must be a finite number >= 0 s, got {}", self.delay));
+            return Err(format!(
+                "`delay` must be a finite number >= 0 s, got {}",
+                self.delay
+            ));
         }
         if !(0.0..=1.0).contains(&self.dropout_probability) {
             return Err(format!(
@@ -89,7 +101,11 @@ impl Fault {
                     return Err(format!("`duration` must be > 0 s, got {duration}"));
                 }
             }
-            Self::Spike { start, period, factor } => {
+            Self::Spike {
+                start,
+                period,
+                factor,
+            } => {
                 if !start.is_finite() {
                     return Err(format!("`start` must be finite, got {start}"));
                 }
@@ -114,7 +130,11 @@ impl Fault {
                     reading
                 }
             }
-            Self::Spike { start, period, factor } => {
+            Self::Spike {
+                start,
+                period,
+                factor,
+            } => {
                 if t < start - 0.5 * dt {
                     return reading;
                 }
@@ -187,6 +207,8 @@ impl ForceSensor {
             }
         };
         self.last = Some(clean);
-        self.faults.iter().fold(clean, |r, f| f.apply(t, self.dt, r))
+        self.faults
+            .iter()
+            .fold(clean, |r, f| f.apply(t, self.dt, r))
     }
 }

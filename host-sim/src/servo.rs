@@ -18,21 +18,37 @@ use crate::arm::{mul2, solve2, TwoLinkArm, Vec2};
 /// Gains and limits of the task-space computed-torque loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ServoGains {
-    /// Natural frequency ω_n of the closed tip loop, rad/s (default 800 rad/s ≈ 127 Hz, 40× the
-    /// dominant force-loop pole (k + k_e)/b ≈ 17 rad/s of the paper's plane scenario).
+    /// Natural frequency ω_n of the closed tip loop, rad/s. Default 2000 rad/s (≈ 320 Hz): the
+    /// fast pole b/m of the paper's impedance model, 100× its dominant force-loop pole
+    /// (k + k_e)/b ≈ 17 rad/s. Measured: at 800 rad/s the plane runs stay close to the ideal
+    /// plant but the FOAIC derivative term (high-frequency gain k_d ω_h^μ ≈ 75) makes the loop
+    /// ring far longer after a 10× stiffness jump.
     pub omega_n: f64,
     /// Damping ratio ζ (default 1, critically damped).
     pub zeta: f64,
-    /// Joint torque limits |τ_i| ≤ τ_max,i, N·m (default 400 N·m: the 100 N of the robustness
-    /// scenarios at a lever of ≈ 1 m plus gravity ≈ 30 N·m leave a wide margin).
+    /// Joint torque limits |τ_i| ≤ τ_max,i, N·m; a command beyond them is scaled down as a
+    /// whole. Default 2000 N·m: in steady contact the paper's scenarios need < 300 N·m (100 N at
+    /// a ≈ 1 m lever plus ≈ 30 N·m of gravity); the limit binds only in the first milliseconds
+    /// of FOAIC's derivative kick (up to ≈ 6000 N·m unlimited) and at reference steps.
     pub torque_limit: Vec2,
-    /// Servo updates (torque recomputed, then held) per control period (default 4: 20 kHz).
+    /// Bound on the set-point velocity fed forward, m/s (default 0.5 m/s, a tool speed the arm
+    /// can reach). A step of x_r (f_r steps change x_r = x̂_e + f_r/k̂_e in one sample) would
+    /// otherwise feed forward an impulse of tens of m/s.
+    pub max_feedforward_speed: f64,
+    /// Servo updates (torque recomputed, then held) per control period (default 8: 40 kHz,
+    /// ω_n h = 0.05).
     pub substeps: usize,
 }
 
 impl Default for ServoGains {
     fn default() -> Self {
-        Self { omega_n: 800.0, zeta: 1.0, torque_limit: [400.0, 400.0], substeps: 4 }
+        Self {
+            omega_n: 2000.0,
+            zeta: 1.0,
+            torque_limit: [2000.0, 2000.0],
+            max_feedforward_speed: 0.5,
+            substeps: 8,
+        }
     }
 }
 
@@ -68,14 +84,20 @@ impl TaskSpaceServo {
         let mq = mul2(&arm.inertia(q), qdd);
         let c = arm.coriolis(q, qd);
         let g = arm.gravity(q);
-        let mut tau = [mq[0] + c[0] + g[0], mq[1] + c[1] + g[1]];
-        let mut clipped = false;
-        for (t, lim) in tau.iter_mut().zip(self.gains.torque_limit) {
-            if t.abs() > lim {
-                *t = t.clamp(-lim, lim);
-                clipped = true;
-            }
-        }
+        let tau = [mq[0] + c[0] + g[0], mq[1] + c[1] + g[1]];
+        // Scale the whole vector (not each joint alone) so a saturated command keeps its
+        // direction in joint space: clipping one joint would trade x tracking for y drift.
+        let ratio = tau
+            .iter()
+            .zip(self.gains.torque_limit)
+            .map(|(t, lim)| t.abs() / lim)
+            .fold(1.0_f64, f64::max);
+        let clipped = ratio > 1.0;
+        let tau = if clipped {
+            [tau[0] / ratio, tau[1] / ratio]
+        } else {
+            tau
+        };
         (tau, clipped)
     }
 }

@@ -95,9 +95,11 @@ impl Trace {
         let mut w = csv::Writer::from_path(path)
             .with_context(|| format!("cannot create CSV file `{}`", path.display()))?;
         for r in &self.rows {
-            w.serialize(r).with_context(|| format!("writing `{}`", path.display()))?;
+            w.serialize(r)
+                .with_context(|| format!("writing `{}`", path.display()))?;
         }
-        w.flush().with_context(|| format!("writing `{}`", path.display()))?;
+        w.flush()
+            .with_context(|| format!("writing `{}`", path.display()))?;
         Ok(())
     }
 
@@ -110,7 +112,10 @@ impl Trace {
                 rows.push(*last);
             }
         }
-        Self { rows, ..self.clone_header() }
+        Self {
+            rows,
+            ..self.clone_header()
+        }
     }
 
     fn clone_header(&self) -> Self {
@@ -149,7 +154,14 @@ pub fn simulate<S: Strategy>(
         let f_e = env.force(t, x, plant_state.x_rate());
         let f_meas = sensor.read(t, f_e);
         let f_r = scenario.reference.at(t);
-        let cmd = strategy.step(&mut state, Sample { f_e: f_meas as f32, x: x as f32, f_r: f_r as f32 });
+        let cmd = strategy.step(
+            &mut state,
+            Sample {
+                f_e: f_meas as f32,
+                x: x as f32,
+                f_r: f_r as f32,
+            },
+        );
         let tau = plant_state.torques();
         let arm_saturated = matches!(&plant_state, Plant::TwoLink(p) if p.torque_saturated);
         rows.push(Row {

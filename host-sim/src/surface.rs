@@ -42,7 +42,9 @@ impl SurfaceShape {
             Self::Plane => 0.0,
             Self::Incline { rate } => rate * t,
             Self::Sine { amplitude, period } => amplitude * (2.0 * PI * t / period).sin(),
-            Self::Complex { rate, omega, decay } => rate * t * (omega * t).sin() * (-decay * t).exp(),
+            Self::Complex { rate, omega, decay } => {
+                rate * t * (omega * t).sin() * (-decay * t).exp()
+            }
         }
     }
 
@@ -125,15 +127,25 @@ impl Schedule {
                 return Err(format!("step {i}: `t` and `value` must be finite numbers"));
             }
             if s.t <= last {
-                return Err(format!("step {i}: times must be strictly increasing (t = {})", s.t));
+                return Err(format!(
+                    "step {i}: times must be strictly increasing (t = {})",
+                    s.t
+                ));
             }
             last = s.t;
         }
-        Ok(Self { initial, steps: steps.to_vec() })
+        Ok(Self {
+            initial,
+            steps: steps.to_vec(),
+        })
     }
 
     /// The value at time `t` (a step at exactly `t` is already in force).
     pub fn at(&self, t: f64) -> f64 {
-        self.steps.iter().take_while(|s| s.t <= t).last().map_or(self.initial, |s| s.value)
+        self.steps
+            .iter()
+            .take_while(|s| s.t <= t)
+            .last()
+            .map_or(self.initial, |s| s.value)
     }
 }

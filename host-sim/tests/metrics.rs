@@ -3,7 +3,9 @@
 use foaic_sim::metrics::compute;
 
 fn time(dt: f64, end: f64) -> Vec<f64> {
-    (0..=((end / dt).round() as usize)).map(|k| k as f64 * dt).collect()
+    (0..=((end / dt).round() as usize))
+        .map(|k| k as f64 * dt)
+        .collect()
 }
 
 #[test]
@@ -17,9 +19,16 @@ fn first_order_step_settles_at_tau_ln_50() {
     // |e| = 10 e^(-t/tau) <= 0.2 from t = tau ln 50 on; the metric reports the first sample
     // inside the band, so it lies within one sample period after the exact time.
     let exact = tau * 50f64.ln();
-    assert!(m.settling_time_s >= exact && m.settling_time_s <= exact + dt, "{}", m.settling_time_s);
+    assert!(
+        m.settling_time_s >= exact && m.settling_time_s <= exact + dt,
+        "{}",
+        m.settling_time_s
+    );
     assert_eq!(m.overshoot_pct, 0.0, "a monotone approach has no overshoot");
-    assert_eq!(m.time_to_first_contact_s, dt, "f_e > 0 from the first sample after t = 0");
+    assert_eq!(
+        m.time_to_first_contact_s, dt,
+        "f_e > 0 from the first sample after t = 0"
+    );
     assert!(m.peak_force < 10.0);
 }
 
@@ -29,15 +38,21 @@ fn overshoot_and_peak_of_a_known_bump() {
     let t = time(dt, 2.0);
     let f_r = vec![20.0; t.len()];
     // 20 N with a triangular bump to 27 N at t = 0.5 s: overshoot 35 %, peak 27 N.
-    let f_e: Vec<f64> =
-        t.iter().map(|&t| 20.0 + 7.0 * (1.0 - ((t - 0.5).abs() / 0.1)).max(0.0)).collect();
+    let f_e: Vec<f64> = t
+        .iter()
+        .map(|&t| 20.0 + 7.0 * (1.0 - ((t - 0.5).abs() / 0.1)).max(0.0))
+        .collect();
     let m = compute(&t, &f_e, &f_r, [0.0, 2.0]);
     // The bump's apex falls exactly on a sample (t = 0.5 s), so only rounding separates them.
     assert!((m.overshoot_pct - 35.0).abs() < 1e-9, "{}", m.overshoot_pct);
     assert!((m.peak_force - 27.0).abs() < 1e-9);
     // Last sample outside +-0.4 N is where the bump's height drops below 0.4 N:
     // 7 (1 - |t - 0.5|/0.1) = 0.4 at t = 0.5 + 0.1 (1 - 0.4/7) = 0.594286 s.
-    assert!((m.settling_time_s - 0.595).abs() < 1.5 * dt, "{}", m.settling_time_s);
+    assert!(
+        (m.settling_time_s - 0.595).abs() < 1.5 * dt,
+        "{}",
+        m.settling_time_s
+    );
 }
 
 #[test]
@@ -47,11 +62,18 @@ fn error_statistics_of_a_sine_error_match_eq_45() {
     let a = 0.3;
     let f_r = vec![12.0; t.len()];
     // Error a sin(2 pi t) over the window [1, 5] s: four whole periods.
-    let f_e: Vec<f64> = t.iter().map(|&t| 12.0 + a * (2.0 * std::f64::consts::PI * t).sin()).collect();
+    let f_e: Vec<f64> = t
+        .iter()
+        .map(|&t| 12.0 + a * (2.0 * std::f64::consts::PI * t).sin())
+        .collect();
     let m = compute(&t, &f_e, &f_r, [1.0, 5.0]);
     // Mean |a sin| = 2a/pi, RMS = a/sqrt 2; the sampled sums differ from the integrals by
     // O(dt) relative (end points counted once each): 1e-3 relative is 10x that.
-    assert!((m.mae - 2.0 * a / std::f64::consts::PI).abs() < 1e-3 * a, "{}", m.mae);
+    assert!(
+        (m.mae - 2.0 * a / std::f64::consts::PI).abs() < 1e-3 * a,
+        "{}",
+        m.mae
+    );
     assert!((m.rmse - a / 2f64.sqrt()).abs() < 1e-3 * a, "{}", m.rmse);
     assert!((m.mse - a * a / 2.0).abs() < 1e-3 * a * a, "{}", m.mse);
     // The steady-state error is the mean over [4.5, 5] s, the negative half period of the sine:
@@ -60,7 +82,11 @@ fn error_statistics_of_a_sine_error_match_eq_45() {
     // |e| <= 0.24 N (2 % of 12 N) once |sin| <= 0.8 for good: t = 5 - asin(0.8)/(2 pi);
     // the metric reports the first sample inside, within one sample period of that.
     let last_entry = 5.0 - 0.8f64.asin() / (2.0 * std::f64::consts::PI);
-    assert!((m.settling_time_s - last_entry).abs() <= dt, "{}", m.settling_time_s);
+    assert!(
+        (m.settling_time_s - last_entry).abs() <= dt,
+        "{}",
+        m.settling_time_s
+    );
 }
 
 #[test]
@@ -78,5 +104,7 @@ fn unsettled_and_diverged_runs_are_flagged() {
     let m = compute(&t, &bad, &f_r, [0.0, 1.0]);
     assert!(m.mae.is_nan() && m.peak_force.is_nan() && m.overshoot_pct.is_nan());
     let zero = vec![0.0; t.len()];
-    assert!(compute(&t, &zero, &f_r, [0.0, 1.0]).time_to_first_contact_s.is_nan());
+    assert!(compute(&t, &zero, &f_r, [0.0, 1.0])
+        .time_to_first_contact_s
+        .is_nan());
 }

@@ -5,11 +5,19 @@
 use foaic_sim::arm::{mul2, ArmParams, TwoLinkArm};
 use foaic_sim::integrator::rk4_step;
 
-fn simulate_free(arm: &TwoLinkArm, q0: [f64; 2], qd0: [f64; 2], h: f64, steps: usize) -> Vec<[f64; 4]> {
+fn simulate_free(
+    arm: &TwoLinkArm,
+    q0: [f64; 2],
+    qd0: [f64; 2],
+    h: f64,
+    steps: usize,
+) -> Vec<[f64; 4]> {
     let mut s = [q0[0], q0[1], qd0[0], qd0[1]];
     let mut out = vec![s];
     let mut f = |_t: f64, s: &[f64; 4]| {
-        let qdd = arm.forward_dynamics([s[0], s[1]], [s[2], s[3]], [0.0, 0.0]).unwrap_or([f64::NAN; 2]);
+        let qdd = arm
+            .forward_dynamics([s[0], s[1]], [s[2], s[3]], [0.0, 0.0])
+            .unwrap_or([f64::NAN; 2]);
         [s[2], s[3], qdd[0], qdd[1]]
     };
     for k in 0..steps {
@@ -22,12 +30,28 @@ fn simulate_free(arm: &TwoLinkArm, q0: [f64; 2], qd0: [f64; 2], h: f64, steps: u
 fn distributed() -> ArmParams {
     // A link with distributed mass exercises lc != l and I != 0 (values of the same order as
     // the Pelican arm of Kelly et al.; only consistency matters here).
-    ArmParams { l1: 0.6, l2: 0.5, lc1: 0.25, lc2: 0.2, m1: 6.5, m2: 2.0, i1: 0.12, i2: 0.013, g: 0.0 }
+    ArmParams {
+        l1: 0.6,
+        l2: 0.5,
+        lc1: 0.25,
+        lc2: 0.2,
+        m1: 6.5,
+        m2: 2.0,
+        i1: 0.12,
+        i2: 0.013,
+        g: 0.0,
+    }
 }
 
 #[test]
 fn kinetic_energy_is_conserved_without_torque_or_gravity() {
-    for params in [ArmParams { g: 0.0, ..ArmParams::lewis() }, distributed()] {
+    for params in [
+        ArmParams {
+            g: 0.0,
+            ..ArmParams::lewis()
+        },
+        distributed(),
+    ] {
         let arm = TwoLinkArm::new(params);
         // 2 s at the simulator's sub-step (50 us), joint rates of a few rad/s.
         let h = 5e-5;
@@ -50,11 +74,16 @@ fn total_energy_is_conserved_with_gravity() {
     let arm = TwoLinkArm::new(ArmParams::lewis());
     let h = 5e-5;
     let traj = simulate_free(&arm, [-0.8, 1.9], [0.0, 0.0], h, 40_000);
-    let e = |s: &[f64; 4]| arm.kinetic_energy([s[0], s[1]], [s[2], s[3]]) + arm.potential_energy([s[0], s[1]]);
+    let e = |s: &[f64; 4]| {
+        arm.kinetic_energy([s[0], s[1]], [s[2], s[3]]) + arm.potential_energy([s[0], s[1]])
+    };
     let e0 = e(&traj[0]);
     // Scale: the largest kinetic energy reached, so a wrong gravity term (which converts
     // potential energy wrongly) is measured against the energy actually exchanged.
-    let swing = traj.iter().map(|s| arm.kinetic_energy([s[0], s[1]], [s[2], s[3]])).fold(0.0, f64::max);
+    let swing = traj
+        .iter()
+        .map(|s| arm.kinetic_energy([s[0], s[1]], [s[2], s[3]]))
+        .fold(0.0, f64::max);
     let worst = traj.iter().map(|s| (e(s) - e0).abs()).fold(0.0, f64::max) / swing;
     println!("relative total-energy drift with gravity over 2 s: {worst:.3e} (swing {swing:.3} J)");
     assert!(swing > 1.0, "the arm should fall and gain kinetic energy");
@@ -79,7 +108,11 @@ fn jacobian_and_velocity_product_match_finite_differences() {
         for r in 0..2 {
             let fd = (p[r] - m[r]) / (2.0 * eps);
             // Central difference error ~ eps^2 * |x'''| ~ 1e-12; 1e-8 covers round-off (1e-16/eps).
-            assert!((fd - j[r][i]).abs() < 1e-8, "J[{r}][{i}] = {} vs {fd}", j[r][i]);
+            assert!(
+                (fd - j[r][i]).abs() < 1e-8,
+                "J[{r}][{i}] = {} vs {fd}",
+                j[r][i]
+            );
         }
     }
     // d/dt (J q̇) at constant q̇ = J̇ q̇.
@@ -90,7 +123,11 @@ fn jacobian_and_velocity_product_match_finite_differences() {
     let jdqd = arm.jacobian_dot_qd(q, qd);
     for r in 0..2 {
         let fd = (va[r] - vb[r]) / (2.0 * dt);
-        assert!((fd - jdqd[r]).abs() < 1e-6, "Jdot qdot[{r}] = {} vs {fd}", jdqd[r]);
+        assert!(
+            (fd - jdqd[r]).abs() < 1e-6,
+            "Jdot qdot[{r}] = {} vs {fd}",
+            jdqd[r]
+        );
     }
 }
 
@@ -99,7 +136,9 @@ fn inverse_kinematics_round_trips_over_the_contact_axis() {
     let arm = TwoLinkArm::new(ArmParams::lewis());
     for i in 0..=35 {
         let x = 0.25 + 0.01 * f64::from(i);
-        let q = arm.inverse([x, foaic_sim::plant::Y_HOLD], true).expect("x in [0.25, 0.6] m is reachable");
+        let q = arm
+            .inverse([x, foaic_sim::plant::Y_HOLD], true)
+            .expect("x in [0.25, 0.6] m is reachable");
         let p = arm.forward(q);
         // Pure trigonometry in f64: 1e-12 m is round-off level for unit-length links.
         assert!((p[0] - x).abs() < 1e-12 && (p[1] - foaic_sim::plant::Y_HOLD).abs() < 1e-12);

@@ -1,0 +1,257 @@
+//! The `foaic-sim` command line (clap derive): `list`, `run`, `compare`, `operator`, `bode`,
+//! `scenario show`. Errors name the file, the key and the problem and exit non-zero.
+
+use crate::compare::{self, CompareOptions};
+use crate::controllers::{self, StrategyKind};
+use crate::metrics::Metrics;
+use crate::operator::{self, BodeOptions, InputKind, OperatorOptions};
+use crate::plant::PlantKind;
+use crate::plot;
+use crate::scenario::{Scenario, BUILTIN};
+use anyhow::Result;
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+/// Host simulator of the foaic force controller: the paper's scenarios on an ideal position
+/// loop or a two-link arm, metrics, plots, and the fractional operators.
+#[derive(Debug, Parser)]
+#[command(name = "foaic-sim", version, about)]
+pub struct Cli {
+    /// What to do.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// List the built-in scenarios.
+    List,
+    /// Run one scenario with one strategy; print the metrics.
+    Run {
+        /// Built-in scenario name or path to a scenario TOML file.
+        #[arg(long)]
+        scenario: String,
+        /// Strategy.
+        #[arg(long, value_enum)]
+        strategy: StrategyKind,
+        /// Plant.
+        #[arg(long, value_enum, default_value = "two-link")]
+        plant: PlantKind,
+        /// Write the trace as CSV (one row per control step).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Plot force and position against time (.png or .svg).
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Every built-in scenario × strategy in parallel: summary.csv, summary.md, figures.
+    Compare {
+        /// Only this plant (default: both).
+        #[arg(long, value_enum)]
+        plant: Option<PlantKind>,
+        /// Output directory.
+        #[arg(long, default_value = "out")]
+        out_dir: PathBuf,
+    },
+    /// Apply the core's f32 Oustaloup operator s^A to a test input; CSV t,u,y.
+    Operator {
+        /// Order A in [-1, 1] (negative integrates).
+        #[arg(long, allow_hyphen_values = true)]
+        order: f32,
+        /// Test input.
+        #[arg(long, value_enum)]
+        input: InputKind,
+        /// Sample period, s.
+        #[arg(long, default_value_t = 2e-4)]
+        dt: f32,
+        /// Duration, s.
+        #[arg(long, default_value_t = 5.0)]
+        duration: f64,
+        /// Lower band edge, rad/s.
+        #[arg(long, default_value_t = 1e-3)]
+        wb: f32,
+        /// Upper band edge, rad/s.
+        #[arg(long, default_value_t = 1e3)]
+        wh: f32,
+        /// Number of Oustaloup sections N (1..=12).
+        #[arg(long, default_value_t = 5)]
+        n: usize,
+        /// CSV output (default: stdout).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Magnitude and phase of the realized discrete operator against the ideal s^A.
+    Bode {
+        /// Order A in [-1, 1].
+        #[arg(long, allow_hyphen_values = true)]
+        order: f32,
+        /// Sample period, s.
+        #[arg(long, default_value_t = 2e-4)]
+        dt: f32,
+        /// Lower band edge, rad/s.
+        #[arg(long, default_value_t = 1e-3)]
+        wb: f32,
+        /// Upper band edge, rad/s.
+        #[arg(long, default_value_t = 1e3)]
+        wh: f32,
+        /// Number of Oustaloup sections N (1..=12).
+        #[arg(long, default_value_t = 5)]
+        n: usize,
+        /// CSV output (default: stdout).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// Bode plot (.png or .svg).
+        #[arg(long)]
+        plot: Option<PathBuf>,
+    },
+    /// Scenario files.
+    Scenario {
+        /// What to do with them.
+        #[command(subcommand)]
+        action: ScenarioAction,
+    },
+}
+
+/// `scenario` subcommands.
+#[derive(Debug, Subcommand)]
+pub enum ScenarioAction {
+    /// Print a built-in scenario's TOML (or a file's, after validating it).
+    Show {
+        /// Built-in name or path.
+        name: String,
+    },
+}
+
+/// Prints the metrics of a run as aligned `name value unit` lines.
+pub fn print_metrics(m: &Metrics) {
+    let rows = [
+        ("overshoot", m.overshoot_pct, "%"),
+        ("settling time (2 %)", m.settling_time_s, "s"),
+        ("steady-state error", m.steady_state_error, "N"),
+        ("MAE (eq. 45)", m.mae, "N"),
+        ("RMSE (eq. 45)", m.rmse, "N"),
+        ("MSE (eq. 45)", m.mse, "N^2"),
+        ("peak force", m.peak_force, "N"),
+        ("time to first contact", m.time_to_first_contact_s, "s"),
+    ];
+    for (name, v, unit) in rows {
+        println!("  {name:<24} {v:>12.5} {unit}");
+    }
+}
+
+/// Runs the parsed command line.
+pub fn execute(cli: Cli) -> Result<()> {
+    match cli.command {
+        Command::List => {
+            println!("{:<22} description", "scenario");
+            for (name, _) in BUILTIN {
+                let s = Scenario::load(name)?;
+                println!("{name:<22} {}", s.file.description);
+            }
+            Ok(())
+        }
+        Command::Run {
+            scenario,
+            strategy,
+            plant,
+            out,
+            plot: plot_path,
+        } => {
+            if let Some(p) = &plot_path {
+                plot::check_extension(p)?;
+            }
+            let sc = Scenario::load(&scenario)?;
+            let trace = controllers::run(strategy, &sc, plant)?;
+            println!(
+                "scenario {} ({}), strategy {}, plant {}: {} steps of {} s",
+                sc.name(),
+                sc.origin,
+                strategy.name(),
+                plant.name(),
+                trace.rows.len().saturating_sub(1),
+                sc.file.sample_period
+            );
+            print_metrics(&trace.metrics());
+            if let Some(p) = out {
+                trace.write_csv(&p)?;
+                println!("trace written to {}", p.display());
+            }
+            if let Some(p) = plot_path {
+                plot::run_figure(&trace.decimated(plot::MAX_POINTS), &p)?;
+                println!("figure written to {}", p.display());
+            }
+            Ok(())
+        }
+        Command::Compare { plant, out_dir } => {
+            let plants = match plant {
+                Some(p) => vec![p],
+                None => vec![PlantKind::Ideal, PlantKind::TwoLink],
+            };
+            compare::compare(&CompareOptions { plants, out_dir })
+        }
+        Command::Operator {
+            order,
+            input,
+            dt,
+            duration,
+            wb,
+            wh,
+            n,
+            out,
+        } => operator::operator(&OperatorOptions {
+            order,
+            input,
+            dt,
+            duration,
+            wb,
+            wh,
+            n,
+            out,
+        }),
+        Command::Bode {
+            order,
+            dt,
+            wb,
+            wh,
+            n,
+            out,
+            plot: plot_path,
+        } => {
+            if let Some(p) = &plot_path {
+                plot::check_extension(p)?;
+            }
+            operator::bode(&BodeOptions {
+                order,
+                dt,
+                wb,
+                wh,
+                n,
+                out,
+                plot: plot_path,
+            })
+        }
+        Command::Scenario {
+            action: ScenarioAction::Show { name },
+        } => {
+            let s = Scenario::load(&name)?;
+            print!("{}", s.text);
+            if !s.text.ends_with('\n') {
+                println!();
+            }
+            Ok(())
+        }
+    }
+}
+
+/// Entry point of the binary: parses, runs, prints `error: …` and exits 1 on failure.
+pub fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    match execute(cli) {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
