@@ -1,0 +1,103 @@
+//! The inner position loop of the two-link arm: task-space computed torque that tracks the
+//! commanded x_d along the contact axis and holds the line y = y_0, with joint torque limits.
+//!
+//! ```text
+//! a   = [ẍ_d, 0] + K_d ([ẋ_d, 0] − ṗ) + K_p ([x_d, y_0] − p)       (desired tip acceleration)
+//! q̈*  = J(q)⁻¹ (a − J̇ q̇)
+//! τ   = clamp(M0(q) q̈* + C0(q, q̇) q̇ + G0(q), ±τ_max)
+//! ```
+//! With K_p = ω_n², K_d = 2 ζ ω_n each tip coordinate behaves as a critically damped
+//! second-order system of natural frequency ω_n while the torques stay inside the limits. The
+//! contact force is *not* fed forward (the loop does not trust the force sensor): it acts as a
+//! disturbance that the stiffness K_p·Λ (Λ the task-space inertia, about 1–2 kg here) resists;
+//! with ω_n = 800 rad/s that is ≈ 6·10⁵–1.3·10⁶ N/m against k_e = 5000 N/m, a tracking error
+//! below 1 % of the penetration that the outer force loop removes.
+
+use crate::arm::{mul2, solve2, TwoLinkArm, Vec2};
+
+/// Gains and limits of the task-space computed-torque loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServoGains {
+    /// Natural frequency ω_n of the closed tip loop, rad/s. Default 2000 rad/s (≈ 320 Hz): the
+    /// fast pole b/m of the paper's impedance model, 100× its dominant force-loop pole
+    /// (k + k_e)/b ≈ 17 rad/s. Measured: at 800 rad/s the plane runs stay close to the ideal
+    /// plant but the FOAIC derivative term (high-frequency gain k_d ω_h^μ ≈ 75) makes the loop
+    /// ring far longer after a 10× stiffness jump.
+    pub omega_n: f64,
+    /// Damping ratio ζ (default 1, critically damped).
+    pub zeta: f64,
+    /// Joint torque limits |τ_i| ≤ τ_max,i, N·m; a command beyond them is scaled down as a
+    /// whole. Default 2000 N·m: in steady contact the paper's scenarios need < 300 N·m (100 N at
+    /// a ≈ 1 m lever plus ≈ 30 N·m of gravity); the limit binds only in the first milliseconds
+    /// of FOAIC's derivative kick (up to ≈ 6000 N·m unlimited) and at reference steps.
+    pub torque_limit: Vec2,
+    /// Bound on the set-point velocity fed forward, m/s (default 0.5 m/s, a tool speed the arm
+    /// can reach). A step of x_r (f_r steps change x_r = x̂_e + f_r/k̂_e in one sample) would
+    /// otherwise feed forward an impulse of tens of m/s.
+    pub max_feedforward_speed: f64,
+    /// Servo updates (torque recomputed, then held) per control period (default 8: 40 kHz,
+    /// ω_n h = 0.05).
+    pub substeps: usize,
+}
+
+impl Default for ServoGains {
+    fn default() -> Self {
+        Self {
+            omega_n: 2000.0,
+            zeta: 1.0,
+            torque_limit: [2000.0, 2000.0],
+            max_feedforward_speed: 0.5,
+            substeps: 8,
+        }
+    }
+}
+
+/// The computed-torque inner loop.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TaskSpaceServo {
+    /// The arm model used by the loop (the same as the plant: exact model knowledge).
+    pub arm: TwoLinkArm,
+    /// Gains and limits.
+    pub gains: ServoGains,
+    /// The line y = y_0 held by the loop, m.
+    pub y_hold: f64,
+}
+
+impl TaskSpaceServo {
+    /// Joint torques for state (q, q̇) and the set-point x_d (m) moving at v_d (m/s) with
+    /// acceleration a_d (m/s²); the flag is true when a torque limit clipped the command.
+    pub fn torque(&self, q: Vec2, qd: Vec2, x_d: f64, v_d: f64, a_d: f64) -> (Vec2, bool) {
+        let arm = &self.arm;
+        let kp = self.gains.omega_n * self.gains.omega_n;
+        let kd = 2.0 * self.gains.zeta * self.gains.omega_n;
+        let p = arm.forward(q);
+        let j = arm.jacobian(q);
+        let pd = mul2(&j, qd);
+        let a = [
+            a_d + kd * (v_d - pd[0]) + kp * (x_d - p[0]),
+            kd * (0.0 - pd[1]) + kp * (self.y_hold - p[1]),
+        ];
+        let jdqd = arm.jacobian_dot_qd(q, qd);
+        // Away from the singularities (the workspace keeps q2 within 100°–125°) J is invertible;
+        // at a singularity the loop falls back to gravity compensation only.
+        let qdd = solve2(&j, [a[0] - jdqd[0], a[1] - jdqd[1]]).unwrap_or([0.0, 0.0]);
+        let mq = mul2(&arm.inertia(q), qdd);
+        let c = arm.coriolis(q, qd);
+        let g = arm.gravity(q);
+        let tau = [mq[0] + c[0] + g[0], mq[1] + c[1] + g[1]];
+        // Scale the whole vector (not each joint alone) so a saturated command keeps its
+        // direction in joint space: clipping one joint would trade x tracking for y drift.
+        let ratio = tau
+            .iter()
+            .zip(self.gains.torque_limit)
+            .map(|(t, lim)| t.abs() / lim)
+            .fold(1.0_f64, f64::max);
+        let clipped = ratio > 1.0;
+        let tau = if clipped {
+            [tau[0] / ratio, tau[1] / ratio]
+        } else {
+            tau
+        };
+        (tau, clipped)
+    }
+}
