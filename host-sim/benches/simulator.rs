@@ -1,0 +1,95 @@
+//! Criterion benches of the simulator through its library API: one 5 s scenario
+//! (`plane-constant`, 25 000 control steps) × each strategy on the ideal plant and on the
+//! two-link arm, and the simulation part of `compare` (every built-in scenario × strategy ×
+//! both plants, `compare::run_all`) on one thread and on all cores. The whole `compare`
+//! command (with its CSV, Markdown and figures) is timed on the release binary by
+//! `compare.sh` beside this file.
+//!
+//! Clocks: the single-run group uses the thread's CPU time (the machine is shared, see
+//! `core/benches/support/cpu_clock.rs`); the `compare` groups use the wall clock, since their
+//! work runs on rayon's threads (and wall time is what the goal is stated in).
+//! Run: `cargo bench -p foaic-sim --bench simulator`.
+// A bench whose setup fails must stop loudly; the scenarios are the built-in ones.
+#![allow(clippy::expect_used)]
+
+#[path = "../../core/benches/support/cpu_clock.rs"]
+mod cpu_clock;
+
+use criterion::measurement::{Measurement, WallTime};
+use criterion::{BenchmarkId, Criterion};
+use foaic_sim::compare::run_all;
+use foaic_sim::controllers::{run, StrategyKind};
+use foaic_sim::plant::PlantKind;
+use foaic_sim::scenario::Scenario;
+use indicatif::ProgressBar;
+use std::hint::black_box;
+use std::time::Duration;
+
+const PLANTS: [PlantKind; 2] = [PlantKind::Ideal, PlantKind::TwoLink];
+
+fn scenario_5s<M: Measurement>(c: &mut Criterion<M>) {
+    let sc = Scenario::builtin("plane-constant")
+        .expect("built-in plane-constant")
+        .expect("valid plane-constant");
+    let mut g = c.benchmark_group("scenario_5s");
+    g.sample_size(20).measurement_time(Duration::from_secs(6));
+    for plant in PLANTS {
+        for kind in StrategyKind::ALL {
+            let id = BenchmarkId::new(plant.name(), kind.name());
+            g.bench_function(id, |b| {
+                b.iter(|| run(kind, black_box(&sc), plant).expect("scenario runs"))
+            });
+        }
+    }
+    g.finish();
+}
+
+fn compare_runs(c: &mut Criterion<WallTime>) {
+    let scenarios = Scenario::all_builtin().expect("valid built-in scenarios");
+    let cores = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let mut g = c.benchmark_group("compare_runs");
+    g.sample_size(10).measurement_time(Duration::from_secs(20));
+    for threads in [1, cores] {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(threads)
+            .build()
+            .expect("rayon pool");
+        let id = BenchmarkId::new("threads", threads);
+        g.bench_function(id, |b| {
+            b.iter(|| {
+                pool.install(|| run_all(&scenarios, &PLANTS, &ProgressBar::hidden()))
+                    .expect("compare runs")
+                    .len()
+            })
+        });
+    }
+    g.finish();
+}
+
+fn criterion<M: Measurement>(m: M) -> Criterion<M> {
+    Criterion::default()
+        .with_measurement(m)
+        .warm_up_time(Duration::from_secs(1))
+        .configure_from_args()
+}
+
+fn main() {
+    eprintln!(
+        "simulator: {} built-in scenarios x {} strategies x {} plants in compare",
+        Scenario::all_builtin().map_or(0, |s| s.len()),
+        StrategyKind::ALL.len(),
+        PLANTS.len()
+    );
+    if cpu_clock::wall_clock() {
+        let mut c = criterion(WallTime);
+        scenario_5s(&mut c);
+        c.final_summary();
+    } else {
+        let mut c = criterion(cpu_clock::ThreadCpuTime::default());
+        scenario_5s(&mut c);
+        c.final_summary();
+    }
+    let mut c = criterion(WallTime);
+    compare_runs(&mut c);
+    c.final_summary();
+}
