@@ -57,6 +57,12 @@ fn grunwald<const L: usize>(order: f64) -> Op {
     Box::new(move |u| f64::from(op.step(&mut st, u as f32)))
 }
 
+fn mirrored_500(order: f64) -> Op {
+    let gl = GrunwaldLetnikov::<500>::new(order as f32, T as f32).expect("GL");
+    let mut op = MirroredGl::<500>::from_core(&gl);
+    Box::new(move |u| f64::from(op.step(u as f32)))
+}
+
 fn full_f32(order: f64) -> Op {
     let mut op = FullMemoryGl::<f32>::new(order, T, RUN + 1);
     Box::new(move |u| f64::from(op.step_lanes(u as f32)))
@@ -70,7 +76,7 @@ fn full_f64(order: f64) -> Op {
 /// Prints the accuracy table: max relative error on each oracle, per operator.
 fn accuracy() {
     type Make = fn(f64) -> Option<Op>;
-    let rows: [(&str, Make); 8] = [
+    let rows: [(&str, Make); 9] = [
         ("Oustaloup S=5, f32 (literal s^α)", |o| Some(oustaloup(o))),
         ("Oustaloup S=5, same coefficients in f64", |o| {
             Some(oustaloup_f64(o))
@@ -78,6 +84,9 @@ fn accuracy() {
         ("split D^-λ S=5, f32 (the FOPID's integral)", split_integral),
         ("GL short memory L=100, f32", |o| Some(grunwald::<100>(o))),
         ("GL short memory L=500, f32", |o| Some(grunwald::<500>(o))),
+        ("GL short memory L=500, f32, mirrored + 8 lanes", |o| {
+            Some(mirrored_500(o))
+        }),
         ("GL short memory L=2000, f32", |o| Some(grunwald::<2000>(o))),
         ("GL full memory, f32", |o| Some(full_f32(o))),
         ("GL full memory, f64", |o| Some(full_f64(o))),
