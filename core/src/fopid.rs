@@ -47,7 +47,7 @@
 
 use crate::error::{finite, non_negative, ConfigError};
 use crate::fractional::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState};
-use crate::fractional::section::Section;
+use crate::fractional::section::{Section, SectionState};
 use crate::fractional::{
     FractionalIntegral, FractionalIntegralState, IntegralRealization, OustaloupConfig,
 };
@@ -149,7 +149,8 @@ pub struct Fopid<const S: usize> {
 pub struct FopidState<const S: usize> {
     integral: FractionalIntegralState<S>,
     derivative: OustaloupState<S>,
-    rolloff: f32,
+    /// Roll-off section state.
+    rolloff: SectionState,
     /// Retuning offset of the literal integral, N.
     offset: f32,
     last_error: f32,
@@ -280,7 +281,7 @@ impl<const S: usize> Fopid<S> {
         );
         let i = raw_i + offset;
         let unsat = p + i + d;
-        if !(unsat.is_finite() && state.rolloff.is_finite()) {
+        if !(unsat.is_finite() && state.rolloff.iter().all(|x| x.is_finite())) {
             *state = entry;
             return FopidOutput {
                 p: entry.last_total - entry.last_i,
@@ -305,10 +306,16 @@ impl<const S: usize> Fopid<S> {
         }
     }
 
-    /// Hands the running state over from `self` to `new` without an output jump: after this,
-    /// `new.step(state, last_error)` returns (to rounding) the last output applied by `self`
-    /// (clamped into `new`'s limits). `last_error` is the error of that last sample (N; a
-    /// non-finite value falls back to the error the state remembers). See the module docs.
+    /// Hands the running state over from `self` to `new` between two samples without an
+    /// output jump: after this, `new.step(state, last_error)` returns (to f32 rounding) the
+    /// last output applied by `self`, clamped into `new`'s limits. `last_error` is the error of
+    /// that last sample (N; a non-finite value falls back to the error the state remembers).
+    ///
+    /// Gains-only retunes keep every operator state (the split integral's s^(1−λ) history is
+    /// rescaled to the new ki), so the output then continues smoothly. When μ, the band, T or
+    /// the roll-off change, the restarted derivative has no record of the error's slope: the
+    /// following samples show a transient of about `kd ω_h^μ |Δe|` (its high-frequency gain
+    /// times the per-sample change of the error) that decays at the fast corners (ms).
     pub fn retune(&self, new: &Self, state: &mut FopidState<S>, last_error: f32) {
         let e = if last_error.is_finite() {
             last_error
@@ -316,7 +323,22 @@ impl<const S: usize> Fopid<S> {
             state.last_error
         };
         let target = state.last_total.max(new.lo).min(new.hi);
-        if new.integral != self.integral {
+        let same_integral = new.integral == self.integral;
+        if same_integral
+            && new.ki != self.ki
+            && new.integral.realization() == IntegralRealization::Split
+        {
+            // The s^(1−λ) part of a split integral is linear in its input ki·e: rescale its
+            // history to the new ki (or restart it if the old ki was 0), so that it does not
+            // see a step of (ki_new − ki_old)·e. The accumulator is kept.
+            if self.ki != 0.0 {
+                state.integral.scale_filter(new.ki / self.ki);
+            } else {
+                let acc = state.integral.acc;
+                state.integral = new.integral.restart_state(new.ki * e, acc);
+            }
+        }
+        if !same_integral {
             let acc = match self.integral.realization() {
                 IntegralRealization::Split => state.integral.acc,
                 IntegralRealization::Literal => 0.0,
@@ -331,13 +353,18 @@ impl<const S: usize> Fopid<S> {
         if new.derivative != self.derivative {
             state.derivative = new.derivative.steady_state(e);
         }
-        if new.rolloff != self.rolloff {
+        if new.rolloff != self.rolloff || new.derivative != self.derivative {
             let dc = new.derivative.dc_gain() * f64::from(e);
-            let x = match &new.rolloff {
-                Some(sec) => sec.equilibrium(dc).0 as f32,
-                None => 0.0,
+            state.rolloff = match &new.rolloff {
+                Some(sec) => {
+                    let x = sec.equilibrium(dc).1;
+                    [x[0] as f32, x[1] as f32]
+                }
+                None => [0.0; 2],
             };
-            state.rolloff = if x.is_finite() { x } else { 0.0 };
+            if !state.rolloff.iter().all(|x| x.is_finite()) {
+                state.rolloff = [0.0; 2];
+            }
         }
         // Dry run of the new controller on the last error, then absorb the difference.
         let mut probe = *state;

@@ -23,5 +23,6 @@ pub use fopid::{Fopid, FopidConfig, FopidOutput, FopidState};
 pub use fractional::{
     FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, GrunwaldLetnikov,
     GrunwaldState, IntegralRealization, Oustaloup, OustaloupConfig, OustaloupForm, OustaloupState,
+    OustaloupStateF64,
 };
 pub use strategy::{Command, Rejection, Sample, Status, Strategy};

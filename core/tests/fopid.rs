@@ -1,6 +1,9 @@
 //! The FOPID of eq. 36: configuration errors, per-term breakdown, clamping anti-windup,
 //! bounded output over 10^6 samples, recovery from NaN/inf errors, and bumpless retuning.
 
+// A test reports failure by panicking: unwrap/expect/panic are the point here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 mod common;
 
 use common::persisted;
@@ -243,7 +246,7 @@ proptest! {
         lambda in 0.05f32..=1.0, mu in 0.05f32..=1.0,
         literal_before in any::<bool>(), literal_after in any::<bool>(),
         rolloff in proptest::option::of(100.0f32..3000.0),
-        phase in 0.0f32..6.28,
+        phase in 0.0f32..core::f32::consts::TAU,
     ) {
         let r = |lit: bool| if lit { IntegralRealization::Literal } else { IntegralRealization::Split };
         let old = Fopid::<5>::new(&FopidConfig { integral: r(literal_before), ..FopidConfig::paper(0.85, 0.1, 0.3, 0.5, 0.8, 1e-3) }).unwrap();
@@ -259,20 +262,29 @@ proptest! {
         let after = new.step(&mut st, e).total;
         let jump = (after - before).abs();
         prop_assert!(jump <= 1e-4 + 1e-5 * before.abs(), "jump {jump} (before {before}, after {after})");
-        // Continuing: no kick over the next samples either (the error moves by ≤ 4e-3 N per
-        // sample, so the output moves by at most a few 0.1 N per sample when kd ω_h^μ ≈ 250).
+        // Continuing the smooth error (it moves by ≤ 4e-3 N per sample, ≤ 12 N in size): each
+        // sample may move the output by what the terms can make of that motion: the P term
+        // kp·Δe; a restarted derivative's first impulse-response sample, which is at most its
+        // high-frequency gain kd ω_h^μ (times Δe); a literal integral restarted at rest grows
+        // like ki e t^λ/Γ(1+λ), by ≤ ki |e| T^λ (2^λ − 1)/Γ(1+λ) per sample. 20 % margin for
+        // the warped gains and the terms' smaller motions, +1e-3 N for rounding.
+        let de = 4e-3f64;
+        let (kp64, ki64, kd64, l64, m64) = (f64::from(kp), f64::from(ki), f64::from(kd), f64::from(lambda), f64::from(mu));
+        let allowed = (1.2
+            * ((kd64 * 1e3f64.powf(m64) + kp64) * de
+                + ki64 * 12.0 * 1e-3f64.powf(l64) * (2f64.powf(l64) - 1.0) / libm::tgamma(1.0 + l64))
+            + 1e-3) as f32;
         let mut prev = after;
         for k in 0..50 {
-            let e = 8.0 + 4.0 * libm::sinf((2001 + k) as f32 * 1e-3 + phase);
+            let e = 8.0 + 4.0 * libm::sinf((2000 + k) as f32 * 1e-3 + phase);
             let y = new.step(&mut st, e).total;
-            prop_assert!((y - prev).abs() < 2.0, "kick of {} at sample {k}", y - prev);
+            prop_assert!((y - prev).abs() <= allowed, "step of {} at sample {k}, allowed {allowed}", y - prev);
             prev = y;
         }
     }
 }
 
-/// Not vacuous: swapping the coefficients without `retune` jumps (here by kp·Δe-sized and
-/// integral-sized amounts), with `retune` it does not.
+/// Not vacuous: swapping the coefficients without `retune` jumps, with `retune` it does not.
 #[test]
 fn swapping_without_retune_jumps() {
     let old = Fopid::<5>::new(&plane()).unwrap();
@@ -284,12 +296,44 @@ fn swapping_without_retune_jumps() {
     let mut st = FopidState::default();
     let e = run(&old, &mut st, 5000, 0.3);
     let before = st.last_output();
-    let mut naive = st;
-    let naive_jump = (new.step(&mut naive, e).total - before).abs();
+    let naive_jump = (new.step(&mut st.clone(), e).total - before).abs();
     old.retune(&new, &mut st, e);
     let jump = (new.step(&mut st, e).total - before).abs();
     println!("naive jump {naive_jump} N, bumpless {jump} N");
-    assert!(naive_jump > 1.0 && jump < 1e-4);
+    // 1e-5 N: a few f32 ulps of the ~6 N output (see `retune_is_bumpless`).
+    assert!(naive_jump > 1.0 && jump < 1e-5);
+}
+
+/// Gains-only retune (the common case): every state is kept, the output continues smoothly,
+/// as close to the old controller's as the gain change allows.
+#[test]
+fn gains_only_retune_continues_smoothly() {
+    let old = Fopid::<5>::new(&plane()).unwrap();
+    let new = Fopid::<5>::new(&FopidConfig::paper(0.95, 0.15, 0.3, 0.5, 0.8, 2e-4)).unwrap();
+    let mut st = FopidState::default();
+    let e = run(&old, &mut st, 5000, 0.3);
+    let before = st.last_output();
+    let mut reference = st;
+    old.retune(&new, &mut st, e);
+    let mut prev = new.step(&mut st, e).total;
+    assert!((prev - before).abs() < 1e-5);
+    let mut prev_ref = old.step(&mut reference, e).total;
+    let (mut worst, mut worst_ref) = (0.0f32, 0.0f32);
+    for k in 5000..5100 {
+        let e = 8.0 + 4.0 * libm::sinf(k as f32 * 1e-3 + 0.3);
+        let y = new.step(&mut st, e).total;
+        let y_ref = old.step(&mut reference, e).total;
+        worst = worst.max((y - prev).abs());
+        worst_ref = worst_ref.max((y_ref - prev_ref).abs());
+        (prev, prev_ref) = (y, y_ref);
+    }
+    // The new gains are at most 1.5× the old (ki 0.1 → 0.15), so the new controller may move
+    // per sample at most 1.5× as much as the old one does on the same error; a retune kick
+    // would show up far above that.
+    println!(
+        "largest per-sample change: {worst} N after a gains-only retune, {worst_ref} N without"
+    );
+    assert!(worst <= 1.5 * worst_ref, "{worst} vs {worst_ref}");
 }
 
 #[test]

@@ -8,6 +8,9 @@
 //! λ, μ in {0.2, 0.5, 0.8, 1.0}, both realizations, both T):
 //! relative error ≤ 2.5 % on t in [0.1, 5] s (2.00 %) and ≤ 1.7 % on [1, 5] s (1.64 %).
 
+// A test reports failure by panicking: unwrap/expect/panic are the point here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 use foaic::{
     FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, GrunwaldLetnikov,
     GrunwaldState, IntegralRealization, Oustaloup, OustaloupConfig, OustaloupState,
@@ -161,15 +164,16 @@ fn literal_settles_split_keeps_integrating() {
 }
 
 /// Long run in f32 against the same operator in f64 (same coefficients), 10^6 samples of a
-/// unit step at T = 1 ms (1000 s). Documented drift: ≤ 3e-3 relative (measured 1.6e-3 split,
-/// 1.2e-3 literal; the split accumulator is Kahan-compensated, without it the drift measured
-/// 1.6e-2 here). The 2× margin covers the seed-free but platform-dependent libm rounding.
+/// unit step at T = 1 ms (1000 s). Documented drift: ≤ 3e-3 relative (measured 1.5e-3
+/// literal, 8e-7 split; the split accumulator is Kahan-compensated, without it the drift
+/// measured 1.6e-2 here). The 2× margin covers platform differences in libm's last bits,
+/// which change the stored coefficients and with them the systematic rounding.
 #[test]
 fn long_run_f32_tracks_f64() {
     for r in [IntegralRealization::Literal, IntegralRealization::Split] {
         let op = integral(0.5, 1e-3, r);
         let mut st = FractionalIntegralState::default();
-        let (mut x, mut pa) = ([0.0f64; 5], (0.0f64, 0.0f64));
+        let (mut x, mut pa) = (foaic::OustaloupStateF64::<5>::default(), (0.0f64, 0.0f64));
         let (mut y32, mut y64) = (0.0f64, 0.0f64);
         for _ in 0..1_000_000 {
             y32 = f64::from(op.step(&mut st, 1.0));

@@ -4,11 +4,14 @@
 //! documented ripple; (3) the FOMCON and Xue forms coincide; (4) α = 0 is the identity;
 //! (5) the f32 recursion agrees with an f64 recursion on the same coefficients.
 
+// A test reports failure by panicking: unwrap/expect/panic are the point here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 mod common;
 
 use common::{analog_oustaloup, design_space, kappa, log_uniform, persisted};
 use core::f64::consts::{FRAC_PI_2, PI};
-use foaic::{Oustaloup, OustaloupConfig, OustaloupForm, OustaloupState};
+use foaic::{Oustaloup, OustaloupConfig, OustaloupForm, OustaloupState, OustaloupStateF64};
 use proptest::prelude::*;
 
 const EPS32: f64 = f32::EPSILON as f64 * 0.5; // unit roundoff of f32, 2^-24
@@ -21,18 +24,17 @@ fn cfg(alpha: f32, t: f32, wb: f32, wh: f32) -> OustaloupConfig {
     }
 }
 
-/// Bound on |Δ ln H| caused by rounding the coefficients to f32: per section, `g` and `d_p`
-/// are stored with relative error ≤ u and `d_z = d_p + e` is rebuilt from two stored values,
-/// so its relative error is ≤ u (|e| + d_p)/d_z; H depends linearly on each distance, hence
-/// |Δ ln H| ≤ u (2 + (|e| + d_p)/d_z) per section (+1 u for the f64 evaluation).
+/// Bound on |Δ ln H| caused by rounding the coefficients to f32 (unit roundoff u = 2^-24):
+/// per section, g, d_p and d_z are each stored with relative error ≤ u. H is proportional to
+/// g; the numerator `1 − (1 − d_z) e^{−jθ}` changes by d_z·u·|e^{−jθ}| relative to its size
+/// `|e^{jθ} − z_d| ≥ min(d_z, 2 − d_z)`, i.e. by ≤ u·max(1, d_z/(2 − d_z)); likewise the
+/// denominator; +1 u for the f64 evaluation.
 fn quantization_bound<const S: usize>(o: &Oustaloup<S>) -> f64 {
+    let sens = |d: f64| (d / (2.0 - d)).max(1.0);
     o.poles()
         .iter()
         .zip(o.zeros().iter())
-        .map(|(p, z)| {
-            let (dp, dz) = (1.0 - p, 1.0 - z);
-            EPS32 * (3.0 + ((dz - dp).abs() + dp) / dz)
-        })
+        .map(|(p, z)| EPS32 * (2.0 + sens(1.0 - p) + sens(1.0 - z)))
         .sum()
 }
 
@@ -258,7 +260,7 @@ fn f32_matches_f64<const S: usize>(
     let o = Oustaloup::<S>::new(&cfg(alpha, t, wb, wh))
         .map_err(|e| TestCaseError::fail(e.to_string()))?;
     let mut st = OustaloupState::<S>::default();
-    let mut x = [0.0f64; S];
+    let mut x = OustaloupStateF64::<S>::default();
     let mut rng = seed | 1;
     let mut worst = 0.0f64;
     let mut scale = f64::MIN_POSITIVE;
@@ -284,7 +286,7 @@ proptest! {
 
     /// The f32 realization agrees with an f64 evaluation of the same design: the largest
     /// deviation, relative to the largest f64 output of the run, stays below 1e-4 (measured:
-    /// ≤ 4e-7 over these cases). Why that number: each sample rounds every section state at 2^-24
+    /// ≤ 1.3e-5 over these cases). Why that number: each sample rounds every section state at 2^-24
     /// relative; on a slow section these errors add up like a random walk over up to
     /// 20 000 samples (√20000 · 6e-8 ≈ 8.4e-6 per section), times ≤ 12 sections ≈ 1e-4.
     #[test]

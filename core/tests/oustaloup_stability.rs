@@ -2,6 +2,9 @@
 //! discrete pole strictly inside the unit circle (property test, several const `S`), and
 //! bounded output for bounded input over 10^6-sample runs at the extremes of the space.
 
+// A test reports failure by panicking: unwrap/expect/panic are the point here.
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
+
 mod common;
 
 use common::{design_space, just_below_nyquist};
@@ -64,7 +67,9 @@ fn peak_ratio<const S: usize>(c: &OustaloupConfig, n: usize, input: impl Fn(usiz
 /// Inputs that push a cascade towards its ℓ1 bound: a constant (reaches the DC gain, the
 /// bound of monotone integrator-like responses), a Nyquist-rate alternation (reaches the
 /// high-frequency gain of differentiators), and a slow square wave.
-fn inputs() -> [(&'static str, fn(usize) -> f32); 3] {
+type NamedInput = (&'static str, fn(usize) -> f32);
+
+fn inputs() -> [NamedInput; 3] {
     [
         ("constant", |_| 1.0),
         ("alternating", |k| if k % 2 == 0 { 1.0 } else { -1.0 }),

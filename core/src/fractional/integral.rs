@@ -13,7 +13,7 @@
 //! The figures measured by `tests/integral_oracle.rs` are listed in the [`super`] module docs;
 //! [`IntegralRealization::default`] is chosen from them.
 
-use super::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState};
+use super::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState, OustaloupStateF64};
 use crate::error::{finite, ConfigError};
 
 /// How `D^−λ` is realized (see the module docs for the measured comparison).
@@ -85,6 +85,22 @@ impl<const S: usize> FractionalIntegralState<S> {
     /// Back to rest.
     pub fn reset(&mut self) {
         *self = Self::default();
+    }
+
+    /// Scales the Oustaloup part's history (section outputs, previous input and the split
+    /// form's previous filter output) by `k`, as if its past input had been `k` times larger;
+    /// the accumulator is kept. A non-finite result leaves the state unchanged.
+    pub(crate) fn scale_filter(&mut self, k: f32) {
+        let mut scaled = *self;
+        scaled.filter.x.iter_mut().flatten().for_each(|x| *x *= k);
+        scaled.filter.last_input *= k;
+        scaled.prev *= k;
+        if scaled.filter.x.iter().flatten().all(|x| x.is_finite())
+            && scaled.filter.last_input.is_finite()
+            && scaled.prev.is_finite()
+        {
+            *self = scaled;
+        }
     }
 }
 
@@ -196,22 +212,31 @@ impl<const S: usize> FractionalIntegral<S> {
                     .filter
                     .x
                     .iter_mut()
-                    .zip(free.filter.x.iter())
-                    .zip(full.filter.x.iter())
+                    .flatten()
+                    .zip(free.filter.x.iter().flatten())
+                    .zip(full.filter.x.iter().flatten())
                 {
                     *b = f0 + frac * (f1 - f0);
                 }
-                blended.filter.last_input = full.filter.last_input;
+                // The cascade's last input is part of the state: the blended step saw frac·u.
+                blended.filter.last_input = free.filter.last_input
+                    + frac * (full.filter.last_input - free.filter.last_input);
                 *state = blended;
                 (y0 + frac * span, true)
             }
         }
     }
 
-    /// The same operator in f64 on the same coefficients (`x` section states, `prev_acc` =
-    /// (previous filter output, accumulator)): reference for the f32-vs-f64 tests.
-    pub fn step_f64(&self, x: &mut [f64; S], prev_acc: &mut (f64, f64), u: f64) -> f64 {
-        let v = self.filter.step_f64(x, u);
+    /// The same operator in f64 on the same coefficients (`filter` the Oustaloup part's f64
+    /// state, `prev_acc` = (previous filter output, accumulator)): reference for the
+    /// f32-vs-f64 tests.
+    pub fn step_f64(
+        &self,
+        filter: &mut OustaloupStateF64<S>,
+        prev_acc: &mut (f64, f64),
+        u: f64,
+    ) -> f64 {
+        let v = self.filter.step_f64(filter, u);
         match self.realization {
             IntegralRealization::Literal => v,
             IntegralRealization::Split => {
@@ -224,7 +249,7 @@ impl<const S: usize> FractionalIntegral<S> {
 
     /// The state a retuned integral restarts from, keeping the split accumulator `acc`:
     /// split form: its s^(1−λ) part at equilibrium for the constant input `u` (DC gain
-    /// ω_b^(1−λ) ≤ 1, so this feeds the integrator what a long-constant input would, with no
+    /// ω_b^(1−λ) ≤ 1, so it feeds the integrator what a long-constant input would, with no
     /// first-sample transient); literal form: at rest (its equilibrium would be
     /// ω_b^−λ · u, 31.6 u for λ = ½, to be cancelled by an equally large offset).
     pub(crate) fn restart_state(&self, u: f32, acc: f32) -> FractionalIntegralState<S> {

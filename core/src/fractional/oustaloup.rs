@@ -2,7 +2,7 @@
 //! cascade of `S` first-order Tustin sections stepped in f32.
 
 use super::response::Complex;
-use super::section::Section;
+use super::section::{Section, SectionState};
 use crate::error::{finite, ordered, positive, ConfigError};
 use core::f64::consts::PI;
 
@@ -113,22 +113,39 @@ impl Band {
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Oustaloup<const S: usize> {
     sections: [Section; S],
+    /// α = 0: the operator is the identity and is stepped by a bypass (exact).
+    identity: bool,
     /// Sample period T, s (for [`Oustaloup::frequency_response`]).
     sample_period: f32,
 }
 
-/// Per-operator state of an [`Oustaloup`] cascade: one f32 per section plus the last finite
-/// input (held in place of a non-finite one). `Default` is at rest.
+/// Per-operator state of an [`Oustaloup`] cascade: two f32 per section (its internal state
+/// and its previous input) and the last finite input of the cascade (held in place of a bad
+/// one), 2S + 1 f32. `Default` is at rest.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OustaloupState<const S: usize> {
-    pub(crate) x: [f32; S],
+    /// Per-section state.
+    pub(crate) x: [SectionState; S],
+    /// Last finite input of the cascade.
     pub(crate) last_input: f32,
+}
+
+/// The state of the f64 twin recursion [`Oustaloup::step_f64`] (host references and tests).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OustaloupStateF64<const S: usize> {
+    x: [[f64; 2]; S],
+}
+
+impl<const S: usize> Default for OustaloupStateF64<S> {
+    fn default() -> Self {
+        Self { x: [[0.0; 2]; S] }
+    }
 }
 
 impl<const S: usize> Default for OustaloupState<S> {
     fn default() -> Self {
         Self {
-            x: [0.0; S],
+            x: [[0.0; 2]; S],
             last_input: 0.0,
         }
     }
@@ -196,6 +213,7 @@ impl<const S: usize> Oustaloup<S> {
         }
         Self {
             sections,
+            identity: alpha == 0.0,
             sample_period: band.t as f32,
         }
     }
@@ -211,12 +229,16 @@ impl<const S: usize> Oustaloup<S> {
     /// this rule only keeps the arithmetic finite.
     pub fn step(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
         let u = if u.is_finite() { u } else { state.last_input };
+        if self.identity {
+            state.last_input = u;
+            return u;
+        }
         let mut x = state.x;
         let mut y = u;
         let mut ok = true;
         for (sec, xs) in self.sections.iter().zip(x.iter_mut()) {
             y = sec.step(xs, y);
-            ok &= xs.is_finite();
+            ok &= xs[0].is_finite() && xs[1].is_finite();
         }
         if ok && y.is_finite() {
             state.x = x;
@@ -229,11 +251,14 @@ impl<const S: usize> Oustaloup<S> {
         }
     }
 
-    /// The same recursion in f64 on the same f32-stored coefficients (state `x`, one entry per
-    /// section): the reference for the f32-vs-f64 realization tests and for host references.
-    pub fn step_f64(&self, x: &mut [f64; S], u: f64) -> f64 {
+    /// The same recursion in f64 on the same f32-stored coefficients: the reference for the
+    /// f32-vs-f64 realization tests and for host references.
+    pub fn step_f64(&self, state: &mut OustaloupStateF64<S>, u: f64) -> f64 {
+        if self.identity {
+            return u;
+        }
         let mut y = u;
-        for (sec, xs) in self.sections.iter().zip(x.iter_mut()) {
+        for (sec, xs) in self.sections.iter().zip(state.x.iter_mut()) {
             y = sec.step_f64(xs, y);
         }
         y
@@ -264,24 +289,23 @@ impl<const S: usize> Oustaloup<S> {
     }
 
     /// Upper bound on the peak gain of the realized filter: the product over the sections of
-    /// the ℓ1 norms of their impulse responses, `Π |g| (1 + |e|/(1 − |p_d|))`. For any input
+    /// the ℓ1 norms of their impulse responses, `Π |g| (1 + |d_z − d_p|/(1 − |p_d|))`. For any input
     /// with `|u| ≤ U`, exact arithmetic on the stored coefficients gives `|y| ≤ bound · U`
     /// (bounded-input bounded-output; finite because every pole is strictly inside the unit
     /// circle). Useful for sizing output limits on the target.
     pub fn peak_gain_bound(&self) -> f64 {
-        self.sections
-            .iter()
-            .map(|s| {
-                let pd = s.pole();
-                libm::fabs(f64::from(s.gain))
-                    * (1.0 + libm::fabs(f64::from(s.feed)) / (1.0 - libm::fabs(pd)))
-            })
-            .product()
+        if self.identity {
+            return 1.0;
+        }
+        self.sections.iter().map(Section::l1_norm).product()
     }
 
-    /// DC gain of the realized filter (at z = 1): `Π g d_z/d_p`.
+    /// DC gain of the realized filter (at z = 1): `Π g d_z/d_p` (= ω_b^α by design).
     pub fn dc_gain(&self) -> f64 {
-        self.sections.iter().map(|s| s.equilibrium(1.0).1).product()
+        if self.identity {
+            return 1.0;
+        }
+        self.sections.iter().map(|s| s.equilibrium(1.0).0).product()
     }
 
     /// z-plane poles of the realized sections (real), `1 − d_p` from the stored distances.
@@ -314,15 +338,20 @@ impl<const S: usize> Oustaloup<S> {
     /// The state at rest under the constant input `u`: stepping it with `u` returns
     /// `dc_gain() · u` and leaves it (up to rounding) unchanged. Used for bumpless retuning.
     pub fn steady_state(&self, u: f32) -> OustaloupState<S> {
-        let mut st = OustaloupState::<S>::default();
+        let mut st = OustaloupState::<S> {
+            last_input: u,
+            ..OustaloupState::default()
+        };
+        if self.identity {
+            return st;
+        }
         let mut v = f64::from(u);
         for (sec, xs) in self.sections.iter().zip(st.x.iter_mut()) {
-            let (x, y) = sec.equilibrium(v);
-            *xs = x as f32;
+            let (y, x) = sec.equilibrium(v);
+            *xs = [x[0] as f32, x[1] as f32];
             v = y;
         }
-        if st.x.iter().all(|x| x.is_finite()) {
-            st.last_input = u;
+        if st.x.iter().flatten().all(|x| x.is_finite()) {
             st
         } else {
             OustaloupState::default()
@@ -335,5 +364,77 @@ impl<const S: usize> Oustaloup<S> {
             .iter()
             .map(|s| s.pole_distance)
             .fold(f32::INFINITY, f32::min)
+    }
+}
+
+#[cfg(test)]
+#[allow(clippy::unwrap_used)]
+mod tests {
+    use super::*;
+
+    fn with(f: impl Fn(&mut OustaloupConfig)) -> Result<Oustaloup<5>, ConfigError> {
+        let mut c = OustaloupConfig::new(0.5, 1e-3);
+        f(&mut c);
+        Oustaloup::new(&c)
+    }
+
+    #[test]
+    fn rejects_bad_configurations_naming_the_field() {
+        assert!(with(|_| ()).is_ok());
+        assert_eq!(
+            with(|c| c.order = 1.5).err(),
+            Some(ConfigError::OutOfRange("order"))
+        );
+        assert_eq!(
+            with(|c| c.order = f32::NAN).err(),
+            Some(ConfigError::NonFinite("order"))
+        );
+        assert_eq!(
+            with(|c| c.sample_period = -1.0).err(),
+            Some(ConfigError::NotPositive("sample_period"))
+        );
+        assert_eq!(
+            with(|c| c.omega_b = f32::INFINITY).err(),
+            Some(ConfigError::NonFinite("omega_b"))
+        );
+        assert_eq!(
+            with(|c| c.omega_h = 1e-3).err(),
+            Some(ConfigError::InvertedRange("omega_b..omega_h"))
+        );
+        // π/T = 3141.59 rad/s at T = 1 ms.
+        assert_eq!(
+            with(|c| c.omega_h = 3141.6).err(),
+            Some(ConfigError::AboveNyquist("omega_h"))
+        );
+        assert!(with(|c| c.omega_h = 3141.5).is_ok());
+        assert!(with(|c| c.order = -1.0).is_ok());
+    }
+
+    #[test]
+    fn defaults_are_the_documented_ones() {
+        let c = OustaloupConfig::new(0.3, 2e-4);
+        assert_eq!(
+            (c.omega_b, c.omega_h, c.form),
+            (1e-3, 1e3, OustaloupForm::Xue)
+        );
+    }
+
+    #[test]
+    fn reset_returns_to_rest() {
+        let o = Oustaloup::<3>::new(&OustaloupConfig::new(0.7, 1e-3)).unwrap();
+        let mut st = OustaloupState::default();
+        o.step(&mut st, 4.0);
+        assert_ne!(st, OustaloupState::default());
+        st.reset();
+        assert_eq!(st, OustaloupState::default());
+    }
+
+    #[test]
+    fn steady_state_is_a_fixed_point() {
+        let o = Oustaloup::<5>::new(&OustaloupConfig::new(-0.6, 1e-3)).unwrap();
+        let mut st = o.steady_state(2.0);
+        let y = o.step(&mut st, 2.0);
+        // f32 rounding of states of order ω_b^−0.6 ≈ 63 times the input: 1e-5 relative.
+        assert!((f64::from(y) / (2.0 * o.dc_gain()) - 1.0).abs() < 1e-5);
     }
 }
