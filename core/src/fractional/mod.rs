@@ -26,7 +26,7 @@
 //! The phase error a decade inside is dominated by the band edges, not by the spacing.
 //! Default design (S = N = 5 over [1e-3, 1e3] rad/s, δ = 1.2) on [1e-2, 1e2] rad/s:
 //! α = ±0.5: 0.49 dB, 4.74°; α = 0.8: 0.29 dB, 5.05°. Discretization adds a pure frequency
-//! warp, (κ tan(ωT/2)/ω)^α, ≤ 0.07 dB at ω = ω_h/10 even with ω_h at Nyquist. Separately
+//! warp, (κ tan(ωT/2)/ω)^α, ≤ 0.08 dB at ω = ω_h/10 even with ω_h at Nyquist (20 log10(tan(π/20)/(π/20)) = 0.072). Separately
 //! tested: the discrete response equals the analog eq. 32–33 at the warped frequency to within
 //! the f32 coefficient rounding (≲ 1e-6 relative), and the DC gain is ω_b^α.
 //!

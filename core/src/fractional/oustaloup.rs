@@ -101,9 +101,10 @@ impl Band {
 /// Discretization: **Tustin, prewarped at the geometric band centre** `ω_c = sqrt(ω_b ω_h)`,
 /// `s = κ (1 − z⁻¹)/(1 + z⁻¹)`, `κ = ω_c/tan(ω_c T/2)`. Why:
 /// - Tustin maps every left-half-plane corner strictly inside the unit circle for *any* T and
-///   any corner up to Nyquist (a matched or Euler map either needs a gain fix-up or goes
-///   unstable near Nyquist), and maps s = 0 to z = 1, so the DC gain of the design (ω_b^α for
-///   the literal integral) is kept exactly;
+///   any corner up to Nyquist (forward Euler goes unstable for corners above 2/T; the matched
+///   z-transform is stable too, but needs a gain fix-up per section and bends the power law
+///   near Nyquist), and maps s = 0 to z = 1, so the DC gain of the design (ω_b^α) is kept
+///   exactly (tested);
 /// - the realized response at ω equals the analog design at `κ tan(ωT/2)`, so the power-law
 ///   shape survives the warping as a pure frequency rescaling; prewarping at ω_c makes it exact
 ///   at the centre of the band, where the approximation is best. For the default band at the
