@@ -84,9 +84,10 @@ pub struct FopidConfig {
 }
 
 impl FopidConfig {
-    /// Default output limits, N: ±1 kN, a safety bound that the paper's scenarios never reach
-    /// (their largest term is the derivative's first-sample response to the 12 N reference
-    /// step, about `kd ω_h^μ · 12 N` ≈ 0.3 · 251 · 12 ≈ 900 N with the default band).
+    /// Default output limits, N: ±1 kN, a safety bound above anything the paper's gains
+    /// produce (their largest term is the derivative's first-sample response to a 12 N error
+    /// step: at most `kd ω_h^μ · 12 N` = 0.3 · 251 · 12 ≈ 900 N, measured 844 N at T = 0.2 ms
+    /// with the default band).
     pub const DEFAULT_OUTPUT_LIMITS: (f32, f32) = (-1000.0, 1000.0);
 
     /// The paper's parameterization (eq. 36) with the documented defaults for what it leaves
