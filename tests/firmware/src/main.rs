@@ -1,0 +1,151 @@
+//! foaic firmware checks: every strategy of the core closes the 1-D loop of `foaic-loop1d` on
+//! the target (Cortex-M4F on QEMU mps2-an386, Cortex-M0 on QEMU microbit). For each case it
+//! prints one `RESULT` line (checksum of the f32 force trace, convergence, stack use) through
+//! defmt, and exits through semihosting with success only if every case converged.
+//!
+//! Every control step goes through [`measured_step`], which is never inlined, so the
+//! instruction-counting QEMU plugin (`plugin/insn_count.c`) can count each call from its entry
+//! to its return site.
+#![no_std]
+#![no_main]
+
+mod stack;
+
+use core::mem::size_of;
+use cortex_m_rt::entry;
+use cortex_m_semihosting::debug;
+use defmt_semihosting as _;
+use foaic::{Command, Sample, Strategy};
+use foaic_loop1d::{for_each_case, run, Case, CaseVisitor};
+
+/// One control step of `strategy`, kept out of line: the unit the instruction counter counts.
+#[inline(never)]
+fn measured_step<S: Strategy>(strategy: &S, state: &mut S::State, sample: Sample) -> Command {
+    strategy.step(state, sample)
+}
+
+/// Runs each case and logs its result.
+struct Runner {
+    cases: u32,
+    failed: u32,
+}
+
+impl CaseVisitor for Runner {
+    fn visit<S: Strategy>(&mut self, case: &Case, strategy: &S) {
+        self.cases += 1;
+        let name = case.strategy;
+        let scenario = case.scenario.name;
+        defmt::info!(
+            "CASE {=str} {=str} type={=str} size_of coefficients={=usize} B state={=usize} B",
+            name,
+            scenario,
+            core::any::type_name::<S>(),
+            size_of::<S>(),
+            size_of::<S::State>()
+        );
+        // Stack of one step call: paint below the current stack pointer, call once, scan.
+        // The first sample of the loop, computed outside the measurement.
+        let mut state = S::State::default();
+        let x = strategy.initial_command(case.scenario.f_r).x_d;
+        let sample = core::hint::black_box(Sample {
+            f_e: case.scenario.force(0, x),
+            x,
+            f_r: case.scenario.f_r,
+        });
+        let step_stack = stack::depth_of(|| {
+            core::hint::black_box(measured_step(strategy, &mut state, sample));
+        });
+        // Stack of the whole loop (the loop's own frame, its state and the step calls).
+        let mut outcome = None;
+        let loop_stack = stack::depth_of(|| {
+            outcome = Some(run(strategy, &case.scenario, measured_step::<S>));
+        });
+        let Some(outcome) = outcome else {
+            defmt::error!("FAIL {=str} {=str}: the loop did not run", name, scenario);
+            self.failed += 1;
+            return;
+        };
+        let converged = outcome.converged(case.tolerance);
+        if !converged {
+            self.failed += 1;
+        }
+        defmt::info!(
+            "RESULT {=str} {=str} checksum={=u64:#x} steps={=u32} converged={=bool} final_f_e={=f32} final_max_error={=f32} tolerance={=f32} peak_f_e={=f32} stack_step={=usize} stack_loop={=usize}",
+            name,
+            scenario,
+            outcome.checksum.value(),
+            outcome.steps,
+            converged,
+            outcome.final_f_e,
+            outcome.final_max_error,
+            case.tolerance,
+            outcome.peak_f_e,
+            step_stack,
+            loop_stack
+        );
+    }
+}
+
+#[entry]
+fn main() -> ! {
+    stack::paint_all();
+    defmt::info!(
+        "foaic-firmware on {=str}",
+        if cfg!(target_arch = "arm") && cfg!(target_abi = "eabihf") {
+            "thumbv7em-none-eabihf (Cortex-M4F)"
+        } else {
+            "thumbv6m-none-eabi (Cortex-M0)"
+        }
+    );
+    // Pipeline check: a value computed by the core's code on the target.
+    let error = foaic::ConfigError::NotPositive("k_e");
+    let pipeline_ok = error.field() == "k_e";
+    defmt::info!("CHECK pipeline foaic::ConfigError::field ok={=bool}", pipeline_ok);
+
+    let mut runner = Runner {
+        cases: 0,
+        failed: 0,
+    };
+    if let Err((strategy, error)) = for_each_case(&mut runner) {
+        defmt::error!("FAIL cannot build strategy {=str}: {}", strategy, error);
+        runner.failed += 1;
+    }
+    let high_water = stack::high_water_mark();
+    defmt::info!(
+        "STACK high_water_mark={=usize} B (of {=usize} B painted)",
+        high_water.used,
+        high_water.painted
+    );
+    let ok = pipeline_ok && runner.failed == 0 && runner.cases > 0 && !high_water.overflowed;
+    defmt::info!(
+        "DONE cases={=u32} failed={=u32} ok={=bool}",
+        runner.cases,
+        runner.failed,
+        ok
+    );
+    debug::exit(if ok {
+        debug::EXIT_SUCCESS
+    } else {
+        debug::EXIT_FAILURE
+    });
+    loop {
+        cortex_m::asm::nop();
+    }
+}
+
+#[panic_handler]
+fn panic(info: &core::panic::PanicInfo) -> ! {
+    if let Some(location) = info.location() {
+        defmt::error!(
+            "PANIC at {=str}:{=u32}",
+            location.file(),
+            location.line()
+        );
+    } else {
+        defmt::error!("PANIC");
+    }
+    debug::exit(debug::EXIT_FAILURE);
+    loop {
+        cortex_m::asm::nop();
+    }
+}
