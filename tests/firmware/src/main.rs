@@ -33,6 +33,9 @@ struct Runner {
 impl CaseVisitor for Runner {
     fn visit<S: Strategy>(&mut self, case: &Case, strategy: &S) {
         self.cases += 1;
+        // Opaque to the optimiser, as coefficients computed at start-up are on a real device:
+        // without this, LTO could fold the constant paper parameters into the step.
+        let strategy = core::hint::black_box(strategy);
         let name = case.strategy;
         let scenario = case.scenario.name;
         defmt::info!(
