@@ -9,6 +9,7 @@
 #![no_std]
 #![no_main]
 
+mod components;
 mod stack;
 
 use core::mem::size_of;
@@ -113,13 +114,14 @@ fn main() -> ! {
         defmt::error!("FAIL cannot build strategy {=str}: {}", strategy, error);
         runner.failed += 1;
     }
+    let components_ok = components::run_all();
     let high_water = stack::high_water_mark();
     defmt::info!(
         "STACK high_water_mark={=usize} B (of {=usize} B painted)",
         high_water.used,
         high_water.painted
     );
-    let ok = pipeline_ok && runner.failed == 0 && runner.cases > 0 && !high_water.overflowed;
+    let ok = pipeline_ok && components_ok && runner.failed == 0 && runner.cases > 0 && !high_water.overflowed;
     defmt::info!(
         "DONE cases={=u32} failed={=u32} ok={=bool}",
         runner.cases,
