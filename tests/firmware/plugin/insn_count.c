@@ -12,6 +12,11 @@
  *                               RET (the return site(s): the instruction after each `bl`
  *                               to the function). Addresses in hex (0x...); bit 0 (Thumb)
  *                               is ignored. Up to 16 functions.
+ *   phase=ADDR                  entry address of a marker function: each execution of it
+ *                               starts a new phase (1, 2, ...; 0 before the first), and every
+ *                               call is also accounted to the phase it ran in. This separates
+ *                               runs of one function (or of functions the compiler folded into
+ *                               one) in successive parts of the firmware.
  *   out=PATH                    write the report to PATH (default: stderr).
  *
  * Counting: every instruction gets an inline 64-bit add (fast, no helper call) to one global
@@ -21,7 +26,8 @@
  * instruction, the difference is exactly the number of instructions executed from ENTRY
  * (inclusive) to RET (exclusive). Only one vCPU exists on the M-profile boards used here.
  *
- * Report lines: `insn_count NAME calls=C min=A max=B mean=M total=T`.
+ * Report lines: `insn_count NAME phase=all calls=C min=A max=B mean=M total=T unmatched=U`,
+ * then one `insn_count NAME phase=P ...` line per phase in which NAME was called.
  */
 #include <stdbool.h>
 #include <stdint.h>
@@ -57,6 +63,11 @@ __attribute__((visibility("default"))) int qemu_plugin_version = 1;
 /* ---- plugin state ---- */
 #define MAX_FUNCS 16
 #define MAX_RETS 8
+#define MAX_PHASES 64
+
+struct stats {
+    uint64_t calls, min, max, total;
+};
 
 struct func {
     char name[64];
@@ -65,7 +76,8 @@ struct func {
     int n_rets;
     bool active;        /* between ENTRY and RET */
     uint64_t start;     /* counter snapshot at ENTRY */
-    uint64_t calls, min, max, total;
+    struct stats all;
+    struct stats phase[MAX_PHASES];
     uint64_t unmatched; /* ENTRY seen again while active (recursion or a missed return) */
 };
 
@@ -73,6 +85,32 @@ static struct func funcs[MAX_FUNCS];
 static int n_funcs;
 static uint64_t counter; /* executed instructions, incremented inline */
 static char *out_path;
+static uint64_t phase_marker; /* entry address of the phase marker, 0 = none */
+static unsigned phase;        /* current phase, saturating at MAX_PHASES - 1 */
+static bool phase_overflow;
+
+static void add(struct stats *s, uint64_t n)
+{
+    if (s->calls == 0 || n < s->min) {
+        s->min = n;
+    }
+    if (n > s->max) {
+        s->max = n;
+    }
+    s->total += n;
+    s->calls++;
+}
+
+static void on_phase(unsigned int vcpu, void *udata)
+{
+    (void)vcpu;
+    (void)udata;
+    if (phase + 1 < MAX_PHASES) {
+        phase++;
+    } else {
+        phase_overflow = true;
+    }
+}
 
 static void on_entry(unsigned int vcpu, void *udata)
 {
@@ -94,14 +132,8 @@ static void on_return(unsigned int vcpu, void *udata)
     }
     uint64_t n = counter - f->start;
     f->active = false;
-    if (f->calls == 0 || n < f->min) {
-        f->min = n;
-    }
-    if (n > f->max) {
-        f->max = n;
-    }
-    f->total += n;
-    f->calls++;
+    add(&f->all, n);
+    add(&f->phase[phase], n);
 }
 
 static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
@@ -114,6 +146,9 @@ static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
         /* The inline add is registered first on every instruction, so each callback below
          * sees the counter already including its own instruction: consistent for both ends. */
         qemu_plugin_register_vcpu_insn_exec_inline(insn, QEMU_PLUGIN_INLINE_ADD_U64, &counter, 1);
+        if (phase_marker != 0 && pc == phase_marker) {
+            qemu_plugin_register_vcpu_insn_exec_cb(insn, on_phase, QEMU_PLUGIN_CB_NO_REGS, NULL);
+        }
         for (int f = 0; f < n_funcs; f++) {
             if (pc == funcs[f].entry) {
                 qemu_plugin_register_vcpu_insn_exec_cb(insn, on_entry, QEMU_PLUGIN_CB_NO_REGS, &funcs[f]);
@@ -139,13 +174,26 @@ static void at_exit(qemu_plugin_id_t id, void *udata)
             out = stderr;
         }
     }
-    fprintf(out, "insn_count total executed=%" PRIu64 "\n", counter);
+    fprintf(out, "insn_count total executed=%" PRIu64 " phases=%u%s\n", counter, phase,
+            phase_overflow ? " phase_overflow" : "");
     for (int f = 0; f < n_funcs; f++) {
         struct func *fn = &funcs[f];
-        fprintf(out, "insn_count %s calls=%" PRIu64 " min=%" PRIu64 " max=%" PRIu64 " mean=%.1f total=%" PRIu64
-                " unmatched=%" PRIu64 "\n",
-                fn->name, fn->calls, fn->min, fn->max,
-                fn->calls ? (double)fn->total / (double)fn->calls : 0.0, fn->total, fn->unmatched);
+        for (int p = -1; p < MAX_PHASES; p++) {
+            struct stats *s = p < 0 ? &fn->all : &fn->phase[p];
+            if (p >= 0 && s->calls == 0) {
+                continue;
+            }
+            char label[16];
+            if (p < 0) {
+                snprintf(label, sizeof(label), "all");
+            } else {
+                snprintf(label, sizeof(label), "%d", p);
+            }
+            fprintf(out, "insn_count %s phase=%s calls=%" PRIu64 " min=%" PRIu64 " max=%" PRIu64
+                    " mean=%.1f total=%" PRIu64 " unmatched=%" PRIu64 "\n",
+                    fn->name, label, s->calls, s->min, s->max,
+                    s->calls ? (double)s->total / (double)s->calls : 0.0, s->total, fn->unmatched);
+        }
     }
     if (out != stderr) {
         fclose(out);
@@ -199,6 +247,8 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
             if (parse_fn(argv[i] + 3) != 0) {
                 return -1;
             }
+        } else if (strncmp(argv[i], "phase=", 6) == 0) {
+            phase_marker = strtoull(argv[i] + 6, NULL, 0) & ~(uint64_t)1;
         } else if (strncmp(argv[i], "out=", 4) == 0) {
             out_path = strdup(argv[i] + 4);
         } else {

@@ -3,7 +3,7 @@
 //! instruction counter attributes a strategy's count to its parts.
 
 use foaic::{
-    FractionalIntegral, FractionalIntegralConfig, Fopid, FopidConfig, Oustaloup, OustaloupConfig,
+    Fopid, FopidConfig, FractionalIntegral, FractionalIntegralConfig, Oustaloup, OustaloupConfig,
 };
 
 /// Sections per operator, as in the strategies measured (`Foaic<5>`).
@@ -54,6 +54,7 @@ pub fn measured_component<C: Component>(c: &C, state: &mut C::State, u: f32) -> 
 }
 
 fn exercise<C: Component>(name: &str, c: &C) {
+    crate::phase_marker();
     let c = core::hint::black_box(c);
     let mut state = C::State::default();
     // A decaying force error like the loop's: 12 N falling with a 50 ms time constant.

@@ -5,7 +5,7 @@
 //!
 //! Every control step goes through [`measured_step`], which is never inlined, so the
 //! instruction-counting QEMU plugin (`plugin/insn_count.c`) can count each call from its entry
-//! to its return site.
+//! to its return site; [`phase_marker`] tells it which case is running.
 #![no_std]
 #![no_main]
 
@@ -25,6 +25,17 @@ fn measured_step<S: Strategy>(strategy: &S, state: &mut S::State, sample: Sample
     strategy.step(state, sample)
 }
 
+/// Marks the start of the next measured part (a case or a component): the instruction counter
+/// starts a new phase at each call, so counts are attributed to the `CASE`/`COMPONENT` lines in
+/// order even where the compiler folded two strategies' identical step code into one function
+/// (CIC and AIC share theirs). Called exactly once per `CASE` and per `COMPONENT` line.
+#[inline(never)]
+pub(crate) fn phase_marker() {
+    // Inline assembly is a side effect, so the call is never optimised away.
+    // SAFETY: a single `nop`.
+    unsafe { core::arch::asm!("nop", options(nomem, nostack, preserves_flags)) };
+}
+
 /// Runs each case and logs its result.
 struct Runner {
     cases: u32,
@@ -34,6 +45,7 @@ struct Runner {
 impl CaseVisitor for Runner {
     fn visit<S: Strategy>(&mut self, case: &Case, strategy: &S) {
         self.cases += 1;
+        phase_marker();
         // Opaque to the optimiser, as coefficients computed at start-up are on a real device:
         // without this, LTO could fold the constant paper parameters into the step.
         let strategy = core::hint::black_box(strategy);
@@ -104,7 +116,10 @@ fn main() -> ! {
     // Pipeline check: a value computed by the core's code on the target.
     let error = foaic::ConfigError::NotPositive("k_e");
     let pipeline_ok = error.field() == "k_e";
-    defmt::info!("CHECK pipeline foaic::ConfigError::field ok={=bool}", pipeline_ok);
+    defmt::info!(
+        "CHECK pipeline foaic::ConfigError::field ok={=bool}",
+        pipeline_ok
+    );
 
     let mut runner = Runner {
         cases: 0,
@@ -121,7 +136,11 @@ fn main() -> ! {
         high_water.used,
         high_water.painted
     );
-    let ok = pipeline_ok && components_ok && runner.failed == 0 && runner.cases > 0 && !high_water.overflowed;
+    let ok = pipeline_ok
+        && components_ok
+        && runner.failed == 0
+        && runner.cases > 0
+        && !high_water.overflowed;
     defmt::info!(
         "DONE cases={=u32} failed={=u32} ok={=bool}",
         runner.cases,
@@ -141,11 +160,7 @@ fn main() -> ! {
 #[panic_handler]
 fn panic(info: &core::panic::PanicInfo) -> ! {
     if let Some(location) = info.location() {
-        defmt::error!(
-            "PANIC at {=str}:{=u32}",
-            location.file(),
-            location.line()
-        );
+        defmt::error!("PANIC at {=str}:{=u32}", location.file(), location.line());
     } else {
         defmt::error!("PANIC");
     }

@@ -19,7 +19,7 @@ pub mod scenario;
 pub use cases::{for_each_case, Case, CaseVisitor};
 pub use checksum::TraceChecksum;
 pub use integral::IntegralForce;
-pub use scenario::{Scenario, Surface, SCENARIOS, SINE_CONSTANT, PLANE_CONSTANT};
+pub use scenario::{Scenario, Surface, PLANE_CONSTANT, SCENARIOS, SINE_CONSTANT};
 
 use foaic::{Command, Sample, Strategy};
 
