@@ -17,6 +17,11 @@
  *                               call is also accounted to the phase it ran in. This separates
  *                               runs of one function (or of functions the compiler folded into
  *                               one) in successive parts of the firmware.
+ *   hist=PHASE:PATH             also count executions per instruction address while one of
+ *                               the functions is active in phase PHASE, and write them to PATH
+ *                               as `ADDR COUNT` lines (hex, decimal): the input of the
+ *                               instruction-class breakdown. Costs one callback per executed
+ *                               instruction, so it slows the run.
  *   out=PATH                    write the report to PATH (default: stderr).
  *
  * Counting: every instruction gets an inline 64-bit add (fast, no helper call) to one global
@@ -88,6 +93,19 @@ static char *out_path;
 static uint64_t phase_marker; /* entry address of the phase marker, 0 = none */
 static unsigned phase;        /* current phase, saturating at MAX_PHASES - 1 */
 static bool phase_overflow;
+static int n_active;          /* functions between ENTRY and RET */
+#define HIST_SPAN (1u << 20)  /* code addresses [0, 1 MiB): flash of both boards */
+static uint64_t *hist;        /* executions per halfword address, or NULL */
+static unsigned hist_phase;
+static char *hist_path;
+
+static void on_insn(unsigned int vcpu, void *udata)
+{
+    (void)vcpu;
+    if (n_active > 0 && phase == hist_phase) {
+        hist[(uintptr_t)udata >> 1]++;
+    }
+}
 
 static void add(struct stats *s, uint64_t n)
 {
@@ -118,6 +136,8 @@ static void on_entry(unsigned int vcpu, void *udata)
     (void)vcpu;
     if (f->active) {
         f->unmatched++;
+    } else {
+        n_active++;
     }
     f->active = true;
     f->start = counter;
@@ -132,6 +152,7 @@ static void on_return(unsigned int vcpu, void *udata)
     }
     uint64_t n = counter - f->start;
     f->active = false;
+    n_active--;
     add(&f->all, n);
     add(&f->phase[phase], n);
 }
@@ -158,6 +179,11 @@ static void tb_trans(qemu_plugin_id_t id, struct qemu_plugin_tb *tb)
                     qemu_plugin_register_vcpu_insn_exec_cb(insn, on_return, QEMU_PLUGIN_CB_NO_REGS, &funcs[f]);
                 }
             }
+        }
+        /* After the entry/return callbacks, so that the histogram, like the counts, includes
+         * the entry instruction and excludes the return site. */
+        if (hist != NULL && pc < HIST_SPAN) {
+            qemu_plugin_register_vcpu_insn_exec_cb(insn, on_insn, QEMU_PLUGIN_CB_NO_REGS, (void *)(uintptr_t)pc);
         }
     }
 }
@@ -197,6 +223,19 @@ static void at_exit(qemu_plugin_id_t id, void *udata)
     }
     if (out != stderr) {
         fclose(out);
+    }
+    if (hist != NULL) {
+        FILE *h = fopen(hist_path, "w");
+        if (h == NULL) {
+            fprintf(stderr, "insn_count: cannot open %s for writing\n", hist_path);
+            return;
+        }
+        for (uint64_t i = 0; i < HIST_SPAN / 2; i++) {
+            if (hist[i] != 0) {
+                fprintf(h, "%" PRIx64 " %" PRIu64 "\n", i << 1, hist[i]);
+            }
+        }
+        fclose(h);
     }
 }
 
@@ -249,6 +288,19 @@ __attribute__((visibility("default"))) int qemu_plugin_install(qemu_plugin_id_t 
             }
         } else if (strncmp(argv[i], "phase=", 6) == 0) {
             phase_marker = strtoull(argv[i] + 6, NULL, 0) & ~(uint64_t)1;
+        } else if (strncmp(argv[i], "hist=", 5) == 0) {
+            char *colon = strchr(argv[i] + 5, ':');
+            if (colon == NULL) {
+                fprintf(stderr, "insn_count: hist needs PHASE:PATH\n");
+                return -1;
+            }
+            hist_phase = (unsigned)strtoul(argv[i] + 5, NULL, 0);
+            hist_path = strdup(colon + 1);
+            hist = calloc(HIST_SPAN / 2, sizeof(*hist));
+            if (hist == NULL) {
+                fprintf(stderr, "insn_count: out of memory\n");
+                return -1;
+            }
         } else if (strncmp(argv[i], "out=", 4) == 0) {
             out_path = strdup(argv[i] + 4);
         } else {
