@@ -113,6 +113,20 @@ fn main() -> ! {
             "thumbv6m-none-eabi (Cortex-M0)"
         }
     );
+    // The floating-point mode the checksums depend on: flush-to-zero (FZ, bit 24) and
+    // default-NaN (DN, bit 25) must be off for IEEE-754 results identical to the host's.
+    #[cfg(target_abi = "eabihf")]
+    {
+        let fpscr = cortex_m::register::fpscr::read().bits();
+        let ieee = fpscr & (0b11 << 24) == 0;
+        defmt::info!(
+            "CHECK fpu FPSCR={=u32:#x} flush-to-zero={=bool} default-nan={=bool} ok={=bool}",
+            fpscr,
+            fpscr & (1 << 24) != 0,
+            fpscr & (1 << 25) != 0,
+            ieee
+        );
+    }
     // Pipeline check: a value computed by the core's code on the target.
     let error = foaic::ConfigError::NotPositive("k_e");
     let pipeline_ok = error.field() == "k_e";
