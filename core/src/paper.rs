@@ -12,7 +12,8 @@
 //!   need (they never bind on the ideal plant except for CIC on moving surfaces), small enough to
 //!   stop a runaway inside a 1 m workspace.
 //! - Estimator projection k̂_e ∈ [100, 1e6] N/m, x̂_e ∈ [0, 1] m: the arm's reach along x.
-//! - VIC's σ = [`VIC_SIGMA`]; FOPID output limits ±[`FOPID_OUTPUT_LIMIT`] N.
+//! - VIC's σ = [`VIC_SIGMA`]; FOPID output limits ±[`FOPID_OUTPUT_LIMIT`] N; a first-order
+//!   roll-off of the FOPID's derivative term at [`FOAIC_DERIVATIVE_ROLLOFF`].
 //! - Guard limits in [`guard`].
 
 use crate::estimator::{EstimatorConfig, EstimatorLaw};
@@ -35,6 +36,18 @@ pub const VIC_SIGMA: f32 = 1e-3;
 /// Output limit of the FOPID force law, N: 20× the largest desired force in the paper (100 N
 /// in the robustness tests), so it only binds on a fault.
 pub const FOPID_OUTPUT_LIMIT: f32 = 2000.0;
+
+/// Corner of the first-order low-pass on the FOPID's derivative term, rad/s. Not in the paper.
+/// Measured reasons (ideal plant unless said, `foaic-sim run`):
+/// - without it FOAIC diverges on the two-link arm when k_e jumps to 50 000 N/m (the D term's
+///   high-frequency gain kd·ω_h^μ ≈ 75 meets the inner position loop's lag); with it the
+///   two-link loop settles (steady-state error 0.007 N at 100 rad/s; 300 rad/s still diverges);
+/// - it brings the FOAIC rows of Tables 2–3 within 7 % (sine MAE 0.0766 vs the paper's 0.0742;
+///   without it 0.0837, 13 % off); complex within 1 % either way;
+/// - cost: the contact overshoot on the plane rises from 1.2 % to 4.2 %.
+///
+/// Values from 50 to 150 rad/s give the same table figures to 0.5 %.
+pub const FOAIC_DERIVATIVE_ROLLOFF: f32 = 100.0;
 
 /// The surfaces of Section 5.2.2, each with its own FOAIC gain set.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -93,6 +106,7 @@ pub fn fopid(surface: PaperSurface) -> FopidConfig {
     let (kp, ki, kd, lambda, mu) = fopid_gains(surface);
     let mut c = FopidConfig::paper(kp, ki, kd, lambda, mu, SAMPLE_PERIOD);
     c.output_limits = (-FOPID_OUTPUT_LIMIT, FOPID_OUTPUT_LIMIT);
+    c.derivative_rolloff = Some(FOAIC_DERIVATIVE_ROLLOFF);
     c
 }
 
