@@ -104,6 +104,43 @@ pub fn mul2_t(a: &Mat2, v: Vec2) -> Vec2 {
     ]
 }
 
+/// Sines and cosines of q1, q2 and q1 + q2, computed once per configuration and shared by the
+/// kinematics and dynamics terms (the simulator's hot loop evaluates all of them together).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Trig {
+    /// sin q1.
+    pub s1: f64,
+    /// cos q1.
+    pub c1: f64,
+    /// sin q2.
+    pub s2: f64,
+    /// cos q2.
+    pub c2: f64,
+    /// sin(q1 + q2).
+    pub s12: f64,
+    /// cos(q1 + q2).
+    pub c12: f64,
+}
+
+impl Trig {
+    /// The sines and cosines of configuration `q`.
+    pub fn new(q: Vec2) -> Self {
+        let (s1, c1) = q[0].sin_cos();
+        let (s2, c2) = q[1].sin_cos();
+        // Angle-sum identities: one sincos fewer (the simulator's hottest call).
+        let s12 = s1 * c2 + c1 * s2;
+        let c12 = c1 * c2 - s1 * s2;
+        Self {
+            s1,
+            c1,
+            s2,
+            c2,
+            s12,
+            c12,
+        }
+    }
+}
+
 /// The two-link arm: its dynamics (eq. 44) and kinematics.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct TwoLinkArm {
@@ -119,8 +156,13 @@ impl TwoLinkArm {
 
     /// Inertia matrix M0(q), kg·m².
     pub fn inertia(&self, q: Vec2) -> Mat2 {
+        self.inertia_t(&Trig::new(q))
+    }
+
+    /// [`Self::inertia`] from precomputed trigonometry.
+    pub fn inertia_t(&self, tr: &Trig) -> Mat2 {
         let p = &self.params;
-        let c2 = q[1].cos();
+        let c2 = tr.c2;
         let m22 = p.m2 * p.lc2 * p.lc2 + p.i2;
         let m12 = p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.i2;
         let m11 = p.m1 * p.lc1 * p.lc1
@@ -132,8 +174,13 @@ impl TwoLinkArm {
 
     /// Coriolis and centrifugal torques C0(q, q̇) q̇, N·m.
     pub fn coriolis(&self, q: Vec2, qd: Vec2) -> Vec2 {
+        self.coriolis_t(&Trig::new(q), qd)
+    }
+
+    /// [`Self::coriolis`] from precomputed trigonometry.
+    pub fn coriolis_t(&self, tr: &Trig, qd: Vec2) -> Vec2 {
         let p = &self.params;
-        let h = p.m2 * p.l1 * p.lc2 * q[1].sin();
+        let h = p.m2 * p.l1 * p.lc2 * tr.s2;
         [
             -h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]),
             h * qd[0] * qd[0],
@@ -142,28 +189,37 @@ impl TwoLinkArm {
 
     /// Gravity torques G0(q), N·m.
     pub fn gravity(&self, q: Vec2) -> Vec2 {
+        self.gravity_t(&Trig::new(q))
+    }
+
+    /// [`Self::gravity`] from precomputed trigonometry.
+    pub fn gravity_t(&self, tr: &Trig) -> Vec2 {
         let p = &self.params;
-        let c1 = q[0].cos();
-        let c12 = (q[0] + q[1]).cos();
+        let (c1, c12) = (tr.c1, tr.c12);
         let g2 = p.m2 * p.lc2 * p.g * c12;
         [(p.m1 * p.lc1 + p.m2 * p.l1) * p.g * c1 + g2, g2]
     }
 
     /// Tool-tip position (x, y), m.
     pub fn forward(&self, q: Vec2) -> Vec2 {
+        self.forward_t(&Trig::new(q))
+    }
+
+    /// [`Self::forward`] from precomputed trigonometry.
+    pub fn forward_t(&self, tr: &Trig) -> Vec2 {
         let p = &self.params;
-        let q12 = q[0] + q[1];
-        [
-            p.l1 * q[0].cos() + p.l2 * q12.cos(),
-            p.l1 * q[0].sin() + p.l2 * q12.sin(),
-        ]
+        [p.l1 * tr.c1 + p.l2 * tr.c12, p.l1 * tr.s1 + p.l2 * tr.s12]
     }
 
     /// Jacobian ∂(x, y)/∂q, m/rad.
     pub fn jacobian(&self, q: Vec2) -> Mat2 {
+        self.jacobian_t(&Trig::new(q))
+    }
+
+    /// [`Self::jacobian`] from precomputed trigonometry.
+    pub fn jacobian_t(&self, tr: &Trig) -> Mat2 {
         let p = &self.params;
-        let (s1, c1) = q[0].sin_cos();
-        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        let (s1, c1, s12, c12) = (tr.s1, tr.c1, tr.s12, tr.c12);
         [
             [-p.l1 * s1 - p.l2 * s12, -p.l2 * s12],
             [p.l1 * c1 + p.l2 * c12, p.l2 * c12],
@@ -172,9 +228,13 @@ impl TwoLinkArm {
 
     /// The velocity product J̇(q, q̇) q̇, m/s² (the part of the tip acceleration not due to q̈).
     pub fn jacobian_dot_qd(&self, q: Vec2, qd: Vec2) -> Vec2 {
+        self.jacobian_dot_qd_t(&Trig::new(q), qd)
+    }
+
+    /// [`Self::jacobian_dot_qd`] from precomputed trigonometry.
+    pub fn jacobian_dot_qd_t(&self, tr: &Trig, qd: Vec2) -> Vec2 {
         let p = &self.params;
-        let (s1, c1) = q[0].sin_cos();
-        let (s12, c12) = (q[0] + q[1]).sin_cos();
+        let (s1, c1, s12, c12) = (tr.s1, tr.c1, tr.s12, tr.c12);
         let w1 = qd[0] * qd[0];
         let w12 = (qd[0] + qd[1]) * (qd[0] + qd[1]);
         [
@@ -216,10 +276,15 @@ impl TwoLinkArm {
     /// the external torque Jᵀ F of the contact), rad/s². `None` if M0 is singular (only for
     /// degenerate parameters).
     pub fn forward_dynamics(&self, q: Vec2, qd: Vec2, tau: Vec2) -> Option<Vec2> {
-        let c = self.coriolis(q, qd);
-        let g = self.gravity(q);
+        self.forward_dynamics_t(&Trig::new(q), qd, tau)
+    }
+
+    /// [`Self::forward_dynamics`] from precomputed trigonometry.
+    pub fn forward_dynamics_t(&self, tr: &Trig, qd: Vec2, tau: Vec2) -> Option<Vec2> {
+        let c = self.coriolis_t(tr, qd);
+        let g = self.gravity_t(tr);
         solve2(
-            &self.inertia(q),
+            &self.inertia_t(tr),
             [tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]],
         )
     }

@@ -6,7 +6,7 @@
 //! A non-finite x_d never reaches the servo: the drive keeps the last finite set-point (real
 //! drives reject NaN set-points too); the trace still records what the controller commanded.
 
-use crate::arm::{mul2, mul2_t, ArmParams, TwoLinkArm, Vec2};
+use crate::arm::{mul2, mul2_t, ArmParams, Trig, TwoLinkArm, Vec2};
 use crate::contact::Environment;
 use crate::integrator::rk4_step;
 use crate::servo::{ServoGains, TaskSpaceServo};
@@ -169,15 +169,15 @@ impl TwoLinkPlant {
             self.tau = tau;
             self.torque_saturated |= clipped;
             let mut f = |tt: f64, s: &[f64; 4]| -> [f64; 4] {
-                let q = [s[0], s[1]];
+                let tr = Trig::new([s[0], s[1]]);
                 let qd = [s[2], s[3]];
-                let j = arm.jacobian(q);
-                let p = arm.forward(q);
+                let j = arm.jacobian_t(&tr);
+                let p = arm.forward_t(&tr);
                 let pd = mul2(&j, qd);
                 let fe = env.force(tt, p[0], pd[0]);
                 let ext = mul2_t(&j, [-fe, 0.0]);
                 let qdd = arm
-                    .forward_dynamics(q, qd, [tau[0] + ext[0], tau[1] + ext[1]])
+                    .forward_dynamics_t(&tr, qd, [tau[0] + ext[0], tau[1] + ext[1]])
                     .unwrap_or([f64::NAN, f64::NAN]);
                 [s[2], s[3], qdd[0], qdd[1]]
             };

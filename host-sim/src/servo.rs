@@ -13,7 +13,7 @@
 //! with ω_n = 800 rad/s that is ≈ 6·10⁵–1.3·10⁶ N/m against k_e = 5000 N/m, a tracking error
 //! below 1 % of the penetration that the outer force loop removes.
 
-use crate::arm::{mul2, solve2, TwoLinkArm, Vec2};
+use crate::arm::{mul2, solve2, Trig, TwoLinkArm, Vec2};
 
 /// Gains and limits of the task-space computed-torque loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -35,8 +35,9 @@ pub struct ServoGains {
     /// can reach). A step of x_r (f_r steps change x_r = x̂_e + f_r/k̂_e in one sample) would
     /// otherwise feed forward an impulse of tens of m/s.
     pub max_feedforward_speed: f64,
-    /// Servo updates (torque recomputed, then held) per control period (default 8: 40 kHz,
-    /// ω_n h = 0.05).
+    /// Servo updates (torque recomputed, then held, one RK4 step each) per control period
+    /// (default 4: 20 kHz, ω_n h = 0.1). Measured against 8: every paper scenario's FOAIC
+    /// metrics change by < 0.5 %, except force-step's MAE (2.6 %, torque-saturated transient).
     pub substeps: usize,
 }
 
@@ -47,7 +48,7 @@ impl Default for ServoGains {
             zeta: 1.0,
             torque_limit: [2000.0, 2000.0],
             max_feedforward_speed: 0.5,
-            substeps: 8,
+            substeps: 4,
         }
     }
 }
@@ -70,20 +71,21 @@ impl TaskSpaceServo {
         let arm = &self.arm;
         let kp = self.gains.omega_n * self.gains.omega_n;
         let kd = 2.0 * self.gains.zeta * self.gains.omega_n;
-        let p = arm.forward(q);
-        let j = arm.jacobian(q);
+        let tr = Trig::new(q);
+        let p = arm.forward_t(&tr);
+        let j = arm.jacobian_t(&tr);
         let pd = mul2(&j, qd);
         let a = [
             a_d + kd * (v_d - pd[0]) + kp * (x_d - p[0]),
             kd * (0.0 - pd[1]) + kp * (self.y_hold - p[1]),
         ];
-        let jdqd = arm.jacobian_dot_qd(q, qd);
+        let jdqd = arm.jacobian_dot_qd_t(&tr, qd);
         // Away from the singularities (the workspace keeps q2 within 100°–125°) J is invertible;
         // at a singularity the loop falls back to gravity compensation only.
         let qdd = solve2(&j, [a[0] - jdqd[0], a[1] - jdqd[1]]).unwrap_or([0.0, 0.0]);
-        let mq = mul2(&arm.inertia(q), qdd);
-        let c = arm.coriolis(q, qd);
-        let g = arm.gravity(q);
+        let mq = mul2(&arm.inertia_t(&tr), qdd);
+        let c = arm.coriolis_t(&tr, qd);
+        let g = arm.gravity_t(&tr);
         let tau = [mq[0] + c[0] + g[0], mq[1] + c[1] + g[1]];
         // Scale the whole vector (not each joint alone) so a saturated command keeps its
         // direction in joint space: clipping one joint would trade x tracking for y drift.

@@ -1,5 +1,7 @@
 //! Tests of the metrics module on hand-made signals whose metrics are known in closed form.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
 use foaic_sim::metrics::compute;
 
 fn time(dt: f64, end: f64) -> Vec<f64> {

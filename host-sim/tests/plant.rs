@@ -2,6 +2,8 @@
 //! consistent with M0), Jacobian and J̇q̇ against finite differences, inverse kinematics, and the
 //! workspace covering the contact axis.
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
 use foaic_sim::arm::{mul2, ArmParams, TwoLinkArm};
 use foaic_sim::integrator::rk4_step;
 

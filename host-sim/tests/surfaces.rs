@@ -1,6 +1,8 @@
 //! Tests of the surface profiles, schedules, contact law and desired-force profiles against the
 //! paper's formulas (Section 5.2).
 
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
 use foaic_sim::contact::Environment;
 use foaic_sim::scenario::Scenario;
 use foaic_sim::surface::{Schedule, Step, SurfaceShape};

@@ -1,0 +1,266 @@
+//! The command line's error paths and main outputs, run on the built binary: bad TOML key,
+//! bad value, wrong type, missing key, missing file, bad figure extension, bad operator size;
+//! every error names the file, the key and the problem, exits non-zero and never panics.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn sim(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Writes the built-in `plane-constant` with `edit` applied to a temporary file.
+fn edited(dir: &Path, name: &str, edit: impl Fn(String) -> String) -> String {
+    let base = sim(&["scenario", "show", "plane-constant"]);
+    assert!(base.status.success());
+    let text = edit(String::from_utf8(base.stdout).unwrap());
+    let path = dir.join(name);
+    std::fs::write(&path, text).unwrap();
+    path.to_str().unwrap().to_owned()
+}
+
+fn assert_clean_failure(o: &Output, must_contain: &[&str]) {
+    let err = stderr(o);
+    assert!(
+        !o.status.success(),
+        "expected failure, got success; stderr: {err}"
+    );
+    assert_eq!(o.status.code(), Some(1), "exit code; stderr: {err}");
+    assert!(!err.contains("panicked"), "panicked: {err}");
+    for s in must_contain {
+        assert!(err.contains(s), "stderr should mention {s:?}: {err}");
+    }
+}
+
+#[test]
+fn unknown_key_is_rejected_with_file_and_key() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = edited(dir.path(), "typo.toml", |t| {
+        t.replace("stiffness = 5000.0", "stifness = 5000.0")
+    });
+    let o = sim(&[
+        "run",
+        "--scenario",
+        &f,
+        "--strategy",
+        "foaic",
+        "--plant",
+        "ideal",
+    ]);
+    assert_clean_failure(&o, &[&f, "stifness", "unknown field"]);
+    let f = edited(dir.path(), "top.toml", |t| format!("colour = \"red\"\n{t}"));
+    let o = sim(&["run", "--scenario", &f, "--strategy", "cic"]);
+    assert_clean_failure(&o, &[&f, "colour"]);
+}
+
+#[test]
+fn bad_values_name_the_key_and_the_problem() {
+    let dir = tempfile::tempdir().unwrap();
+    let cases: [(&str, &str, &str, &[&str]); 5] = [
+        (
+            "neg.toml",
+            "stiffness = 5000.0",
+            "stiffness = -5000.0",
+            &["surface.stiffness", "> 0"],
+        ),
+        (
+            "order.toml",
+            "mu = 0.8",
+            "mu = 1.5",
+            &["controller.fopid.mu", "(0, 1]"],
+        ),
+        (
+            "window.toml",
+            "error_window = [1.0, 5.0]",
+            "error_window = [5.0, 1.0]",
+            &["error_window"],
+        ),
+        (
+            "type.toml",
+            "duration = 5.0",
+            "duration = \"long\"",
+            &["duration", "invalid type"],
+        ),
+        (
+            "shape.toml",
+            "shape = { kind = \"plane\" }",
+            "shape = { kind = \"wavy\" }",
+            &["wavy", "unknown variant"],
+        ),
+    ];
+    for (name, from, to, needles) in cases {
+        let f = edited(dir.path(), name, |t| {
+            assert!(t.contains(from), "{from} in plane-constant");
+            t.replacen(from, to, 1)
+        });
+        let o = sim(&[
+            "run",
+            "--scenario",
+            &f,
+            "--strategy",
+            "foaic",
+            "--plant",
+            "ideal",
+        ]);
+        let mut all = vec![f.as_str()];
+        all.extend_from_slice(needles);
+        assert_clean_failure(&o, &all);
+    }
+}
+
+#[test]
+fn missing_key_and_bad_fault_are_reported() {
+    let dir = tempfile::tempdir().unwrap();
+    let f = edited(dir.path(), "nodur.toml", |t| {
+        t.replace("duration = 5.0\n", "")
+    });
+    assert_clean_failure(
+        &sim(&["run", "--scenario", &f, "--strategy", "aic"]),
+        &[&f, "missing field", "duration"],
+    );
+    let f = edited(dir.path(), "fault.toml", |t| {
+        format!("{t}\n[[faults]]\nkind = \"nan-burst\"\nstart = 2.0\nduration = 0.0\n")
+    });
+    assert_clean_failure(
+        &sim(&["run", "--scenario", &f, "--strategy", "aic"]),
+        &[&f, "faults[0]", "duration"],
+    );
+}
+
+#[test]
+fn missing_file_and_unknown_name_fail_cleanly() {
+    let o = sim(&[
+        "run",
+        "--scenario",
+        "/nonexistent/dir/s.toml",
+        "--strategy",
+        "foaic",
+    ]);
+    assert_clean_failure(&o, &["/nonexistent/dir/s.toml", "not a built-in scenario"]);
+    let o = sim(&["scenario", "show", "plane-constnat"]);
+    assert_clean_failure(&o, &["plane-constnat", "foaic-sim list"]);
+}
+
+#[test]
+fn bad_plot_extension_and_operator_size_fail_before_work() {
+    let o = sim(&[
+        "run",
+        "--scenario",
+        "plane-constant",
+        "--strategy",
+        "foaic",
+        "--plot",
+        "x.jpg",
+    ]);
+    assert_clean_failure(&o, &["x.jpg", ".png or .svg"]);
+    let o = sim(&["operator", "--order", "0.5", "--input", "step", "--n", "13"]);
+    assert_clean_failure(&o, &["--n", "1..=12", "13"]);
+    let o = sim(&["bode", "--order", "0.5", "--wh", "20000"]);
+    assert_clean_failure(&o, &["--wh", "Nyquist"]);
+    // clap's own errors (unknown strategy) exit with 2 and no panic.
+    let o = sim(&["run", "--scenario", "plane-constant", "--strategy", "pid"]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(!stderr(&o).contains("panicked"));
+}
+
+#[test]
+fn list_names_every_issue_scenario() {
+    let o = sim(&["list"]);
+    assert!(o.status.success());
+    let out = String::from_utf8_lossy(&o.stdout);
+    let mut names = vec!["stiffness-step", "position-step", "force-step"];
+    let tracking: Vec<String> = ["plane", "incline", "sine", "complex"]
+        .iter()
+        .flat_map(|s| ["constant", "variable"].map(|f| format!("{s}-{f}")))
+        .collect();
+    names.extend(tracking.iter().map(String::as_str));
+    names.extend([
+        "fault-nan-burst",
+        "fault-spike",
+        "fault-contact-loss",
+        "fault-stiffness-jump",
+    ]);
+    for n in names {
+        assert!(
+            out.lines().any(|l| l.split_whitespace().next() == Some(n)),
+            "{n} missing from list"
+        );
+    }
+}
+
+#[test]
+fn run_writes_the_trace_csv_and_figures() {
+    let dir = tempfile::tempdir().unwrap();
+    let csv_path = dir.path().join("trace.csv");
+    let png = dir.path().join("trace.png");
+    let svg = dir.path().join("trace.svg");
+    for plot in [&png, &svg] {
+        let o = sim(&[
+            "run",
+            "--scenario",
+            "sine-constant",
+            "--strategy",
+            "foaic",
+            "--plant",
+            "ideal",
+            "--out",
+            csv_path.to_str().unwrap(),
+            "--plot",
+            plot.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", stderr(&o));
+        let out = String::from_utf8_lossy(&o.stdout);
+        assert!(out.contains("MAE (eq. 45)") && out.contains("settling time"));
+    }
+    let text = std::fs::read_to_string(&csv_path).unwrap();
+    let header: Vec<&str> = text.lines().next().unwrap().split(',').collect();
+    for col in [
+        "t", "f_r", "f_e", "f_meas", "x", "x_d", "x_r", "x_e", "k_e_hat", "x_e_hat",
+    ] {
+        assert!(header.contains(&col), "column {col} missing: {header:?}");
+    }
+    // 5 s at 0.2 ms: 25 000 steps plus the row at t = 0, plus the header.
+    assert_eq!(text.lines().count(), 25_002);
+    assert!(
+        std::fs::read(&png).unwrap().starts_with(b"\x89PNG"),
+        "a PNG file"
+    );
+    let svg_text = std::fs::read_to_string(&svg).unwrap();
+    assert!(
+        svg_text.contains("<svg") && svg_text.contains("FOAIC"),
+        "an SVG with its title text"
+    );
+}
+
+#[test]
+fn operator_and_bode_write_their_csv() {
+    let o = sim(&[
+        "operator",
+        "--order",
+        "-0.5",
+        "--input",
+        "step",
+        "--duration",
+        "0.01",
+        "--n",
+        "7",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert_eq!(out.lines().next(), Some("t,u,y"));
+    // 0.01 s at 0.2 ms: 51 samples (t = 0 included) plus the header.
+    assert_eq!(out.lines().count(), 52);
+    let o = sim(&["bode", "--order", "0.8"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = String::from_utf8_lossy(&o.stdout);
+    assert!(out.starts_with("omega_rad_s,mag_db,phase_deg,ideal_mag_db,ideal_phase_deg"));
+}

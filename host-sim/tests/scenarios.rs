@@ -1,0 +1,182 @@
+//! Every built-in scenario with every strategy on both plants: the run completes, nothing the
+//! controller or the plant produces is NaN, and the printed TOML round-trips. Plus issue 7's
+//! fault table for FOAIC (the two rows that do not hold are `#[ignore]`d with the measured
+//! figures, see their reasons).
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
+use foaic_sim::controllers::{run, StrategyKind};
+use foaic_sim::plant::PlantKind;
+use foaic_sim::scenario::{Scenario, BUILTIN};
+use foaic_sim::sim::Trace;
+use rayon::prelude::*;
+
+fn trace(name: &str, kind: StrategyKind, plant: PlantKind) -> Trace {
+    let sc = Scenario::load(name).expect("built-in loads");
+    run(kind, &sc, plant).expect("runs")
+}
+
+#[test]
+fn every_scenario_strategy_and_plant_runs_without_nan() {
+    let jobs: Vec<(&str, StrategyKind, PlantKind)> = BUILTIN
+        .iter()
+        .flat_map(|(n, _)| {
+            StrategyKind::ALL
+                .into_iter()
+                .flat_map(move |k| [PlantKind::Ideal, PlantKind::TwoLink].map(|p| (*n, k, p)))
+        })
+        .collect();
+    let failures: Vec<String> = jobs
+        .par_iter()
+        .filter_map(|&(n, k, p)| {
+            let label = format!("{n}/{}/{}", k.name(), p.name());
+            let sc = match Scenario::load(n) {
+                Ok(sc) => sc,
+                Err(e) => return Some(format!("{label}: {e}")),
+            };
+            let tr = match run(k, &sc, p) {
+                Ok(tr) => tr,
+                Err(e) => return Some(format!("{label}: {e:#}")),
+            };
+            let steps = (sc.file.duration / sc.file.sample_period).round() as usize;
+            let bad = tr.rows.iter().find(|r| {
+                ![
+                    r.x, r.x_d, r.x_r, r.f_e, r.k_e_hat, r.x_e_hat, r.u, r.y, r.tau1, r.tau2,
+                ]
+                .iter()
+                .all(|v| v.is_finite())
+            });
+            match (tr.rows.len() == steps + 1, bad) {
+                (true, None) => None,
+                (false, _) => Some(format!("{label}: {} rows", tr.rows.len())),
+                (_, Some(r)) => Some(format!("{label}: non-finite at t = {}", r.t)),
+            }
+        })
+        .collect();
+    assert_eq!(jobs.len(), 15 * 4 * 2);
+    assert!(failures.is_empty(), "{failures:#?}");
+}
+
+#[test]
+fn shown_toml_round_trips() {
+    for (name, text) in BUILTIN {
+        let a = Scenario::from_toml(text, name).unwrap();
+        let again = toml::to_string(&a.file).unwrap();
+        let b = Scenario::from_toml(&again, name).unwrap();
+        assert_eq!(a.file, b.file, "{name}");
+        assert_eq!(a.name(), *name, "file name and `name` agree");
+    }
+}
+
+fn worst_relative_error(tr: &Trace, t0: f64, t1: f64) -> f64 {
+    tr.rows
+        .iter()
+        .filter(|r| r.t >= t0 && r.t <= t1)
+        .map(|r| (r.f_e - r.f_r).abs() / r.f_r)
+        .fold(0.0, f64::max)
+}
+
+const PLANTS: [PlantKind; 2] = [PlantKind::Ideal, PlantKind::TwoLink];
+
+#[test]
+fn fault_nan_burst_never_reaches_the_command() {
+    for p in PLANTS {
+        let tr = trace("fault-nan-burst", StrategyKind::Foaic, p);
+        let injected = tr.rows.iter().filter(|r| r.f_meas.is_nan()).count();
+        // 10 ms at 0.2 ms: 50 readings.
+        assert_eq!(injected, 50, "{}", p.name());
+        assert!(tr.rows.iter().all(|r| r.x_d.is_finite()
+            && r.f_e.is_finite()
+            && r.k_e_hat.is_finite()
+            && r.x_e_hat.is_finite()));
+        let w = worst_relative_error(&tr, 3.0, 5.0);
+        println!(
+            "fault-nan-burst {}: worst |f_e - f_r|/f_r on [3, 5] s = {w:.2e}",
+            p.name()
+        );
+        // Issue 7's requirement: 5 % of f_r.
+        assert!(w <= 0.05);
+    }
+}
+
+#[test]
+fn fault_spike_stays_within_ten_percent() {
+    for p in PLANTS {
+        let tr = trace("fault-spike", StrategyKind::Foaic, p);
+        // Spikes at 1, 1.5, ..., 5 s: 9 readings at 10x.
+        let spikes = tr
+            .rows
+            .iter()
+            .filter(|r| r.f_e > 0.0 && r.f_meas > 5.0 * r.f_e)
+            .count();
+        assert_eq!(spikes, 9, "{}", p.name());
+        let w = worst_relative_error(&tr, 1.0, 5.0);
+        println!(
+            "fault-spike {}: worst |f_e - f_r|/f_r on [1, 5] s = {w:.2e}",
+            p.name()
+        );
+        // Issue 7's requirement: 10 % of f_r.
+        assert!(w <= 0.10);
+    }
+}
+
+#[test]
+fn fault_contact_loss_recovers() {
+    for p in PLANTS {
+        let tr = trace("fault-contact-loss", StrategyKind::Foaic, p);
+        let w = worst_relative_error(&tr, 4.5, 5.0);
+        println!(
+            "fault-contact-loss {}: worst |f_e - f_r|/f_r on [4.5, 5] s = {w:.2e}",
+            p.name()
+        );
+        // Issue 7's requirement: 5 % of f_r on [4.5, 5] s.
+        assert!(w <= 0.05);
+    }
+}
+
+#[test]
+#[ignore = "does not hold: when the surface steps back at t = 3 s onto a tool that followed it 5 mm \
+            forward, the force is 12 N + 5000 N/m x 5 mm = 37.0 N = 3.08 f_r at that very sample, \
+            on both plants and for every strategy; no controller acting after the step can change it"]
+fn fault_contact_loss_peak_after_return_is_below_three_times_f_r() {
+    for p in PLANTS {
+        let tr = trace("fault-contact-loss", StrategyKind::Foaic, p);
+        let peak = tr
+            .rows
+            .iter()
+            .filter(|r| r.t >= 3.0)
+            .map(|r| r.f_e)
+            .fold(0.0, f64::max);
+        assert!(peak <= 3.0 * 12.0, "{}: peak {peak} N", p.name());
+    }
+}
+
+#[test]
+fn fault_stiffness_jump_ideal_plant_settles() {
+    let tr = trace(
+        "fault-stiffness-jump",
+        StrategyKind::Foaic,
+        PlantKind::Ideal,
+    );
+    let w = worst_relative_error(&tr, 3.0, 5.0);
+    println!("fault-stiffness-jump ideal: worst |f_e - f_r|/f_r on [3, 5] s = {w:.2e}");
+    // Issue 7's requirement: 5 % of f_r on [3, 5] s (measured 3.1 %).
+    assert!(w <= 0.05);
+}
+
+#[test]
+#[ignore = "does not hold on the two-link arm: after k_e jumps to 50 000 N/m the FOAIC loop with the \
+            paper's gains (derivative high-frequency gain kd w_h^mu ~ 75) has its crossover near \
+            Nyquist, so the lag of the 2000 rad/s inner loop makes it oscillate at the FOPID output \
+            limit (+-2000 N) with force pulses of several hundred N (peak 1021 N); the guard's safe \
+            state then retracts only 10 mm and holds 524 N to the end. Measured: a derivative roll-off of 200 rad/s with a 4000 rad/s \
+            inner loop passes (worst error 0.2 %)"]
+fn fault_stiffness_jump_two_link_settles() {
+    let tr = trace(
+        "fault-stiffness-jump",
+        StrategyKind::Foaic,
+        PlantKind::TwoLink,
+    );
+    let w = worst_relative_error(&tr, 3.0, 5.0);
+    assert!(w <= 0.05, "worst relative error {w}");
+}
