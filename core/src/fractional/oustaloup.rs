@@ -203,9 +203,12 @@ impl<const S: usize> Oustaloup<S> {
     /// One sample of `y ≈ D^α u` (u in any unit, y in that unit·s^−α).
     ///
     /// Constant time (3S multiplies), no design work. Recovery rules: a non-finite `u` is
-    /// replaced by the last finite input (zero-order hold over the dropout); if a finite but
-    /// huge `u` would overflow a section state, the state is reset to rest and 0 returned. The
-    /// state is never written with a non-finite value.
+    /// replaced by the last finite input (zero-order hold over the dropout); a finite `u` so
+    /// large that a section would overflow discards the sample (the state is left unchanged)
+    /// and the output saturates at ±`f32::MAX` (0 when its sign is undefined). The state is
+    /// never written with a non-finite value, so the filter continues normally afterwards.
+    /// Inputs of physically impossible size must be rejected upstream (see the input guard);
+    /// this rule only keeps the arithmetic finite.
     pub fn step(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
         let u = if u.is_finite() { u } else { state.last_input };
         let mut x = state.x;
@@ -219,9 +222,10 @@ impl<const S: usize> Oustaloup<S> {
             state.x = x;
             state.last_input = u;
             y
-        } else {
-            state.reset();
+        } else if y.is_nan() {
             0.0
+        } else {
+            y.clamp(-f32::MAX, f32::MAX)
         }
     }
 
@@ -257,6 +261,22 @@ impl<const S: usize> Oustaloup<S> {
     /// Sample period T, s.
     pub fn sample_period(&self) -> f32 {
         self.sample_period
+    }
+
+    /// Upper bound on the peak gain of the realized filter: the product over the sections of
+    /// the ℓ1 norms of their impulse responses, `Π |g| (1 + |e|/(1 − |p_d|))`. For any input
+    /// with `|u| ≤ U`, exact arithmetic on the stored coefficients gives `|y| ≤ bound · U`
+    /// (bounded-input bounded-output; finite because every pole is strictly inside the unit
+    /// circle). Useful for sizing output limits on the target.
+    pub fn peak_gain_bound(&self) -> f64 {
+        self.sections
+            .iter()
+            .map(|s| {
+                let pd = s.pole();
+                libm::fabs(f64::from(s.gain))
+                    * (1.0 + libm::fabs(f64::from(s.feed)) / (1.0 - libm::fabs(pd)))
+            })
+            .product()
     }
 
     /// DC gain of the realized filter (at z = 1): `Π g d_z/d_p`.
