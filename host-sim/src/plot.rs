@@ -18,12 +18,13 @@ pub const MAX_POINTS: usize = 4000;
 /// Figure size in pixels (PNG) or user units (SVG).
 const SIZE: (u32, u32) = (1100, 800);
 
-/// Line colours of CIC, AIC, VIC, FOAIC (colour-blind-safe Okabe–Ito palette).
+/// Line colours of CIC, AIC, VIC, FOAIC: blue, orange and green of the colour-blind-safe
+/// Okabe–Ito palette, and a strong red for FOAIC, the paper's subject.
 pub const STRATEGY_COLORS: [RGBColor; 4] = [
+    RGBColor(0, 114, 178),
     RGBColor(230, 159, 0),
-    RGBColor(86, 180, 233),
     RGBColor(0, 158, 115),
-    RGBColor(213, 94, 0),
+    RGBColor(200, 30, 30),
 ];
 
 static FONT: Once = Once::new();
