@@ -248,17 +248,10 @@ impl EnvironmentEstimator {
 mod tests {
     use super::*;
 
-    pub(crate) fn paper(law: EstimatorLaw) -> EstimatorConfig {
+    fn paper(law: EstimatorLaw) -> EstimatorConfig {
         EstimatorConfig {
-            eta1: 75.0,
-            eta2: 13.0,
-            k_e_hat0: 4500.0,
-            x_e_hat0: 0.295,
-            k_e_bounds: (100.0, 1.0e6),
-            x_e_bounds: (-10.0, 10.0),
-            sample_period: 2e-4,
-            contact_threshold: None,
             law,
+            ..crate::paper::estimator()
         }
     }
 

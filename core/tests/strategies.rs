@@ -208,7 +208,10 @@ fn state_sizes_are_as_documented() {
         ("VicState", size_of::<foaic::strategy::VicState>()),
         ("FoaicState<5>", size_of::<foaic::strategy::FoaicState<5>>()),
         ("Foaic<5> (coefficients)", size_of::<Foaic<5>>()),
-        ("GuardedState<FoaicState<5>>", size_of::<foaic::guard::GuardedState<foaic::strategy::FoaicState<5>>>()),
+        (
+            "GuardedState<FoaicState<5>>",
+            size_of::<foaic::guard::GuardedState<foaic::strategy::FoaicState<5>>>(),
+        ),
     ];
     for (n, s) in sizes {
         println!("{n}: {s} bytes");

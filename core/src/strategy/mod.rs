@@ -8,8 +8,8 @@
 //! | strategy | reference `x_r` | force law `u(Δf)` | source |
 //! |---|---|---|---|
 //! | [`Cic`] | fixed, eq. 14 with the initial estimates | `Δf` | paper, Section 3.1 |
-//! | [`Aic`] | adaptive, eq. 24 | `Δf` | reconstruction of ref. [20] |
-//! | [`Vic`] | adaptive, eq. 24 | `Δf + bΦ`, `k = 0` (variable damping) | Duan et al. 2018, for ref. [22] |
+//! | [`Aic`] | adaptive, eq. 24 | `Δf` | reconstruction of ref. \[20\] |
+//! | [`Vic`] | adaptive, eq. 24 | `Δf + bΦ`, `k = 0` (variable damping) | Duan et al. 2018, for ref. \[22\] |
 //! | [`Foaic`] | adaptive, eq. 24 | FOPID of `Δf`, eq. 37 | the paper, Section 4 |
 
 mod aic;
