@@ -18,12 +18,13 @@ pub const MAX_POINTS: usize = 4000;
 /// Figure size in pixels (PNG) or user units (SVG).
 const SIZE: (u32, u32) = (1100, 800);
 
-/// Line colours of CIC, AIC, VIC, FOAIC (colour-blind-safe Okabe–Ito palette).
+/// Line colours of CIC, AIC, VIC, FOAIC: blue, orange and green of the colour-blind-safe
+/// Okabe–Ito palette, and a strong red for FOAIC, the paper's subject.
 pub const STRATEGY_COLORS: [RGBColor; 4] = [
+    RGBColor(0, 114, 178),
     RGBColor(230, 159, 0),
-    RGBColor(86, 180, 233),
     RGBColor(0, 158, 115),
-    RGBColor(213, 94, 0),
+    RGBColor(200, 30, 30),
 ];
 
 static FONT: Once = Once::new();
@@ -110,7 +111,7 @@ fn bounds(panel: &Panel) -> ((f64, f64), (f64, f64)) {
         y0 = y0.min(y);
         y1 = y1.max(y);
     }
-    if !(x0 < x1) {
+    if x0.partial_cmp(&x1) != Some(std::cmp::Ordering::Less) {
         (x0, x1) = (0.0, 1.0);
     }
     if !y0.is_finite() || !y1.is_finite() {
