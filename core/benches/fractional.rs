@@ -37,8 +37,8 @@ fn oustaloup(order: f64) -> Op {
 
 fn oustaloup_f64(order: f64) -> Op {
     let op = Oustaloup::<5>::new(&OustaloupConfig::new(order as f32, T as f32)).expect("s^order");
-    let mut x = [0.0f64; 5];
-    Box::new(move |u| op.step_f64(&mut x, u))
+    let mut st = foaic::OustaloupStateF64::<5>::default();
+    Box::new(move |u| op.step_f64(&mut st, u))
 }
 
 fn split_integral(order: f64) -> Option<Op> {
