@@ -5,7 +5,7 @@
 //! warm-up) and prints the difference divided by N.
 //!
 //! Usage: `instructions STRATEGY STEPS` with STRATEGY one of plant_only, cic, aic, vic,
-//! foaic_s5, guarded_foaic_s5, fopid_s5, oustaloup_s5. Under `cargo bench` (no such arguments)
+//! foaic_s5, foaic_s5_no_rolloff, guarded_foaic_s5, fopid_s5, oustaloup_s5. Under `cargo bench` (no such arguments)
 //! it steps every strategy 1000 times and prints a checksum, so it cannot rot.
 // A bench whose setup fails must stop loudly; the configurations are the paper's.
 #![allow(clippy::expect_used)]
@@ -40,6 +40,14 @@ fn run(name: &str, steps: usize) -> Option<f64> {
         "aic" => run_loop(Aic::new(&paper::aic()).expect("paper AIC"), steps),
         "vic" => run_loop(Vic::new(&paper::vic()).expect("paper VIC"), steps),
         "foaic_s5" => run_loop(foaic(), steps),
+        "foaic_s5_no_rolloff" => {
+            let mut cfg = paper::foaic(PaperSurface::Sine);
+            cfg.fopid.derivative_rolloff = None;
+            run_loop(
+                Foaic::<5>::new(&cfg).expect("FOAIC without roll-off"),
+                steps,
+            )
+        }
         "guarded_foaic_s5" => run_loop(
             Guarded::new(foaic(), &paper::guard()).expect("paper guard"),
             steps,
@@ -65,12 +73,13 @@ fn run(name: &str, steps: usize) -> Option<f64> {
     })
 }
 
-const ALL: [&str; 8] = [
+const ALL: [&str; 9] = [
     "plant_only",
     "cic",
     "aic",
     "vic",
     "foaic_s5",
+    "foaic_s5_no_rolloff",
     "guarded_foaic_s5",
     "fopid_s5",
     "oustaloup_s5",

@@ -18,7 +18,7 @@ count() { # strategy steps -> "Ir Bcm Bim"
 }
 echo "| strategy | instructions / step | branch mispredictions / step (cachegrind's simulated predictor) |"
 echo "|---|---:|---:|"
-for s in plant_only cic aic vic foaic_s5 guarded_foaic_s5 fopid_s5 oustaloup_s5; do
+for s in plant_only cic aic vic foaic_s5 foaic_s5_no_rolloff guarded_foaic_s5 fopid_s5 oustaloup_s5; do
   set -- $(count "$s" 0); ir0=$1; mp0=$2
   set -- $(count "$s" "$N"); ir1=$1; mp1=$2
   awk -v s="$s" -v a="$ir0" -v b="$ir1" -v c="$mp0" -v d="$mp1" -v n="$N" \

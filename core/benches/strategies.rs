@@ -55,6 +55,15 @@ fn steps<M: Measurement>(c: &mut Criterion<M>) {
     bench_loop(&mut g, "aic", Aic::new(&paper::aic()).expect("paper AIC"));
     bench_loop(&mut g, "vic", Vic::new(&paper::vic()).expect("paper VIC"));
     bench_loop(&mut g, "foaic_s5", foaic::<5>());
+    // The same without the derivative roll-off the paper presets add (not in the paper): what
+    // the roll-off section costs.
+    let mut no_rolloff = paper::foaic(SURFACE);
+    no_rolloff.fopid.derivative_rolloff = None;
+    bench_loop(
+        &mut g,
+        "foaic_s5_no_rolloff",
+        Foaic::<5>::new(&no_rolloff).expect("FOAIC without roll-off"),
+    );
     bench_loop(
         &mut g,
         "guarded_foaic_s5",
