@@ -191,10 +191,12 @@ fn plot(points: &[Point], path: &std::path::Path) -> Result<(), Box<dyn std::err
 
 fn main() {
     run_benches!(horizon);
-    // `cargo bench --no-run`/`--test` and filtered runs measure nothing (or a part): only a
-    // full timing run rewrites the published CSV and plot.
+    // Only a full timing run rewrites the published CSV and plot: `cargo bench` passes
+    // `--bench`; `cargo test --benches` (criterion's test mode), `--list` and filtered runs
+    // measure nothing or only a part, and would republish stale estimates.
     let args: Vec<String> = std::env::args().collect();
-    let timing_run = !args.iter().any(|a| a == "--test" || a == "--list")
+    let timing_run = args.iter().any(|a| a == "--bench")
+        && !args.iter().any(|a| a == "--test" || a == "--list")
         && !args.iter().skip(1).any(|a| !a.starts_with('-'));
     let points = collect();
     if !timing_run || points.len() < SERIES.len() * HORIZONS.len() {
