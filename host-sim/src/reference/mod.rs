@@ -1,0 +1,18 @@
+//! f64 references of the controller, independent of the f32 core: the continuous-time closed
+//! loop of each strategy (CIC, AIC, VIC, FOAIC) integrated by an adaptive Dormand–Prince solver,
+//! the exact Grünwald–Letnikov operators and their analytic oracles, the paper's scenarios in
+//! this module's own types, and the fixtures (`bless`) with their tolerance file.
+
+pub mod gl;
+pub mod model;
+pub mod oracles;
+pub mod oustaloup;
+pub mod problem;
+pub mod scenarios;
+pub mod signal;
+pub mod solve;
+
+pub use oustaloup::{OustaloupBand, OustaloupContinuous};
+pub use problem::{Estimator, FopidGains, Impedance, IntegralRealization, Law, ReferenceProblem};
+pub use signal::Signal;
+pub use solve::{solve, SolverSettings, Trace};
