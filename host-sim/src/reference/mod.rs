@@ -3,7 +3,11 @@
 //! the exact Grünwald–Letnikov operators and their analytic oracles, the paper's scenarios in
 //! this module's own types, and the fixtures (`bless`) with their tolerance file.
 
+pub mod bless;
+pub mod deviation;
+pub mod fixture;
 pub mod gl;
+pub mod gl_loop;
 pub mod model;
 pub mod oracles;
 pub mod oustaloup;
@@ -11,8 +15,11 @@ pub mod problem;
 pub mod scenarios;
 pub mod signal;
 pub mod solve;
+pub mod tolerance;
 
+pub use deviation::{deviation, Deviation};
 pub use oustaloup::{OustaloupBand, OustaloupContinuous};
 pub use problem::{Estimator, FopidGains, Impedance, IntegralRealization, Law, ReferenceProblem};
 pub use signal::Signal;
 pub use solve::{solve, SolverSettings, Trace};
+pub use tolerance::Tolerances;

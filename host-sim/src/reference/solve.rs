@@ -44,6 +44,17 @@ pub struct Trace {
     pub samples: Vec<Observation>,
     /// Instants at which the contact mode switched, s.
     pub contact_events: Vec<f64>,
+    /// Integrator work over the run.
+    pub work: Work,
+}
+
+/// Integrator work counters.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Work {
+    /// Accepted Dop853 steps.
+    pub steps: u64,
+    /// Right-hand-side evaluations.
+    pub evaluations: u64,
 }
 
 impl Trace {
@@ -90,7 +101,7 @@ pub fn solve(problem: &ReferenceProblem, settings: SolverSettings) -> Result<Tra
         cuts.push(t1);
         let mut a = t0;
         for b in cuts {
-            y = integrate_smooth(&lp, a, b, y, settings, &mut trace.contact_events)?;
+            y = integrate_smooth(&lp, a, b, y, settings, &mut trace)?;
             a = b;
         }
         record(t1, &y, &mut trace);
@@ -105,7 +116,7 @@ fn integrate_smooth(
     t1: f64,
     y0: DVector<f64>,
     settings: SolverSettings,
-    events: &mut Vec<f64>,
+    trace: &mut Trace,
 ) -> Result<DVector<f64>> {
     let pieces = lp.pieces_at(t0);
     let mut seg = Segment {
@@ -120,7 +131,7 @@ fn integrate_smooth(
         if t1 - t <= settings.event_resolution {
             return Ok(y);
         }
-        let (ts, ys) = run(seg, t, t1, y.clone(), settings)?;
+        let (ts, ys) = run(seg, t, t1, y.clone(), settings, &mut trace.work)?;
         let (tb, yb) = ts
             .last()
             .copied()
@@ -144,7 +155,7 @@ fn integrate_smooth(
         };
         while tb - ta > settings.event_resolution {
             let tm = 0.5 * (ta + tb);
-            let (_, ym) = run(frozen, ta, tm, ya.clone(), settings)?;
+            let (_, ym) = run(frozen, ta, tm, ya.clone(), settings, &mut trace.work)?;
             let ym = ym
                 .last()
                 .cloned()
@@ -155,7 +166,7 @@ fn integrate_smooth(
                 (tb, yb) = (tm, ym);
             }
         }
-        events.push(tb);
+        trace.contact_events.push(tb);
         t = tb;
         y = yb;
         seg.contact = !seg.contact;
@@ -170,6 +181,7 @@ fn run(
     t1: f64,
     y0: DVector<f64>,
     settings: SolverSettings,
+    work: &mut Work,
 ) -> Result<(Vec<f64>, Vec<DVector<f64>>)> {
     // Stiffness detection is switched off (n_stiff = u32::MAX): FOAIC's derivative
     // feedthrough puts closed-loop eigenvalues near |λ| ≈ 2e3 rad/s, which caps the step of an
@@ -196,16 +208,8 @@ fn run(
     let stats = solver
         .integrate()
         .map_err(|e| anyhow!("Dop853 on [{t0}, {t1}]: {e}"))?;
-    if std::env::var_os("REF_DEBUG").is_some() && stats.accepted_steps > 50 {
-        eprintln!("run [{t0}, {t1}] contact {} stats {stats:?}", seg.contact);
-
-    }
-    STEPS.fetch_add(u64::from(stats.accepted_steps), std::sync::atomic::Ordering::Relaxed);
-    EVALS.fetch_add(u64::from(stats.num_eval), std::sync::atomic::Ordering::Relaxed);
+    work.steps += u64::from(stats.accepted_steps);
+    work.evaluations += u64::from(stats.num_eval);
     Ok((solver.x_out().clone(), solver.y_out().clone()))
 }
 
-/// Accepted steps over all runs (diagnostics).
-pub static STEPS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);
-/// Function evaluations over all runs (diagnostics).
-pub static EVALS: std::sync::atomic::AtomicU64 = std::sync::atomic::AtomicU64::new(0);

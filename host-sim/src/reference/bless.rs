@@ -1,0 +1,134 @@
+//! Regenerates every fixture: the continuous f64 reference of each scenario × strategy on
+//! the ideal plant, and the closed-loop cost of the Oustaloup approximation (FOAIC with
+//! Oustaloup operators vs with exact Grünwald–Letnikov operators). Deterministic: the same
+//! source and `Cargo.lock` give the same bytes.
+
+use anyhow::{Context, Result};
+use std::fmt::Write as _;
+use std::path::Path;
+
+use super::deviation::deviation;
+use super::fixture;
+use super::gl_loop;
+use super::problem::IntegralRealization;
+use super::scenarios::{self, StrategyKind};
+use super::solve::{solve, SolverSettings, Trace};
+
+/// The strategy variants that get a fixture, with their file-name suffix.
+pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 5] = [
+    ("cic", StrategyKind::Cic, IntegralRealization::Split),
+    ("aic", StrategyKind::Aic, IntegralRealization::Split),
+    ("vic", StrategyKind::Vic, IntegralRealization::Split),
+    ("foaic-split", StrategyKind::Foaic, IntegralRealization::Split),
+    ("foaic-literal", StrategyKind::Foaic, IntegralRealization::Literal),
+];
+
+/// The reference trace of `scenario` × variant `variant` (a name of [`VARIANTS`]).
+///
+/// # Errors
+/// An unknown name, or a solver failure.
+pub fn reference(scenario: &str, variant: &str) -> Result<Trace> {
+    let (_, kind, integral) = VARIANTS
+        .iter()
+        .find(|(n, _, _)| *n == variant)
+        .with_context(|| format!("unknown strategy variant `{variant}`"))?;
+    let problem = scenarios::problem(scenario, *kind, *integral)?;
+    solve(&problem, SolverSettings::default())
+        .with_context(|| format!("solving {scenario}.{variant}"))
+}
+
+/// Figures of the Oustaloup approximation's closed-loop cost on one scenario.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OustaloupCost {
+    /// rms of `f_e(Oustaloup, split) − f_e(GL, extrapolated)` over the run, N.
+    pub rms: f64,
+    /// max of the same after 0.1 s, N.
+    pub max: f64,
+    /// Instant of the max, s.
+    pub t_max: f64,
+    /// rms of `f_e(GL, h) − f_e(GL, h/2)`: the GL discretization error at the coarser step, N.
+    pub gl_step_rms: f64,
+}
+
+/// GL steps used for the cost: 0.2 ms and 0.1 ms, Richardson-extrapolated to h → 0.
+pub const GL_STEPS: [f64; 2] = [2e-4, 1e-4];
+
+/// The cost of the Oustaloup approximation on `scenario` (FOAIC, split integral).
+///
+/// # Errors
+/// A solver failure.
+pub fn oustaloup_cost(scenario: &str) -> Result<OustaloupCost> {
+    let problem = scenarios::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
+    let oustaloup = solve(&problem, SolverSettings::default())?;
+    let [h1, h2] = GL_STEPS;
+    let coarse = gl_loop::run(&problem, h1, (1e-3 / h1).round() as usize)?;
+    let fine = gl_loop::run(&problem, h2, (1e-3 / h2).round() as usize)?;
+    let n = oustaloup.t.len().min(coarse.len()).min(fine.len());
+    let t: Vec<f64> = oustaloup.t.iter().take(n).copied().collect();
+    // Richardson for a first-order scheme: F(0) ≈ 2 F(h/2) − F(h).
+    let exact: Vec<f64> = coarse
+        .iter()
+        .zip(&fine)
+        .take(n)
+        .map(|(c, f)| 2.0 * f.f_e - c.f_e)
+        .collect();
+    let f_ous: Vec<f64> = oustaloup.f_e().into_iter().take(n).collect();
+    let d = deviation(&t, &exact, &f_ous, 0.1)?;
+    let fc: Vec<f64> = coarse.iter().take(n).map(|s| s.f_e).collect();
+    let ff: Vec<f64> = fine.iter().take(n).map(|s| s.f_e).collect();
+    let g = deviation(&t, &ff, &fc, 0.1)?;
+    Ok(OustaloupCost {
+        rms: d.rms,
+        max: d.max,
+        t_max: d.t_max,
+        gl_step_rms: g.rms,
+    })
+}
+
+/// Scenarios on which the Oustaloup cost is stated.
+pub const COST_SCENARIOS: [&str; 2] = ["plane-constant", "sine-constant"];
+
+/// Regenerates every fixture under `dir` and returns a human-readable summary.
+///
+/// # Errors
+/// A solver or I/O failure, naming the run or the file.
+pub fn bless(dir: &Path) -> Result<String> {
+    let mut summary = String::new();
+    for scenario in scenarios::SCENARIOS {
+        for (variant, _, _) in VARIANTS {
+            let trace = reference(scenario, variant)?;
+            let path = fixture::ideal_path(dir, scenario, variant);
+            fixture::write(&path, &fixture::rows(&trace))?;
+            let _ = writeln!(
+                summary,
+                "{scenario}.{variant}: {} rows, contact events {:?}, {} steps",
+                trace.t.len(),
+                trace.contact_events,
+                trace.work.steps
+            );
+        }
+    }
+    let mut cost = String::from(
+        "# Closed-loop cost of the Oustaloup approximation (N = 5, [1e-3, 1e3] rad/s, split\n\
+         # integral) in FOAIC on the ideal plant: contact force with Oustaloup operators\n\
+         # (continuous, Dop853) minus with exact Grünwald-Letnikov full-memory operators\n\
+         # (h = 0.2 ms and 0.1 ms, Richardson-extrapolated). Written by `bless`; N.\n",
+    );
+    for scenario in COST_SCENARIOS {
+        let c = oustaloup_cost(scenario)?;
+        let _ = writeln!(
+            cost,
+            "\n[\"{scenario}\"]\nrms = {:.6e}\nmax_after_0_1s = {:.6e}\nt_max = {:.3}\n\
+             gl_step_rms = {:.6e}  # GL(0.2 ms) - GL(0.1 ms): the extrapolation's own scale",
+            c.rms, c.max, c.t_max, c.gl_step_rms
+        );
+        let _ = writeln!(
+            summary,
+            "oustaloup cost {scenario}: rms {:.4e} N, max {:.4e} N at {:.3} s (GL step effect {:.2e} N)",
+            c.rms, c.max, c.t_max, c.gl_step_rms
+        );
+    }
+    let path = dir.join("oustaloup-cost.toml");
+    std::fs::write(&path, cost).with_context(|| format!("writing {}", path.display()))?;
+    Ok(summary)
+}
