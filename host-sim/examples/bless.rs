@@ -7,9 +7,9 @@ use std::process::ExitCode;
 fn main() -> ExitCode {
     let dir = std::env::args()
         .nth(1)
-        .map_or_else(foaic_sim::reference::fixture::fixtures_dir, PathBuf::from);
+        .map_or_else(foaic_sim::f64ref::fixture::fixtures_dir, PathBuf::from);
     let start = std::time::Instant::now();
-    match foaic_sim::reference::bless::bless(&dir) {
+    match foaic_sim::f64ref::bless::bless(&dir) {
         Ok(summary) => {
             print!("{summary}");
             println!(

@@ -64,7 +64,7 @@ impl GrunwaldLetnikov {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::reference::oracles;
+    use crate::f64ref::oracles;
 
     #[test]
     fn gl_matches_the_analytic_oracles() {
