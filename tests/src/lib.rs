@@ -1,1 +1,243 @@
-//! Shared helpers of the cross-crate tests in `tests/tests/`.
+//! Shared helpers of the cross-crate tests in `tests/tests/`: the sampled-data loop that drives
+//! the f32 core on the ideal plant, the paper's core configurations per scenario, and the
+//! comparison of a run against its f64 fixture under `fixtures/tolerances.toml`.
+
+use anyhow::{anyhow, Context, Result};
+use foaic::paper::{self, PaperSurface};
+use foaic::strategy::{Aic, Cic, Foaic, Vic};
+use foaic::{Sample, Strategy};
+use foaic_sim::f64ref::fixture::{self, Row};
+use foaic_sim::f64ref::scenarios::{self, StrategyKind};
+use foaic_sim::f64ref::tolerance::Tolerances;
+use foaic_sim::f64ref::{deviation, Deviation, IntegralRealization, ReferenceProblem};
+
+/// Control rate of the paper, Hz (T = 0.2 ms). Times are `n / RATE`, exact at the switches.
+pub const RATE: u32 = 5000;
+/// Samples per fixture row (fixtures are on a 1 ms grid).
+pub const DECIMATION: usize = 5;
+
+/// A sampled run on the fixture grid.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Sampled {
+    /// Time, s.
+    pub t: Vec<f64>,
+    /// Contact force measured at `t` (before the command of that sample), N.
+    pub f_e: Vec<f64>,
+    /// Plant position at `t` (= the command of the previous sample, ideal plant), m.
+    pub x: Vec<f64>,
+}
+
+/// Runs `strategy` in the sampled-data loop on the ideal plant: at `t_n = n/RATE` the
+/// position is the previous command held by a zero-order hold (`x = x_d[n−1]`, ideal position
+/// control), the force is `k_e(t_n)·max(0, x − x_e(t_n))` (eq. 6), the strategy reads
+/// `(f_e, x, f_r(t_n))` in f32 and commands `x_d[n]`. Starts at `initial_command(f_r(0))`,
+/// i.e. at rest at `x_r(0)`, as the reference does. Records every [`DECIMATION`]-th sample.
+pub fn run_ideal<S: Strategy>(strategy: &S, problem: &ReferenceProblem) -> Sampled {
+    run_ideal_at(strategy, problem, RATE)
+}
+
+/// [`run_ideal`] at another control rate `rate` (Hz, a multiple of 1 kHz; the strategy must
+/// be configured for the period `1/rate`), still recording on the 1 ms grid.
+pub fn run_ideal_at<S: Strategy>(strategy: &S, problem: &ReferenceProblem, rate: u32) -> Sampled {
+    let decimation = (rate / 1000).max(1) as usize;
+    let n = (problem.duration * f64::from(rate)).round() as usize;
+    let mut state = S::State::default();
+    let mut x = f64::from(strategy.initial_command(problem.f_r.at(0.0) as f32).x_d);
+    let mut out = Sampled::default();
+    for i in 0..=n {
+        let t = i as f64 / f64::from(rate);
+        let pen = x - problem.x_e.at(t);
+        let f_e = if pen > 0.0 {
+            problem.k_e.at(t) * pen
+        } else {
+            0.0
+        };
+        if i % decimation == 0 {
+            out.t.push(t);
+            out.f_e.push(f_e);
+            out.x.push(x);
+        }
+        let cmd = strategy.step(
+            &mut state,
+            Sample {
+                f_e: f_e as f32,
+                x: x as f32,
+                f_r: problem.f_r.at(t) as f32,
+            },
+        );
+        x = f64::from(cmd.x_d);
+    }
+    out
+}
+
+/// The paper surface whose FOAIC gains a scenario uses (the robustness runs use the plane's).
+pub fn surface(scenario: &str) -> PaperSurface {
+    match scenario.split('-').next() {
+        Some("incline") => PaperSurface::Incline,
+        Some("sine") => PaperSurface::Sine,
+        Some("complex") => PaperSurface::Complex,
+        _ => PaperSurface::Plane,
+    }
+}
+
+/// Runs the f32 core's `kind` with the `foaic::paper` configuration on `scenario`.
+///
+/// # Errors
+/// An unknown scenario or a configuration the core rejects.
+pub fn run_core(kind: StrategyKind, scenario: &str) -> Result<Sampled> {
+    let problem = scenarios::problem(scenario, kind, IntegralRealization::Split)?;
+    let bad = |e: foaic::ConfigError| anyhow!("core rejects the paper configuration: {e}");
+    Ok(match kind {
+        StrategyKind::Cic => run_ideal(&Cic::new(&paper::cic()).map_err(bad)?, &problem),
+        StrategyKind::Aic => run_ideal(&Aic::new(&paper::aic()).map_err(bad)?, &problem),
+        StrategyKind::Vic => run_ideal(&Vic::new(&paper::vic()).map_err(bad)?, &problem),
+        StrategyKind::Foaic => run_ideal(
+            &Foaic::<5>::new(&paper::foaic(surface(scenario))).map_err(bad)?,
+            &problem,
+        ),
+    })
+}
+
+/// The fixture file name of `kind` (`foaic` is the split integral, the core's default).
+pub fn variant(kind: StrategyKind) -> &'static str {
+    kind.name()
+}
+
+/// Figures of one run against its fixture.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Conformance {
+    /// Force deviation, N.
+    pub f_e: Deviation,
+    /// Position deviation, m.
+    pub x_d: Deviation,
+    /// Force scale: max |f_r| over the run, N.
+    pub f_scale: f64,
+    /// Position scale: max |f_r| / min k_e, m.
+    pub x_scale: f64,
+}
+
+impl Conformance {
+    /// Force rms as a percentage of the force scale.
+    pub fn f_rms_pct(&self) -> f64 {
+        100.0 * self.f_e.rms / self.f_scale
+    }
+
+    /// Force max (after the settle window) as a percentage of the force scale.
+    pub fn f_max_pct(&self) -> f64 {
+        100.0 * self.f_e.max / self.f_scale
+    }
+}
+
+/// Compares `run` with the fixture rows of the same scenario: `max` after `settle` seconds,
+/// and the grid points within `switch_skip` seconds after a step of `f_r` left out of both
+/// figures (see `switch_skip_reason` in `tolerances.toml`).
+///
+/// # Errors
+/// Grids that differ (length or time stamps beyond 1 µs).
+pub fn compare(
+    run: &Sampled,
+    rows: &[Row],
+    problem: &ReferenceProblem,
+    settle: f64,
+    switch_skip: f64,
+) -> Result<Conformance> {
+    anyhow::ensure!(
+        run.t.len() == rows.len(),
+        "run has {} samples, fixture {}",
+        run.t.len(),
+        rows.len()
+    );
+    if let Some((a, r)) = run.t.iter().zip(rows).find(|(a, r)| (*a - r.t).abs() > 1e-6) {
+        anyhow::bail!("grids differ: run t = {a}, fixture t = {}", r.t);
+    }
+    let switches = problem.f_r.breakpoints();
+    let kept = |t: f64| !switches.iter().any(|s| t >= *s && t < s + switch_skip);
+    let keep: Vec<bool> = rows.iter().map(|r| kept(r.t)).collect();
+    let pick = |v: &mut dyn Iterator<Item = f64>| -> Vec<f64> {
+        v.zip(&keep).filter(|(_, k)| **k).map(|(x, _)| x).collect()
+    };
+    let t = pick(&mut rows.iter().map(|r| r.t));
+    let f_ref = pick(&mut rows.iter().map(|r| r.f_e));
+    let x_ref = pick(&mut rows.iter().map(|r| r.x_d));
+    let f_run = pick(&mut run.f_e.iter().copied());
+    let x_run = pick(&mut run.x.iter().copied());
+    let f_scale = rows.iter().map(|r| r.f_r.abs()).fold(0.0, f64::max);
+    let k_min = t
+        .iter()
+        .map(|t| problem.k_e.at(*t))
+        .fold(f64::INFINITY, f64::min);
+    Ok(Conformance {
+        f_e: deviation(&t, &f_ref, &f_run, settle)?,
+        x_d: deviation(&t, &x_ref, &x_run, settle)?,
+        f_scale,
+        x_scale: f_scale / k_min,
+    })
+}
+
+/// The tolerance file.
+///
+/// # Errors
+/// A missing or invalid file.
+pub fn tolerances() -> Result<Tolerances> {
+    Tolerances::read(&fixture::fixtures_dir().join("tolerances.toml"))
+}
+
+/// Reads the ideal-plant fixture of `scenario` × `variant`.
+///
+/// # Errors
+/// A missing or malformed file.
+pub fn ideal_fixture(scenario: &str, variant: &str) -> Result<Vec<Row>> {
+    fixture::read(&fixture::ideal_path(
+        &fixture::fixtures_dir(),
+        scenario,
+        variant,
+    ))
+    .with_context(|| format!("fixture {scenario}.{variant}"))
+}
+
+/// Checks `c` for run `name` (`ideal/<scenario>.<strategy>`) against the tolerances; returns
+/// the violations as sentences (empty when it passes).
+///
+/// # Errors
+/// A tolerance file without `f_e` or `x_d`.
+pub fn violations(tol: &Tolerances, name: &str, c: &Conformance) -> Result<Vec<String>> {
+    let mut out = Vec::new();
+    for (signal, dev, scale, unit) in [
+        ("f_e", c.f_e, c.f_scale, "N"),
+        ("x_d", c.x_d, c.x_scale, "m"),
+    ] {
+        let st = tol.signal(signal)?;
+        let exc = tol.exception(name, signal);
+        let rms_rel = exc.and_then(|e| e.rms_rel).unwrap_or(st.rms.rel);
+        let max_rel = exc.and_then(|e| e.max_rel).unwrap_or(st.max.rel);
+        let rms_lim = st.rms.abs + rms_rel * scale;
+        let max_lim = st.max.abs + max_rel * scale;
+        // `!(a <= b)` so that NaN fails.
+        if !(dev.rms <= rms_lim) {
+            out.push(format!(
+                "{name} {signal}: rms {:.3e} {unit} > {:.3e} {unit}",
+                dev.rms, rms_lim
+            ));
+        }
+        if !(dev.max <= max_lim) {
+            out.push(format!(
+                "{name} {signal}: max {:.3e} {unit} at {:.3} s > {:.3e} {unit}",
+                dev.max, dev.t_max, max_lim
+            ));
+        }
+    }
+    Ok(out)
+}
+
+/// `foaic::paper::foaic(surface)` with the two safety bounds that bind in the paper's
+/// scenarios widened so they do not: the impedance's `|Δẋ| ≤ 1 m/s` (FOAIC's continuous law
+/// reaches 1.4–5.9 m/s for about a millisecond at contact and at Table 1's steps, because
+/// `k_d D^μ` of a step of `Δf` starts at `k_d ω_h^μ Δf`) raised to 100 m/s, and the FOPID
+/// output limit ±2000 N (the law reaches 3810 N at Table 1's stiffness and position steps)
+/// raised to ±1e6 N. Everything else as in the paper configuration.
+pub fn foaic_unbounded(surface: PaperSurface) -> foaic::strategy::FoaicConfig {
+    let mut c = paper::foaic(surface);
+    c.impedance.max_velocity = 100.0;
+    c.fopid.output_limits = (-1e6, 1e6);
+    c
+}

@@ -14,12 +14,14 @@ use super::problem::IntegralRealization;
 use super::scenarios::{self, StrategyKind};
 use super::solve::{solve, SolverSettings, Trace};
 
-/// The strategy variants that get a fixture, with their file-name suffix.
+/// The strategy variants that get a fixture, with their file-name suffix. `foaic` uses the
+/// split integral `(1/s)·s^(1−λ)` (FOMCON's, and the core's default); `foaic-literal` the
+/// Oustaloup of `s^−λ` itself.
 pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 5] = [
     ("cic", StrategyKind::Cic, IntegralRealization::Split),
     ("aic", StrategyKind::Aic, IntegralRealization::Split),
     ("vic", StrategyKind::Vic, IntegralRealization::Split),
-    ("foaic-split", StrategyKind::Foaic, IntegralRealization::Split),
+    ("foaic", StrategyKind::Foaic, IntegralRealization::Split),
     ("foaic-literal", StrategyKind::Foaic, IntegralRealization::Literal),
 ];
 

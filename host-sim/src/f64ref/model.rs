@@ -59,6 +59,8 @@ pub struct Observation {
     pub x_e_hat: f64,
     /// Impedance input `u`, N.
     pub u: f64,
+    /// Rate of the impedance correction `Δẋ`, m/s.
+    pub dx_rate: f64,
 }
 
 /// The continuous closed loop of one [`ReferenceProblem`].
@@ -231,6 +233,7 @@ impl ClosedLoop {
             k_e_hat: k_hat,
             x_e_hat: x_hat,
             u,
+            dx_rate: y[DV],
         }
     }
 }

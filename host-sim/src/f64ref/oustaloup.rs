@@ -102,6 +102,34 @@ impl OustaloupContinuous {
         self.gain * v
     }
 
+    /// Exact response at `t ≥ 0` to a unit step (`ramp = false`) or unit ramp (`ramp = true`)
+    /// applied at t = 0 from rest, by partial fractions of `G(s)/s`:
+    /// `K [r_0 + Σ r_k e^(−ω_k t)]`, `r_0 = Π ω'_j/ω_j`,
+    /// `r_k = Π_j (ω'_j − ω_k) / (−ω_k Π_{j≠k} (ω_j − ω_k))`; the ramp integrates it.
+    /// Needs distinct poles (always true for eq. 33).
+    pub fn response_to(&self, t: f64, ramp: bool) -> f64 {
+        let r0: f64 = self.zeros.iter().zip(&self.poles).map(|(z, p)| z / p).product();
+        let mut y = if ramp { r0 * t } else { r0 };
+        for (k, pk) in self.poles.iter().enumerate() {
+            let num: f64 = self.zeros.iter().map(|z| z - pk).product();
+            let den: f64 = -pk
+                * self
+                    .poles
+                    .iter()
+                    .enumerate()
+                    .filter(|(j, _)| *j != k)
+                    .map(|(_, pj)| pj - pk)
+                    .product::<f64>();
+            let rk = num / den;
+            y += if ramp {
+                rk * (1.0 - (-pk * t).exp()) / pk
+            } else {
+                rk * (-pk * t).exp()
+            };
+        }
+        self.gain * y
+    }
+
     /// Frequency response `G(jω)` as (magnitude, phase in rad).
     pub fn response(&self, omega: f64) -> (f64, f64) {
         let mut mag = self.gain.abs();

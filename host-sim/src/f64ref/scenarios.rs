@@ -70,10 +70,11 @@ pub const ESTIMATOR: Estimator = Estimator {
     eta2: 13.0,
 };
 
-/// VIC's adaptation rate `σ` (per sample) and the sample period `T` it is defined at.
-/// Reconstruction (the paper gives neither): must equal the core's `foaic::paper` VIC
-/// configuration, see `core/src/strategy/vic.rs`.
-pub const VIC_SIGMA: f64 = 0.002;
+/// VIC's adaptation rate `σ` (per sample). A reconstruction (the paper gives none): the value
+/// of the core's `foaic::paper::VIC_SIGMA`, whose reason is written there. Restated here, not
+/// imported, so the reference stays independent of the core; the conformance tests check the
+/// two agree.
+pub const VIC_SIGMA: f64 = 1e-3;
 /// The sample period of VIC's discrete law, s (the paper's step, 0.2 ms).
 pub const VIC_PERIOD: f64 = 2e-4;
 
@@ -181,8 +182,15 @@ pub fn problem(
             (surface, x_e, Signal::Constant(5000.0), f_r, 5.0)
         }
     };
+    // CIC runs with k = 0, as the paper's Fig. 9a ("when the parameter k_r of CIC is set to 0,
+    // CIC achieves excellent force tracking") and the core's `foaic::paper::cic`; VIC's law
+    // sets k = 0 itself.
+    let impedance = match kind {
+        StrategyKind::Cic => Impedance { k: 0.0, ..IMPEDANCE },
+        _ => IMPEDANCE,
+    };
     Ok(ReferenceProblem {
-        impedance: IMPEDANCE,
+        impedance,
         estimator: ESTIMATOR,
         law: law(kind, surface, integral)?,
         x_e,

@@ -42,13 +42,18 @@ pub struct SignalTolerance {
     pub settle: f64,
     /// Why the max window starts there.
     pub settle_reason: String,
+    /// Width of the window left out of both figures at each step of the desired force f_r, s.
+    pub switch_skip: f64,
+    /// Why.
+    pub switch_skip_reason: String,
 }
 
 /// A run whose figures are allowed to exceed the signal bounds, with the measured reason.
 #[derive(Debug, Clone, Deserialize, PartialEq)]
 #[serde(deny_unknown_fields)]
 pub struct Exception {
-    /// `<plant>/<scenario>.<strategy>`, for example `ideal/sine-constant.cic`.
+    /// `<plant>/<scenario>.<strategy>`, for example `ideal/sine-constant.cic`; one `*` matches
+    /// any run of characters (`ideal/*-step.foaic`).
     pub name: String,
     /// Signal concerned (`f_e` or `x_d`).
     pub signal: String,
@@ -92,10 +97,34 @@ impl Tolerances {
             .with_context(|| format!("tolerances.toml has no [signals.{signal}]"))
     }
 
-    /// The exception for run `name` and `signal`, if one is listed.
+    /// The first exception matching run `name` and `signal`, if one is listed.
     pub fn exception(&self, name: &str, signal: &str) -> Option<&Exception> {
         self.exceptions
             .iter()
-            .find(|e| e.name == name && e.signal == signal)
+            .find(|e| e.signal == signal && matches(&e.name, name))
+    }
+}
+
+/// Whether `name` matches `pattern` (at most one `*`, matching any run of characters).
+fn matches(pattern: &str, name: &str) -> bool {
+    match pattern.split_once('*') {
+        None => pattern == name,
+        Some((head, tail)) => {
+            name.len() >= head.len() + tail.len() && name.starts_with(head) && name.ends_with(tail)
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::matches;
+
+    #[test]
+    fn wildcard_matches_one_run_of_characters() {
+        assert!(matches("ideal/*-step.foaic", "ideal/force-step.foaic"));
+        assert!(!matches("ideal/*-step.foaic", "ideal/force-step.aic"));
+        assert!(!matches("ideal/*-step.foaic", "ideal-unbounded/force-step.foaic"));
+        assert!(matches("ideal/plane-constant.cic", "ideal/plane-constant.cic"));
+        assert!(!matches("ab*ba", "aba"));
     }
 }
