@@ -147,7 +147,12 @@ pub fn compare(
         run.t.len(),
         rows.len()
     );
-    if let Some((a, r)) = run.t.iter().zip(rows).find(|(a, r)| (*a - r.t).abs() > 1e-6) {
+    if let Some((a, r)) = run
+        .t
+        .iter()
+        .zip(rows)
+        .find(|(a, r)| (*a - r.t).abs() > 1e-6)
+    {
         anyhow::bail!("grids differ: run t = {a}, fixture t = {}", r.t);
     }
     let switches = problem.f_r.breakpoints();
@@ -212,14 +217,14 @@ pub fn violations(tol: &Tolerances, name: &str, c: &Conformance) -> Result<Vec<S
         let max_rel = exc.and_then(|e| e.max_rel).unwrap_or(st.max.rel);
         let rms_lim = st.rms.abs + rms_rel * scale;
         let max_lim = st.max.abs + max_rel * scale;
-        // `!(a <= b)` so that NaN fails.
-        if !(dev.rms <= rms_lim) {
+        // NaN fails.
+        if dev.rms.is_nan() || dev.rms > rms_lim {
             out.push(format!(
                 "{name} {signal}: rms {:.3e} {unit} > {:.3e} {unit}",
                 dev.rms, rms_lim
             ));
         }
-        if !(dev.max <= max_lim) {
+        if dev.max.is_nan() || dev.max > max_lim {
             out.push(format!(
                 "{name} {signal}: max {:.3e} {unit} at {:.3} s > {:.3e} {unit}",
                 dev.max, dev.t_max, max_lim
@@ -229,12 +234,12 @@ pub fn violations(tol: &Tolerances, name: &str, c: &Conformance) -> Result<Vec<S
     Ok(out)
 }
 
-/// `foaic::paper::foaic(surface)` with the two safety bounds that bind in the paper's
-/// scenarios widened so they do not: the impedance's `|Δẋ| ≤ 1 m/s` (FOAIC's continuous law
-/// reaches 1.4–5.9 m/s for about a millisecond at contact and at Table 1's steps, because
-/// `k_d D^μ` of a step of `Δf` starts at `k_d ω_h^μ Δf`) raised to 100 m/s, and the FOPID
-/// output limit ±2000 N (the law reaches 3810 N at Table 1's stiffness and position steps)
-/// raised to ±1e6 N. Everything else as in the paper configuration.
+/// `foaic::paper::foaic(surface)` with its two safety bounds widened so they cannot bind:
+/// the impedance's `|Δẋ| ≤ 1 m/s` raised to 100 m/s (the continuous law, with the presets'
+/// 100 rad/s derivative roll-off, reaches 0.30–0.36 m/s at contact and 1.15–1.18 m/s for about
+/// a millisecond after Table 1's stiffness and position steps) and the FOPID output limit
+/// ±2000 N raised to ±1e6 N (the law peaks at 366 N). Everything else as in the preset: the
+/// difference from the preset isolates what the bounds do.
 pub fn foaic_unbounded(surface: PaperSurface) -> foaic::strategy::FoaicConfig {
     let mut c = paper::foaic(surface);
     c.impedance.max_velocity = 100.0;

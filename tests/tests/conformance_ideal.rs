@@ -53,7 +53,11 @@ fn table(
 #[test]
 fn paper_configurations_match_the_continuous_reference_on_the_ideal_plant() -> Result<()> {
     let failures = table("ideal", &StrategyKind::ALL, run_core)?;
-    assert!(failures.is_empty(), "beyond tolerance:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "beyond tolerance:\n{}",
+        failures.join("\n")
+    );
     Ok(())
 }
 
@@ -68,7 +72,11 @@ fn foaic_law_without_binding_safety_bounds_matches_the_reference() -> Result<()>
             scenarios::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
         Ok(run_ideal(&strategy, &problem))
     })?;
-    assert!(failures.is_empty(), "beyond tolerance:\n{}", failures.join("\n"));
+    assert!(
+        failures.is_empty(),
+        "beyond tolerance:\n{}",
+        failures.join("\n")
+    );
     Ok(())
 }
 
@@ -117,7 +125,20 @@ fn foaic_post_step_transient_is_discretization() -> Result<()> {
 fn reference_restates_the_core_s_unstated_choices() {
     // The reference restates (not imports) the choices the paper leaves open; they must agree
     // with the core's, or the comparison would measure a different design.
-    assert_eq!(scenarios::VIC_SIGMA as f32, foaic::paper::VIC_SIGMA, "VIC sigma");
+    assert_eq!(
+        scenarios::VIC_SIGMA as f32,
+        foaic::paper::VIC_SIGMA,
+        "VIC sigma"
+    );
     assert_eq!(scenarios::VIC_PERIOD as f32, foaic::paper::SAMPLE_PERIOD);
-    assert_eq!(foaic::paper::cic().impedance.k, 0.0, "CIC runs with k = 0 in both");
+    assert_eq!(
+        foaic::paper::cic().impedance.k,
+        0.0,
+        "CIC runs with k = 0 in both"
+    );
+    assert_eq!(
+        scenarios::FOAIC_DERIVATIVE_ROLLOFF as f32,
+        foaic::paper::FOAIC_DERIVATIVE_ROLLOFF,
+        "FOAIC derivative roll-off"
+    );
 }

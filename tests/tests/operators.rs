@@ -8,11 +8,18 @@
 use anyhow::{anyhow, Result};
 use foaic::fractional::{
     FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, IntegralRealization,
-    Oustaloup, OustaloupConfig, OustaloupState,
+    Oustaloup, OustaloupConfig, OustaloupState, OustaloupStateF64,
 };
 use foaic_sim::f64ref::{oracles, OustaloupBand, OustaloupContinuous};
 
 const T: f64 = 2e-4;
+
+/// A stateful operator stepped one sample at a time.
+type Stepper = Box<dyn FnMut(f64) -> f64>;
+/// A response as a function of time.
+type Response = Box<dyn Fn(f64) -> f64>;
+/// name, operator, ramp input?, rounding override, approximation override.
+type Case = (&'static str, Op, bool, Option<f64>, Option<f64>);
 const STEPS: usize = 25_000; // 5 s
 
 /// The operators under test.
@@ -32,6 +39,11 @@ struct Errors {
     approximation: f64,
 }
 
+/// True when `value` exceeds `bound` or is NaN.
+fn fails(value: f64, bound: f64) -> bool {
+    value.is_nan() || value > bound
+}
+
 fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / b.abs()
 }
@@ -41,12 +53,15 @@ fn measure(op: Op, ramp: bool) -> Result<Errors> {
     let band = OustaloupBand::default();
     let bad = |e: foaic::ConfigError| anyhow!("core rejects {op:?}: {e}");
     // Core in f32 and in f64 (same coefficients), and the exact continuous response and oracle.
-    let (mut core32, mut core64): (Box<dyn FnMut(f64) -> f64>, Box<dyn FnMut(f64) -> f64>);
-    let (exact, oracle): (Box<dyn Fn(f64) -> f64>, Box<dyn Fn(f64) -> f64>);
+    let (mut core32, mut core64): (Stepper, Stepper);
+    let (exact, oracle): (Response, Response);
     match op {
         Op::Derivative(mu) => {
             let d = Oustaloup::<5>::new(&OustaloupConfig::new(mu, T as f32)).map_err(bad)?;
-            let (mut s32, mut x64) = (OustaloupState::<5>::default(), [0.0; 5]);
+            let (mut s32, mut x64) = (
+                OustaloupState::<5>::default(),
+                OustaloupStateF64::<5>::default(),
+            );
             core32 = Box::new(move |u| f64::from(d.step(&mut s32, u as f32)));
             core64 = Box::new(move |u| d.step_f64(&mut x64, u));
             let c = OustaloupContinuous::new(f64::from(mu), band)?;
@@ -62,8 +77,11 @@ fn measure(op: Op, ramp: bool) -> Result<Errors> {
             let mut cfg = FractionalIntegralConfig::new(lambda, T as f32);
             cfg.realization = realization;
             let i = FractionalIntegral::<5>::new(&cfg).map_err(bad)?;
-            let (mut s32, mut x64, mut acc) =
-                (FractionalIntegralState::<5>::default(), [0.0; 5], (0.0, 0.0));
+            let (mut s32, mut x64, mut acc) = (
+                FractionalIntegralState::<5>::default(),
+                OustaloupStateF64::<5>::default(),
+                (0.0, 0.0),
+            );
             core32 = Box::new(move |u| f64::from(i.step(&mut s32, u as f32)));
             core64 = Box::new(move |u| i.step_f64(&mut x64, &mut acc, u));
             let l = f64::from(lambda);
@@ -105,21 +123,52 @@ fn core_operators_against_exact_references_and_oracles() -> Result<()> {
     // Per case: name, operator, ramp input?, and the known exceptions to the general bounds
     // below as (rounding, approximation) overrides; each is the measured figure with about
     // 20 % headroom, for the reason written beside it.
-    let cases: [(&str, Op, bool, Option<f64>, Option<f64>); 7] = [
+    let cases: [Case; 7] = [
         // D^μ of a step decays as t^−μ (203 at the first sample, 0.05 at 5 s): relative to
         // the small late output, the rounding carried by the sections from the large early
-        // samples is 1.22e-3 (measured; 6e-5 absolute). The N = 5 cascade's step response
+        // samples is 1.85e-3 (measured with the per-section forms of core commit df5573a;
+        // 1.22e-3 with the single form before it). The N = 5 cascade's step response
         // oscillates around t^−0.8/Γ(0.2) by up to 16.5 % (measured; the 0.5 dB / 5° ripple
         // of 1.2 pole-zero pairs per decade, seen in time on a decaying signal), which is the
         // approximation the paper's design accepts: stated, not fixed.
-        ("D^0.8 step", Op::Derivative(0.8), false, Some(1.5e-3), Some(0.2)),
+        (
+            "D^0.8 step",
+            Op::Derivative(0.8),
+            false,
+            Some(2.2e-3),
+            Some(0.2),
+        ),
         ("D^0.8 ramp", Op::Derivative(0.8), true, None, None),
         // The same ripple at μ = 0.5: 8.0 % measured.
         ("D^0.5 step", Op::Derivative(0.5), false, None, Some(0.1)),
-        ("D^-0.5 split step", Op::Integral(0.5, IntegralRealization::Split), false, None, None),
-        ("D^-0.8 split step", Op::Integral(0.8, IntegralRealization::Split), false, None, None),
-        ("D^-0.5 literal step", Op::Integral(0.5, IntegralRealization::Literal), false, None, None),
-        ("D^-0.5 literal ramp", Op::Integral(0.5, IntegralRealization::Literal), true, None, None),
+        (
+            "D^-0.5 split step",
+            Op::Integral(0.5, IntegralRealization::Split),
+            false,
+            None,
+            None,
+        ),
+        (
+            "D^-0.8 split step",
+            Op::Integral(0.8, IntegralRealization::Split),
+            false,
+            None,
+            None,
+        ),
+        (
+            "D^-0.5 literal step",
+            Op::Integral(0.5, IntegralRealization::Literal),
+            false,
+            None,
+            None,
+        ),
+        (
+            "D^-0.5 literal ramp",
+            Op::Integral(0.5, IntegralRealization::Literal),
+            true,
+            None,
+            None,
+        ),
     ];
     let mut out = String::from(
         "max relative error over t in [0.1, 5] s (T = 0.2 ms, N = 5, [1e-3, 1e3] rad/s)\n\
@@ -135,18 +184,24 @@ fn core_operators_against_exact_references_and_oracles() -> Result<()> {
         // Rounding: f32 carries 6e-8 relative per operation; the slow sections integrate it
         // over 25 000 samples. 1e-3 is the budget that keeps it a tenth of the 1 % force goal.
         let rounding = rounding_exc.unwrap_or(1e-3);
-        if !(e.rounding <= rounding) {
-            failures.push(format!("{name}: rounding {:.2e} > {rounding:.1e}", e.rounding));
+        if fails(e.rounding, rounding) {
+            failures.push(format!(
+                "{name}: rounding {:.2e} > {rounding:.1e}",
+                e.rounding
+            ));
         }
         // Discretization: Tustin at ωT ≤ 0.15 for the fastest corner (758 rad/s) warps the
         // response by well under 1 % after 0.1 s (numerics.md); 5e-3 is half the force goal.
-        if !(e.discretization <= 5e-3) {
-            failures.push(format!("{name}: discretization {:.2e} > 5e-3", e.discretization));
+        if fails(e.discretization, 5e-3) {
+            failures.push(format!(
+                "{name}: discretization {:.2e} > 5e-3",
+                e.discretization
+            ));
         }
         // Approximation: numerics.md measured the N = 5 band within a few percent of the
         // oracles for t in [0.1, 10] s; 6 % is that figure, not a fit to this run.
         let approximation = approximation_exc.unwrap_or(6e-2);
-        if !(e.approximation <= approximation) {
+        if fails(e.approximation, approximation) {
             failures.push(format!(
                 "{name}: approximation {:.2e} > {approximation:.1e}",
                 e.approximation

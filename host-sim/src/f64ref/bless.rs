@@ -22,7 +22,11 @@ pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 5] = [
     ("aic", StrategyKind::Aic, IntegralRealization::Split),
     ("vic", StrategyKind::Vic, IntegralRealization::Split),
     ("foaic", StrategyKind::Foaic, IntegralRealization::Split),
-    ("foaic-literal", StrategyKind::Foaic, IntegralRealization::Literal),
+    (
+        "foaic-literal",
+        StrategyKind::Foaic,
+        IntegralRealization::Literal,
+    ),
 ];
 
 /// The reference trace of `scenario` × variant `variant` (a name of [`VARIANTS`]).

@@ -27,12 +27,15 @@ pub struct Row {
 
 /// The fixtures folder of the workspace (`<workspace>/fixtures`).
 pub fn fixtures_dir() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..").join("fixtures")
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("..")
+        .join("fixtures")
 }
 
 /// Path of the ideal-plant fixture of `scenario` × `strategy` under `dir`.
 pub fn ideal_path(dir: &Path, scenario: &str, strategy: &str) -> PathBuf {
-    dir.join("ideal").join(format!("{scenario}.{strategy}.csv.gz"))
+    dir.join("ideal")
+        .join(format!("{scenario}.{strategy}.csv.gz"))
 }
 
 /// Formats one row. Resolution: 1 ms, 0.1 mN, 10 µN, 1 nm (= 5 µN at k_e = 5000 N/m);
@@ -120,7 +123,12 @@ pub fn read(path: &Path) -> Result<Vec<Row>> {
             .collect::<Result<_, _>>()
             .with_context(|| format!("{} line {}: `{line}`", path.display(), i + 2))?;
         let [t, f_r, f_e, x_d] = v[..] else {
-            bail!("{} line {}: expected 4 columns, found {}", path.display(), i + 2, v.len());
+            bail!(
+                "{} line {}: expected 4 columns, found {}",
+                path.display(),
+                i + 2,
+                v.len()
+            );
         };
         out.push(Row { t, f_r, f_e, x_d });
     }

@@ -70,7 +70,8 @@ mod tests {
     fn gl_matches_the_analytic_oracles() {
         // h = 1 ms over 2 s: GL is first order, the error at t >= 0.1 s stays below 1 %.
         let h = 1e-3;
-        let cases: [(f64, bool, fn(f64, f64) -> f64); 4] = [
+        type Oracle = fn(f64, f64) -> f64;
+        let cases: [(f64, bool, Oracle); 4] = [
             (-0.5, false, oracles::integral_of_step),
             (-0.5, true, oracles::integral_of_ramp),
             (0.8, true, oracles::derivative_of_ramp),
@@ -84,7 +85,10 @@ mod tests {
                 let y = op.push(if ramp { t } else { 1.0 });
                 if t >= 0.1 {
                     let want = oracle(order, t);
-                    assert!((y - want).abs() <= 1e-2 * want.abs(), "alpha {alpha} t {t}: {y} vs {want}");
+                    assert!(
+                        (y - want).abs() <= 1e-2 * want.abs(),
+                        "alpha {alpha} t {t}: {y} vs {want}"
+                    );
                 }
             }
         }

@@ -25,15 +25,22 @@ pub struct GlSample {
 /// `D^μ Δf` by GL over the full history (the integral is GL of order −λ itself: the exact
 /// operator, which the two Oustaloup realizations both approximate); `u` held over the step;
 /// the impedance advanced exactly for held `u` (zero-order hold, 2×2 matrix exponential);
-/// the estimator by explicit Euler. First order in `h`: run two steps and extrapolate.
+/// the estimator by explicit Euler; the derivative roll-off, if any, exact for held input
+/// (one step behind, like every other first-order term here). First order in `h`: run two
+/// steps and extrapolate.
 ///
 /// # Errors
 /// A law other than FOAIC, or a non-positive step.
 pub fn run(problem: &ReferenceProblem, h: f64, record_every: usize) -> Result<Vec<GlSample>> {
-    let Law::Foaic { gains, .. } = problem.law else {
+    let Law::Foaic {
+        gains,
+        derivative_rolloff,
+        ..
+    } = problem.law
+    else {
         bail!("the GL loop runs FOAIC only, not {}", problem.law.name());
     };
-    if !(h > 0.0) {
+    if h.is_nan() || h <= 0.0 {
         bail!("step h = {h}: must be > 0");
     }
     let n = (problem.duration / h).round() as usize;
@@ -47,18 +54,31 @@ pub fn run(problem: &ReferenceProblem, h: f64, record_every: usize) -> Result<Ve
     if let Some(x0) = problem.x0 {
         dx = x0 - (x_hat + problem.f_r.at(0.0) / k_hat);
     }
+    let roll_decay = derivative_rolloff.map_or(0.0, |w| (-w * h).exp());
+    let mut roll = 0.0;
     let mut out = Vec::with_capacity(n / record_every.max(1) + 1);
     for step in 0..=n {
         let t = step as f64 * h;
         let f_r = problem.f_r.at(t);
         let x = x_hat + f_r / k_hat + dx;
         let pen = x - problem.x_e.at(t);
-        let f_e = if pen > 0.0 { problem.k_e.at(t) * pen } else { 0.0 };
+        let f_e = if pen > 0.0 {
+            problem.k_e.at(t) * pen
+        } else {
+            0.0
+        };
         if step % record_every.max(1) == 0 {
             out.push(GlSample { t, f_e, x_d: x });
         }
         let df = f_r - f_e;
-        let u = gains.kp * df + gains.ki * op_i.push(df) + gains.kd * op_d.push(df);
+        let d_raw = op_d.push(df);
+        let d_term = match derivative_rolloff {
+            Some(_) => roll,
+            None => d_raw,
+        };
+        let u = gains.kp * df + gains.ki * op_i.push(df) + gains.kd * d_term;
+        // The roll-off ω_r/(s + ω_r), exact for a held input.
+        roll = roll * roll_decay + (1.0 - roll_decay) * d_raw;
         let err = k_hat * (x - x_hat) - f_e;
         let dk = -est.eta1 * x * err;
         let dxe = err / k_hat * (est.eta1 * x * x_hat + est.eta2);
@@ -101,7 +121,10 @@ impl Zoh {
 
     fn step(&self, x: f64, v: f64, u: f64) -> (f64, f64) {
         let [[a, b], [c, d]] = self.phi;
-        (a * x + b * v + self.gamma[0] * u, c * x + d * v + self.gamma[1] * u)
+        (
+            a * x + b * v + self.gamma[0] * u,
+            c * x + d * v + self.gamma[1] * u,
+        )
     }
 }
 

@@ -4,6 +4,11 @@
 //! state-space cascades (eq. 32–33), VIC's variable-damping state, and the unilateral contact
 //! (eq. 6) in a fixed mode per integration segment.
 
+#![allow(
+    clippy::indexing_slicing,
+    reason = "state indices are the constants DX..ROLL, all below OPS <= ClosedLoop::dimension()"
+)]
+
 use anyhow::Result;
 use ode_solvers::{DVector, System};
 
@@ -26,8 +31,10 @@ pub const AUX: usize = 4;
 /// dependence at the wrong instant (measured: `y' = cos 10t` over [0, 1] ends in a spurious
 /// stiffness error, and time-varying surfaces ran at 3e-7 s steps). Autonomous, it is exact.
 pub const TAU: usize = 5;
+/// Index of the derivative roll-off's state (N), when FOAIC has one.
+pub const ROLL: usize = 6;
 /// First index of the integral operator's cascade states.
-pub const OPS: usize = 6;
+pub const OPS: usize = 7;
 
 /// Which piece of each piecewise signal is active in a segment.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -84,6 +91,7 @@ impl ClosedLoop {
                 gains,
                 band,
                 integral,
+                ..
             } => {
                 let order = match integral {
                     IntegralRealization::Literal => -gains.lambda,
@@ -115,8 +123,14 @@ impl ClosedLoop {
 
     /// Length of the state vector.
     pub fn dimension(&self) -> usize {
-        OPS + self.integral.as_ref().map_or(0, OustaloupContinuous::states)
-            + self.derivative.as_ref().map_or(0, OustaloupContinuous::states)
+        OPS + self
+            .integral
+            .as_ref()
+            .map_or(0, OustaloupContinuous::states)
+            + self
+                .derivative
+                .as_ref()
+                .map_or(0, OustaloupContinuous::states)
     }
 
     /// The state at t = 0: at rest at `x(0)` (default `x_r(0)`), estimates at their initial
@@ -170,14 +184,24 @@ impl ClosedLoop {
         let imp = p.impedance;
 
         let mut scratch = [0.0; 64];
+        let mut roll_rate = 0.0;
         let (u, aux_rate) = match p.law {
             Law::Cic | Law::Aic => (df, 0.0),
             Law::Vic { sigma, period } => (df + imp.b * y[AUX], sigma * df / (imp.b * period)),
             Law::Foaic {
-                gains, integral, ..
+                gains,
+                integral,
+                derivative_rolloff,
+                ..
             } => {
-                let ni = self.integral.as_ref().map_or(0, OustaloupContinuous::states);
-                let nd = self.derivative.as_ref().map_or(0, OustaloupContinuous::states);
+                let ni = self
+                    .integral
+                    .as_ref()
+                    .map_or(0, OustaloupContinuous::states);
+                let nd = self
+                    .derivative
+                    .as_ref()
+                    .map_or(0, OustaloupContinuous::states);
                 let ys = y.as_slice();
                 let wi = ys.get(OPS..OPS + ni).unwrap_or(&[]);
                 let wd = ys.get(OPS + ni..OPS + ni + nd).unwrap_or(&[]);
@@ -195,8 +219,15 @@ impl ClosedLoop {
                     IntegralRealization::Literal => (op_i, 0.0),
                     IntegralRealization::Split => (y[AUX], op_i),
                 };
+                let d_term = match derivative_rolloff {
+                    Some(w) => {
+                        roll_rate = w * (op_d - y[ROLL]);
+                        y[ROLL]
+                    }
+                    None => op_d,
+                };
                 (
-                    gains.kp * df + gains.ki * int_term + gains.kd * op_d,
+                    gains.kp * df + gains.ki * int_term + gains.kd * d_term,
                     aux_rate,
                 )
             }
@@ -214,6 +245,7 @@ impl ClosedLoop {
             }
             dy[AUX] = aux_rate;
             dy[TAU] = 1.0;
+            dy[ROLL] = roll_rate;
             let n_ops = self.dimension() - OPS;
             for (d, s) in dy
                 .as_mut_slice()
@@ -262,7 +294,8 @@ impl Segment<'_> {
 
 impl System<f64, DVector<f64>> for Segment<'_> {
     fn system(&self, _t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
-        self.lp.evaluate(y[TAU], y, self.pieces, self.contact, Some(dy));
+        self.lp
+            .evaluate(y[TAU], y, self.pieces, self.contact, Some(dy));
     }
 
     fn solout(&mut self, _t: f64, y: &DVector<f64>, _dy: &DVector<f64>) -> bool {

@@ -52,7 +52,10 @@ impl OustaloupContinuous {
     /// # Errors
     /// A non-finite `alpha`, `|alpha| ≥ 2`, `ω_b ≤ 0`, `ω_h ≤ ω_b` or `N = 0`.
     pub fn new(alpha: f64, band: OustaloupBand) -> Result<Self> {
-        ensure!(alpha.is_finite() && alpha.abs() < 2.0, "alpha = {alpha}: need |alpha| < 2");
+        ensure!(
+            alpha.is_finite() && alpha.abs() < 2.0,
+            "alpha = {alpha}: need |alpha| < 2"
+        );
         ensure!(
             band.omega_b.is_finite() && band.omega_b > 0.0,
             "omega_b = {}: must be > 0",
@@ -108,7 +111,12 @@ impl OustaloupContinuous {
     /// `r_k = Π_j (ω'_j − ω_k) / (−ω_k Π_{j≠k} (ω_j − ω_k))`; the ramp integrates it.
     /// Needs distinct poles (always true for eq. 33).
     pub fn response_to(&self, t: f64, ramp: bool) -> f64 {
-        let r0: f64 = self.zeros.iter().zip(&self.poles).map(|(z, p)| z / p).product();
+        let r0: f64 = self
+            .zeros
+            .iter()
+            .zip(&self.poles)
+            .map(|(z, p)| z / p)
+            .product();
         let mut y = if ramp { r0 * t } else { r0 };
         for (k, pk) in self.poles.iter().enumerate() {
             let num: f64 = self.zeros.iter().map(|z| z - pk).product();
@@ -175,7 +183,12 @@ mod tests {
         let mut dw = vec![0.0; op.states()];
         let y = op.derivative(1.0, &w, &mut dw);
         assert!(dw.iter().all(|d| d.abs() < 1e-9), "{dw:?}");
-        let dc: f64 = op.gain * op.zeros.iter().zip(&op.poles).map(|(z, p)| z / p).product::<f64>();
+        let dc: f64 = op.gain
+            * op.zeros
+                .iter()
+                .zip(&op.poles)
+                .map(|(z, p)| z / p)
+                .product::<f64>();
         assert!((y - dc).abs() < 1e-12 * dc.abs(), "{y} vs {dc}");
         Ok(())
     }

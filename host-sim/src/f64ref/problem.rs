@@ -79,6 +79,9 @@ pub enum Law {
         band: OustaloupBand,
         /// Realization of the integral.
         integral: IntegralRealization,
+        /// Corner `ω_r` (rad/s) of a first-order low-pass `ω_r/(s + ω_r)` on the derivative
+        /// term (not in the paper; the core's `foaic::paper` presets use one), `None` for none.
+        derivative_rolloff: Option<f64>,
     },
 }
 

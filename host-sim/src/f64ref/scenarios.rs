@@ -75,6 +75,10 @@ pub const ESTIMATOR: Estimator = Estimator {
 /// imported, so the reference stays independent of the core; the conformance tests check the
 /// two agree.
 pub const VIC_SIGMA: f64 = 1e-3;
+/// Corner of the first-order roll-off on FOAIC's derivative term, rad/s: not in the paper; the
+/// core's `foaic::paper::FOAIC_DERIVATIVE_ROLLOFF` (its reasons are written there), restated.
+pub const FOAIC_DERIVATIVE_ROLLOFF: f64 = 100.0;
+
 /// The sample period of VIC's discrete law, s (the paper's step, 0.2 ms).
 pub const VIC_PERIOD: f64 = 2e-4;
 
@@ -110,6 +114,7 @@ pub fn law(kind: StrategyKind, surface: &str, integral: IntegralRealization) -> 
             gains: foaic_gains(surface)?,
             band: OustaloupBand::default(),
             integral,
+            derivative_rolloff: Some(FOAIC_DERIVATIVE_ROLLOFF),
         },
     })
 }
@@ -186,7 +191,10 @@ pub fn problem(
     // CIC achieves excellent force tracking") and the core's `foaic::paper::cic`; VIC's law
     // sets k = 0 itself.
     let impedance = match kind {
-        StrategyKind::Cic => Impedance { k: 0.0, ..IMPEDANCE },
+        StrategyKind::Cic => Impedance {
+            k: 0.0,
+            ..IMPEDANCE
+        },
         _ => IMPEDANCE,
     };
     Ok(ReferenceProblem {

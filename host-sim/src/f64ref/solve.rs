@@ -2,6 +2,11 @@
 //! tight tolerance, restarted at every output instant, at every discontinuity of the
 //! environment or task, and at every contact switch, which it locates by bisection.
 
+#![allow(
+    clippy::indexing_slicing,
+    reason = "state indices are the constants DX..ROLL, all below OPS <= ClosedLoop::dimension()"
+)]
+
 use anyhow::{anyhow, bail, Result};
 use ode_solvers::{DVector, Dop853, OutputType};
 
@@ -23,8 +28,9 @@ pub struct SolverSettings {
 }
 
 impl Default for SolverSettings {
-    /// rtol 1e-10, atol 1e-12, 1 ms grid, events to 1e-12 s. Halving the tolerances by
-    /// two decades changes the force by less than 1e-7 N (test `tolerance_is_converged`).
+    /// rtol 1e-10, atol 1e-12, 1 ms grid, events to 1e-12 s. Tightening both tolerances by
+    /// two decades changes the force by at most 3e-11 N (measured on sine-constant, AIC and
+    /// FOAIC; test `tolerance_is_converged`).
     fn default() -> Self {
         Self {
             rtol: 1e-10,
@@ -213,3 +219,40 @@ fn run(
     Ok((solver.x_out().clone(), solver.y_out().clone()))
 }
 
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::f64ref::scenarios::{self, StrategyKind};
+    use crate::f64ref::IntegralRealization;
+
+    #[test]
+    fn tolerance_is_converged() -> Result<()> {
+        // The fixtures' tolerance (rtol 1e-10) against two decades tighter, on a moving surface
+        // with a contact event, for the plain and the fractional law.
+        for kind in [StrategyKind::Aic, StrategyKind::Foaic] {
+            let mut p = scenarios::problem("sine-constant", kind, IntegralRealization::Split)?;
+            p.duration = 1.0;
+            let a = solve(&p, SolverSettings::default())?;
+            let tight = SolverSettings {
+                rtol: 1e-12,
+                atol: 1e-14,
+                ..SolverSettings::default()
+            };
+            let b = solve(&p, tight)?;
+            let worst = a
+                .f_e()
+                .iter()
+                .zip(b.f_e())
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            println!(
+                "{}: max |f_e(1e-10) - f_e(1e-12)| = {worst:.2e} N",
+                kind.name()
+            );
+            // 1e-7 N is 1e-6 of the tightest tolerance of tolerances.toml (60 mN).
+            assert!(worst < 1e-7, "{}: {worst:e} N", kind.name());
+            assert_eq!(a.contact_events.len(), 1);
+        }
+        Ok(())
+    }
+}

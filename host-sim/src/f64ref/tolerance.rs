@@ -82,8 +82,8 @@ impl Tolerances {
     /// # Errors
     /// A missing file or invalid TOML, naming the file and the key.
     pub fn read(path: &Path) -> Result<Self> {
-        let text = std::fs::read_to_string(path)
-            .with_context(|| format!("reading {}", path.display()))?;
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
         toml::from_str(&text).with_context(|| format!("parsing {}", path.display()))
     }
 
@@ -123,8 +123,14 @@ mod tests {
     fn wildcard_matches_one_run_of_characters() {
         assert!(matches("ideal/*-step.foaic", "ideal/force-step.foaic"));
         assert!(!matches("ideal/*-step.foaic", "ideal/force-step.aic"));
-        assert!(!matches("ideal/*-step.foaic", "ideal-unbounded/force-step.foaic"));
-        assert!(matches("ideal/plane-constant.cic", "ideal/plane-constant.cic"));
+        assert!(!matches(
+            "ideal/*-step.foaic",
+            "ideal-unbounded/force-step.foaic"
+        ));
+        assert!(matches(
+            "ideal/plane-constant.cic",
+            "ideal/plane-constant.cic"
+        ));
         assert!(!matches("ab*ba", "aba"));
     }
 }
