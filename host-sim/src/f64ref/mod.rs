@@ -3,6 +3,7 @@
 //! the exact Grünwald–Letnikov operators and their analytic oracles, the paper's scenarios in
 //! this module's own types, and the fixtures (`bless`) with their tolerance file.
 
+pub mod adapter;
 pub mod bless;
 pub mod deviation;
 pub mod fixture;

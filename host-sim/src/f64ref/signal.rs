@@ -36,6 +36,15 @@ pub enum Signal {
     },
     /// Any smooth closure (no discontinuities inside the run).
     Smooth(Arc<dyn Fn(f64) -> f64 + Send + Sync>),
+    /// A piecewise-constant base (as [`Signal::Steps`]) plus a smooth closure.
+    SteppedPlus {
+        /// Switching instants of the base, s, increasing.
+        times: Vec<f64>,
+        /// Base values before the first switch, after it, …
+        values: Vec<f64>,
+        /// The smooth part added to the base.
+        smooth: Arc<dyn Fn(f64) -> f64 + Send + Sync>,
+    },
 }
 
 impl fmt::Debug for Signal {
@@ -50,6 +59,9 @@ impl fmt::Debug for Signal {
                 period,
             } => write!(f, "Sine({offset} + {amplitude} sin(2 pi t / {period}))"),
             Self::Smooth(_) => write!(f, "Smooth(<closure>)"),
+            Self::SteppedPlus { times, values, .. } => {
+                write!(f, "SteppedPlus({times:?}, {values:?} + <closure>)")
+            }
         }
     }
 }
@@ -77,13 +89,23 @@ impl Signal {
                 period,
             } => offset + amplitude * (std::f64::consts::TAU * t / period).sin(),
             Self::Smooth(f) => f(t),
+            Self::SteppedPlus { values, smooth, .. } => {
+                values
+                    .get(piece)
+                    .or(values.last())
+                    .copied()
+                    .unwrap_or(f64::NAN)
+                    + smooth(t)
+            }
         }
     }
 
     /// Index of the piece holding `t` (number of switches at or before `t`).
     pub fn piece(&self, t: f64) -> usize {
         match self {
-            Self::Steps { times, .. } => times.iter().filter(|s| **s <= t).count(),
+            Self::Steps { times, .. } | Self::SteppedPlus { times, .. } => {
+                times.iter().filter(|s| **s <= t).count()
+            }
             _ => 0,
         }
     }
@@ -91,7 +113,7 @@ impl Signal {
     /// The discontinuity instants.
     pub fn breakpoints(&self) -> &[f64] {
         match self {
-            Self::Steps { times, .. } => times,
+            Self::Steps { times, .. } | Self::SteppedPlus { times, .. } => times,
             _ => &[],
         }
     }

@@ -1,0 +1,154 @@
+//! The adapter from the simulator's scenario type ([`crate::scenario::Scenario`], a TOML file
+//! or a built-in) to this module's own [`ReferenceProblem`], so any scenario the simulator runs
+//! can be given its continuous f64 reference on the ideal plant.
+
+use anyhow::{bail, Result};
+use std::sync::Arc;
+
+use super::oustaloup::OustaloupBand;
+use super::problem::{
+    Estimator, FopidGains, Impedance, IntegralRealization, Law, ReferenceProblem,
+};
+use super::scenarios::{StrategyKind, VIC_SIGMA};
+use super::signal::Signal;
+use crate::scenario::{IntegralChoice, Scenario};
+use crate::surface::Schedule;
+
+/// `Schedule` → (switch times, values before/after each switch).
+fn pieces(schedule: &Schedule) -> (Vec<f64>, Vec<f64>) {
+    let times = schedule.steps.iter().map(|s| s.t).collect();
+    let values = std::iter::once(schedule.initial)
+        .chain(schedule.steps.iter().map(|s| s.value))
+        .collect();
+    (times, values)
+}
+
+/// The reference problem of `scenario` for `kind`: its environment, desired force,
+/// controller numbers and duration, on the ideal plant, starting at rest at
+/// `x_r(0) − approach_distance` as the simulator does.
+///
+/// The reference models what the paper's equations hold; it ignores the scenario's sensor
+/// model and fault list (it is the fault-free truth) and the servo section (ideal plant).
+/// CIC runs with `k = 0` (paper, Fig. 9a), VIC with `k = 0` and the scenario's `vic_sigma`
+/// (default [`VIC_SIGMA`]) at the scenario's sample period.
+///
+/// # Errors
+/// A surface with contact damping (eq. 5): the reference holds eq. 6 only.
+pub fn from_scenario(scenario: &Scenario, kind: StrategyKind) -> Result<ReferenceProblem> {
+    let env = &scenario.environment;
+    if env.damping != 0.0 {
+        bail!(
+            "scenario `{}`: surface damping {} N·s/m: the f64 reference models eq. 6 (no damping)",
+            scenario.file.name,
+            env.damping
+        );
+    }
+    let c = &scenario.file.controller;
+    let (x_times, x_values) = pieces(&env.position);
+    let shape = env.shape;
+    let x_e = Signal::SteppedPlus {
+        times: x_times,
+        values: x_values,
+        smooth: Arc::new(move |t| shape.offset(t)),
+    };
+    let (k_times, k_values) = pieces(&env.stiffness);
+    let k_e = Signal::Steps {
+        times: k_times,
+        values: k_values,
+    };
+    let reference = scenario.reference.clone();
+    let (f_times, f_values) = pieces(&reference.base);
+    let f_r = Signal::SteppedPlus {
+        times: f_times,
+        values: f_values,
+        smooth: Arc::new(move |t| reference.at(t) - reference.base.at(t)),
+    };
+    let law = match kind {
+        StrategyKind::Cic => Law::Cic,
+        StrategyKind::Aic => Law::Aic,
+        StrategyKind::Vic => Law::Vic {
+            sigma: c.vic_sigma.unwrap_or(VIC_SIGMA),
+            period: scenario.file.sample_period,
+        },
+        StrategyKind::Foaic => Law::Foaic {
+            gains: FopidGains {
+                kp: c.fopid.kp,
+                ki: c.fopid.ki,
+                kd: c.fopid.kd,
+                lambda: c.fopid.lambda,
+                mu: c.fopid.mu,
+            },
+            band: OustaloupBand {
+                omega_b: c.omega_b,
+                omega_h: c.omega_h,
+                order: 5,
+            },
+            integral: match c.integral {
+                Some(IntegralChoice::Literal) => IntegralRealization::Literal,
+                Some(IntegralChoice::Split) | None => IntegralRealization::Split,
+            },
+            derivative_rolloff: c.derivative_rolloff,
+        },
+    };
+    let k = if matches!(kind, StrategyKind::Cic) {
+        0.0
+    } else {
+        c.k
+    };
+    let estimator = Estimator {
+        x_e0: c.x_e_hat0,
+        k_e0: c.k_e_hat0,
+        eta1: c.eta1,
+        eta2: c.eta2,
+    };
+    let x_r0 = estimator.x_e0 + f_r.at(0.0) / estimator.k_e0;
+    Ok(ReferenceProblem {
+        impedance: Impedance { m: c.m, b: c.b, k },
+        estimator,
+        law,
+        x_e,
+        k_e,
+        f_r,
+        duration: scenario.file.duration,
+        x0: Some(x_r0 - scenario.file.approach_distance),
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::f64ref::scenarios::{self, SCENARIOS};
+    use crate::f64ref::solve::{solve, SolverSettings};
+
+    #[test]
+    fn builtin_scenarios_adapt_to_the_reference_s_own_catalog() -> Result<()> {
+        // Every simulator built-in with a paper name, adapted, gives the same reference run as
+        // this module's own catalog, apart from the start (the simulator may start short of
+        // the surface: `approach_distance`), which is set equal here.
+        for name in SCENARIOS {
+            let Some(scenario) = Scenario::builtin(name) else {
+                bail!("no simulator built-in `{name}`");
+            };
+            let scenario = scenario.map_err(|e| anyhow::anyhow!("{e}"))?;
+            for kind in StrategyKind::ALL {
+                let mut adapted = from_scenario(&scenario, kind)?;
+                let own = scenarios::problem(name, kind, IntegralRealization::Split)?;
+                adapted.x0 = None;
+                adapted.duration = 1.0;
+                let mut own = own;
+                own.duration = 1.0;
+                let settings = SolverSettings::default();
+                let (a, b) = (solve(&adapted, settings)?, solve(&own, settings)?);
+                let worst = a
+                    .f_e()
+                    .iter()
+                    .zip(b.f_e())
+                    .map(|(x, y)| (x - y).abs())
+                    .fold(0.0, f64::max);
+                // Same numbers, same equations: only float evaluation order may differ.
+                assert!(worst < 1e-9, "{name}.{}: {worst:e} N", kind.name());
+            }
+        }
+        Ok(())
+    }
+}
