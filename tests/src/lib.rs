@@ -213,6 +213,10 @@ pub fn violations(tol: &Tolerances, name: &str, c: &Conformance) -> Result<Vec<S
     ] {
         let st = tol.signal(signal)?;
         let exc = tol.exception(name, signal);
+        if let Some(e) = exc.filter(|e| e.skip) {
+            println!("{name} {signal}: not compared: {}", e.reason);
+            continue;
+        }
         let rms_rel = exc.and_then(|e| e.rms_rel).unwrap_or(st.rms.rel);
         let max_rel = exc.and_then(|e| e.max_rel).unwrap_or(st.max.rel);
         let rms_lim = st.rms.abs + rms_rel * scale;

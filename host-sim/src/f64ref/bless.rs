@@ -13,15 +13,26 @@ use super::gl_loop;
 use super::problem::IntegralRealization;
 use super::scenarios::{self, StrategyKind};
 use super::solve::{solve, SolverSettings, Trace};
+use super::two_link;
+use crate::scenario::Scenario;
 
 /// The strategy variants that get a fixture, with their file-name suffix. `foaic` uses the
-/// split integral `(1/s)·s^(1−λ)` (FOMCON's, and the core's default); `foaic-literal` the
-/// Oustaloup of `s^−λ` itself.
-pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 5] = [
+/// split integral `(1/s)·s^(1−λ)` (FOMCON's, and the core's default). [`reference`] also
+/// knows `foaic-literal` (the Oustaloup of `s^−λ` itself), which gets no fixture file to keep
+/// the folder small.
+pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 4] = [
     ("cic", StrategyKind::Cic, IntegralRealization::Split),
     ("aic", StrategyKind::Aic, IntegralRealization::Split),
     ("vic", StrategyKind::Vic, IntegralRealization::Split),
     ("foaic", StrategyKind::Foaic, IntegralRealization::Split),
+];
+
+/// [`VARIANTS`] and the literal-integral FOAIC.
+const ALL_VARIANTS: [(&str, StrategyKind, IntegralRealization); 5] = [
+    VARIANTS[0],
+    VARIANTS[1],
+    VARIANTS[2],
+    VARIANTS[3],
     (
         "foaic-literal",
         StrategyKind::Foaic,
@@ -34,7 +45,7 @@ pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 5] = [
 /// # Errors
 /// An unknown name, or a solver failure.
 pub fn reference(scenario: &str, variant: &str) -> Result<Trace> {
-    let (_, kind, integral) = VARIANTS
+    let (_, kind, integral) = ALL_VARIANTS
         .iter()
         .find(|(n, _, _)| *n == variant)
         .with_context(|| format!("unknown strategy variant `{variant}`"))?;
@@ -94,7 +105,9 @@ pub fn oustaloup_cost(scenario: &str) -> Result<OustaloupCost> {
 /// Scenarios on which the Oustaloup cost is stated.
 pub const COST_SCENARIOS: [&str; 2] = ["plane-constant", "sine-constant"];
 
-/// Regenerates every fixture under `dir` and returns a human-readable summary.
+/// Regenerates every fixture under `dir` (ideal plant: the continuous reference; two-link
+/// plant: the simulator's arm driven by the sampled f64 reference controller, on the
+/// simulator's built-in scenarios of the same names) and returns a human-readable summary.
 ///
 /// # Errors
 /// A solver or I/O failure, naming the run or the file.
@@ -111,6 +124,23 @@ pub fn bless(dir: &Path) -> Result<String> {
                 trace.t.len(),
                 trace.contact_events,
                 trace.work.steps
+            );
+        }
+    }
+    for scenario in scenarios::SCENARIOS {
+        let sim = Scenario::builtin(scenario)
+            .with_context(|| format!("no simulator built-in `{scenario}`"))?
+            .map_err(|e| anyhow::anyhow!("{e}"))?;
+        for kind in StrategyKind::ALL {
+            let rows = two_link::run(&sim, kind, 5)
+                .with_context(|| format!("two-link {scenario}.{}", kind.name()))?;
+            let path = fixture::plant_path(dir, "two-link", scenario, kind.name());
+            fixture::write(&path, &rows)?;
+            let _ = writeln!(
+                summary,
+                "two-link/{scenario}.{}: {} rows",
+                kind.name(),
+                rows.len()
             );
         }
     }

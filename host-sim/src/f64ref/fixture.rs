@@ -34,7 +34,12 @@ pub fn fixtures_dir() -> PathBuf {
 
 /// Path of the ideal-plant fixture of `scenario` × `strategy` under `dir`.
 pub fn ideal_path(dir: &Path, scenario: &str, strategy: &str) -> PathBuf {
-    dir.join("ideal")
+    plant_path(dir, "ideal", scenario, strategy)
+}
+
+/// Path of the fixture of `plant` (`ideal`, `two-link`) × `scenario` × `strategy` under `dir`.
+pub fn plant_path(dir: &Path, plant: &str, scenario: &str, strategy: &str) -> PathBuf {
+    dir.join(plant)
         .join(format!("{scenario}.{strategy}.csv.gz"))
 }
 

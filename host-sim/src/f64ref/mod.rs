@@ -5,6 +5,7 @@
 
 pub mod adapter;
 pub mod bless;
+pub mod controller;
 pub mod deviation;
 pub mod fixture;
 pub mod gl;
@@ -17,6 +18,7 @@ pub mod scenarios;
 pub mod signal;
 pub mod solve;
 pub mod tolerance;
+pub mod two_link;
 
 pub use deviation::{deviation, Deviation};
 pub use oustaloup::{OustaloupBand, OustaloupContinuous};

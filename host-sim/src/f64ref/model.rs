@@ -163,23 +163,31 @@ impl ClosedLoop {
         x - self.problem.x_e.on_piece(pieces.x_e, t)
     }
 
-    /// Evaluates the loop at `(t, y)` with contact mode `contact`; writes `dy` if given.
+    /// Evaluates the loop at `(t, y)` with contact mode `contact`; writes `dy` if given. With
+    /// `held`, the controller alone: the measured `f_e`, `x` and the desired `f_r` are the held
+    /// sample values instead of the ideal plant's (then `contact` is unused).
     pub fn evaluate(
         &self,
         t: f64,
         y: &DVector<f64>,
         pieces: Pieces,
         contact: bool,
+        held: Option<Held>,
         dy: Option<&mut DVector<f64>>,
     ) -> Observation {
         let p = &self.problem;
-        let f_r = p.f_r.on_piece(pieces.f_r, t);
         let x_e = p.x_e.on_piece(pieces.x_e, t);
-        let k_e = p.k_e.on_piece(pieces.k_e, t);
         let (k_hat, x_hat) = (y[KE], y[XE]);
+        let (f_r, x, f_e) = match held {
+            Some(h) => (h.f_r, h.x, h.f_e),
+            None => {
+                let f_r = p.f_r.on_piece(pieces.f_r, t);
+                let k_e = p.k_e.on_piece(pieces.k_e, t);
+                let x = x_hat + f_r / k_hat + y[DX];
+                (f_r, x, if contact { k_e * (x - x_e) } else { 0.0 })
+            }
+        };
         let x_r = x_hat + f_r / k_hat;
-        let x = x_r + y[DX];
-        let f_e = if contact { k_e * (x - x_e) } else { 0.0 };
         let df = f_r - f_e;
         let imp = p.impedance;
 
@@ -259,7 +267,7 @@ impl ClosedLoop {
         Observation {
             f_r,
             f_e,
-            x_d: x,
+            x_d: x_r + y[DX],
             x_r,
             x_e,
             k_e_hat: k_hat,
@@ -267,6 +275,40 @@ impl ClosedLoop {
             u,
             dx_rate: y[DV],
         }
+    }
+}
+
+/// One sample's held controller inputs (zero-order hold), for the sampled f64 reference
+/// controller of [`crate::f64ref::controller`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Held {
+    /// Desired force, N.
+    pub f_r: f64,
+    /// Measured position, m.
+    pub x: f64,
+    /// Measured contact force, N.
+    pub f_e: f64,
+}
+
+/// The controller alone with held inputs, as an `ode_solvers` system.
+#[derive(Debug, Clone, Copy)]
+pub struct HeldSegment<'a> {
+    /// The loop (its controller part is used).
+    pub lp: &'a ClosedLoop,
+    /// The held inputs.
+    pub held: Held,
+}
+
+impl System<f64, DVector<f64>> for HeldSegment<'_> {
+    fn system(&self, _t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
+        self.lp.evaluate(
+            y[TAU],
+            y,
+            Pieces::default(),
+            false,
+            Some(self.held),
+            Some(dy),
+        );
     }
 }
 
@@ -295,7 +337,7 @@ impl Segment<'_> {
 impl System<f64, DVector<f64>> for Segment<'_> {
     fn system(&self, _t: f64, y: &DVector<f64>, dy: &mut DVector<f64>) {
         self.lp
-            .evaluate(y[TAU], y, self.pieces, self.contact, Some(dy));
+            .evaluate(y[TAU], y, self.pieces, self.contact, None, Some(dy));
     }
 
     fn solout(&mut self, _t: f64, y: &DVector<f64>, _dy: &DVector<f64>) -> bool {

@@ -92,7 +92,9 @@ pub fn solve(problem: &ReferenceProblem, settings: SolverSettings) -> Result<Tra
         let pieces = lp.pieces_at(t);
         let contact = lp.penetration(t, y, pieces) > 0.0;
         trace.t.push(t);
-        trace.samples.push(lp.evaluate(t, y, pieces, contact, None));
+        trace
+            .samples
+            .push(lp.evaluate(t, y, pieces, contact, None, None));
     };
     record(0.0, &y, &mut trace);
     for k in 0..n_out {

@@ -61,6 +61,9 @@ pub struct Exception {
     pub rms_rel: Option<f64>,
     /// Replacement max bound (relative part of the scale), if any.
     pub max_rel: Option<f64>,
+    /// The run is not compared at all (its reference is not a reference), if true.
+    #[serde(default)]
+    pub skip: bool,
     /// Why, with the measurement that shows it.
     pub reason: String,
 }

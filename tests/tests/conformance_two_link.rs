@@ -1,0 +1,78 @@
+//! The f32 core (the simulator's configurations of its built-in scenarios, T = 0.2 ms) on the
+//! simulator's two-link arm against the same arm driven by the sampled f64 reference
+//! controller (fixtures/two-link/), per scenario × strategy: max and rms deviation of the true
+//! f_e and of the command x_d printed, failing beyond `fixtures/tolerances.toml`.
+
+use anyhow::{anyhow, Result};
+use foaic_sim::controllers::{self, StrategyKind as SimKind};
+use foaic_sim::f64ref::adapter::from_scenario;
+use foaic_sim::f64ref::fixture::{self, plant_path};
+use foaic_sim::f64ref::scenarios::{StrategyKind, SCENARIOS};
+use foaic_sim::plant::PlantKind;
+use foaic_sim::scenario::Scenario;
+use foaic_tests::{compare, tolerances, violations, Sampled, DECIMATION};
+
+fn sim_kind(kind: StrategyKind) -> SimKind {
+    match kind {
+        StrategyKind::Cic => SimKind::Cic,
+        StrategyKind::Aic => SimKind::Aic,
+        StrategyKind::Vic => SimKind::Vic,
+        StrategyKind::Foaic => SimKind::Foaic,
+    }
+}
+
+#[test]
+fn f32_core_matches_the_f64_reference_controller_on_the_two_link_arm() -> Result<()> {
+    let tol = tolerances()?;
+    let f_tol = tol.signal("f_e")?;
+    let mut failures = Vec::new();
+    let mut out = format!(
+        "\ntwo-link: f32 core vs f64 reference controller (% of max f_r; x in um)\n\
+         {:<18} {:<6} {:>9} {:>9} {:>9} {:>10} {:>10}\n",
+        "scenario", "strat", "f rms %", "f max %", "t max s", "x rms um", "x max um"
+    );
+    for name in SCENARIOS {
+        let scenario = Scenario::builtin(name)
+            .ok_or_else(|| anyhow!("no built-in `{name}`"))?
+            .map_err(|e| anyhow!("{e}"))?;
+        for kind in StrategyKind::ALL {
+            let trace = controllers::run(sim_kind(kind), &scenario, PlantKind::TwoLink)?;
+            let rows: Vec<_> = trace.rows.iter().step_by(DECIMATION).collect();
+            let run = Sampled {
+                t: rows.iter().map(|r| r.t).collect(),
+                f_e: rows.iter().map(|r| r.f_e).collect(),
+                x: rows.iter().map(|r| r.x_d).collect(),
+            };
+            let reference = fixture::read(&plant_path(
+                &fixture::fixtures_dir(),
+                "two-link",
+                name,
+                kind.name(),
+            ))?;
+            let problem = from_scenario(&scenario, kind)?;
+            let c = compare(&run, &reference, &problem, f_tol.settle, f_tol.switch_skip)?;
+            out.push_str(&format!(
+                "{:<18} {:<6} {:>9.4} {:>9.4} {:>9.3} {:>10.3} {:>10.3}\n",
+                name,
+                kind.name(),
+                c.f_rms_pct(),
+                c.f_max_pct(),
+                c.f_e.t_max,
+                1e6 * c.x_d.rms,
+                1e6 * c.x_d.max
+            ));
+            failures.extend(violations(
+                &tol,
+                &format!("two-link/{name}.{}", kind.name()),
+                &c,
+            )?);
+        }
+    }
+    print!("{out}");
+    assert!(
+        failures.is_empty(),
+        "beyond tolerance:\n{}",
+        failures.join("\n")
+    );
+    Ok(())
+}
