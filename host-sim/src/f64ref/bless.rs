@@ -63,6 +63,8 @@ pub struct OustaloupCost {
     pub max: f64,
     /// Instant of the max, s.
     pub t_max: f64,
+    /// max of the same after 1 s (the settled part), N.
+    pub max_after_1s: f64,
     /// rms of `f_e(GL, h) − f_e(GL, h/2)`: the GL discretization error at the coarser step, N.
     pub gl_step_rms: f64,
 }
@@ -91,6 +93,7 @@ pub fn oustaloup_cost(scenario: &str) -> Result<OustaloupCost> {
         .collect();
     let f_ous: Vec<f64> = oustaloup.f_e().into_iter().take(n).collect();
     let d = deviation(&t, &exact, &f_ous, 0.1)?;
+    let late = deviation(&t, &exact, &f_ous, 1.0)?;
     let fc: Vec<f64> = coarse.iter().take(n).map(|s| s.f_e).collect();
     let ff: Vec<f64> = fine.iter().take(n).map(|s| s.f_e).collect();
     let g = deviation(&t, &ff, &fc, 0.1)?;
@@ -98,6 +101,7 @@ pub fn oustaloup_cost(scenario: &str) -> Result<OustaloupCost> {
         rms: d.rms,
         max: d.max,
         t_max: d.t_max,
+        max_after_1s: late.max,
         gl_step_rms: g.rms,
     })
 }
@@ -155,13 +159,14 @@ pub fn bless(dir: &Path) -> Result<String> {
         let _ = writeln!(
             cost,
             "\n[\"{scenario}\"]\nrms = {:.6e}\nmax_after_0_1s = {:.6e}\nt_max = {:.3}\n\
+             max_after_1s = {:.6e}\n\
              gl_step_rms = {:.6e}  # GL(0.2 ms) - GL(0.1 ms): the extrapolation's own scale",
-            c.rms, c.max, c.t_max, c.gl_step_rms
+            c.rms, c.max, c.t_max, c.max_after_1s, c.gl_step_rms
         );
         let _ = writeln!(
             summary,
-            "oustaloup cost {scenario}: rms {:.4e} N, max {:.4e} N at {:.3} s (GL step effect {:.2e} N)",
-            c.rms, c.max, c.t_max, c.gl_step_rms
+            "oustaloup cost {scenario}: rms {:.4e} N, max {:.4e} N at {:.3} s, max after 1 s {:.4e} N (GL step effect {:.2e} N)",
+            c.rms, c.max, c.t_max, c.max_after_1s, c.gl_step_rms
         );
     }
     let path = dir.join("oustaloup-cost.toml");
