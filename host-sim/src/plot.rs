@@ -12,8 +12,9 @@ use plotters::style::FontStyle;
 use std::path::Path;
 use std::sync::Once;
 
-/// Rows kept per trace for plotting (every n-th sample): plenty for a 1200-px-wide figure.
-pub const MAX_POINTS: usize = 4000;
+/// Buckets per trace for plotting (see [`crate::sim::Trace::decimated`]): 1500 buckets, each
+/// drawn with up to five points, for a figure about 1000 px wide.
+pub const MAX_POINTS: usize = 1500;
 
 /// Figure size in pixels (PNG) or user units (SVG).
 const SIZE: (u32, u32) = (1100, 800);
@@ -252,7 +253,7 @@ pub fn run_figure(trace: &Trace, path: &Path) -> Result<()> {
         series: vec![
             Series {
                 label: "f_meas (sensor)".into(),
-                color: RGBColor(170, 170, 170),
+                color: RGBColor(160, 120, 220),
                 dashed: false,
                 points: col(trace, |r| r.f_meas),
             },

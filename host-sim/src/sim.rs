@@ -103,10 +103,39 @@ impl Trace {
         Ok(())
     }
 
-    /// A copy keeping at most about `max_points` rows (every n-th, plus the last), for plots.
-    pub fn decimated(&self, max_points: usize) -> Self {
-        let stride = self.rows.len().div_ceil(max_points.max(1)).max(1);
-        let mut rows: Vec<Row> = self.rows.iter().step_by(stride).copied().collect();
+    /// A thinned copy for plots: the rows are cut into about `buckets` consecutive buckets and
+    /// each keeps its first row and the rows where f_e and f_meas reach their minimum and maximum
+    /// (at most five rows per bucket, in time order, plus the last row), so single-sample spikes
+    /// and impacts survive the thinning.
+    pub fn decimated(&self, buckets: usize) -> Self {
+        let size = self.rows.len().div_ceil(buckets.max(1)).max(1);
+        let mut rows = Vec::with_capacity(5 * buckets + 1);
+        for chunk in self.rows.chunks(size) {
+            let arg = |key: fn(&Row) -> f64, max: bool| {
+                chunk
+                    .iter()
+                    .enumerate()
+                    .filter(|(_, r)| key(r).is_finite())
+                    .fold(None::<(usize, f64)>, |best, (i, r)| match best {
+                        Some((_, b)) if (max && key(r) <= b) || (!max && key(r) >= b) => best,
+                        _ => Some((i, key(r))),
+                    })
+                    .map(|(i, _)| i)
+            };
+            let mut keep: Vec<usize> = [
+                Some(0),
+                arg(|r| r.f_e, true),
+                arg(|r| r.f_e, false),
+                arg(|r| r.f_meas, true),
+                arg(|r| r.f_meas, false),
+            ]
+            .into_iter()
+            .flatten()
+            .collect();
+            keep.sort_unstable();
+            keep.dedup();
+            rows.extend(keep.into_iter().filter_map(|i| chunk.get(i).copied()));
+        }
         if let (Some(last), Some(kept)) = (self.rows.last(), rows.last()) {
             if last.t != kept.t {
                 rows.push(*last);
