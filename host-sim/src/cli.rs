@@ -44,6 +44,9 @@ pub enum Command {
         /// Plot force and position against time (.png or .svg).
         #[arg(long)]
         plot: Option<PathBuf>,
+        /// Override a scenario key, e.g. `--set controller.omega_h=100` (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
     },
     /// Every built-in scenario × strategy in parallel: summary.csv, summary.md, figures.
     Compare {
@@ -53,6 +56,9 @@ pub enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out_dir: PathBuf,
+        /// Override a key in every scenario, e.g. `--set controller.omega_h=100` (repeatable).
+        #[arg(long = "set", value_name = "KEY=VALUE")]
+        set: Vec<String>,
     },
     /// Apply the core's f32 Oustaloup operator s^A to a test input; CSV t,u,y.
     Operator {
@@ -157,11 +163,12 @@ pub fn execute(cli: Cli) -> Result<()> {
             plant,
             out,
             plot: plot_path,
+            set,
         } => {
             if let Some(p) = &plot_path {
                 plot::check_extension(p)?;
             }
-            let sc = Scenario::load(&scenario)?;
+            let sc = Scenario::load(&scenario)?.with_overrides(&set)?;
             let trace = controllers::run(strategy, &sc, plant)?;
             println!(
                 "scenario {} ({}), strategy {}, plant {}: {} steps of {} s",
@@ -183,12 +190,20 @@ pub fn execute(cli: Cli) -> Result<()> {
             }
             Ok(())
         }
-        Command::Compare { plant, out_dir } => {
+        Command::Compare {
+            plant,
+            out_dir,
+            set,
+        } => {
             let plants = match plant {
                 Some(p) => vec![p],
                 None => vec![PlantKind::Ideal, PlantKind::TwoLink],
             };
-            compare::compare(&CompareOptions { plants, out_dir })
+            compare::compare(&CompareOptions {
+                plants,
+                out_dir,
+                overrides: set,
+            })
         }
         Command::Operator {
             order,

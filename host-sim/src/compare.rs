@@ -23,6 +23,8 @@ pub struct CompareOptions {
     pub plants: Vec<PlantKind>,
     /// Output directory (created if missing).
     pub out_dir: PathBuf,
+    /// `KEY=VALUE` overrides applied to every scenario (see [`Scenario::with_overrides`]).
+    pub overrides: Vec<String>,
 }
 
 /// The paper's Tables 2 (sine) and 3 (complex): (scenario, strategy, MAE, RMSE, MSE).
@@ -281,7 +283,10 @@ pub fn trace_distance(a: &[f64], b: &[f64], sc: &Scenario) -> (f64, f64) {
 /// The `compare` command.
 pub fn compare(opts: &CompareOptions) -> Result<()> {
     let start = Instant::now();
-    let scenarios = Scenario::all_builtin()?;
+    let scenarios = Scenario::all_builtin()?
+        .iter()
+        .map(|s| s.with_overrides(&opts.overrides))
+        .collect::<Result<Vec<_>, _>>()?;
     std::fs::create_dir_all(&opts.out_dir).with_context(|| {
         format!(
             "cannot create output directory `{}`",

@@ -309,6 +309,53 @@ impl Scenario {
             .map(|(n, text)| Self::from_toml(text, &format!("builtin:{n}")))
     }
 
+    /// A copy with `overrides` (`dotted.key=VALUE`, VALUE in TOML syntax, a bare word taken as a
+    /// string) applied to its TOML text and validated again, e.g. `controller.omega_h=100`.
+    /// Intermediate tables are created as needed; unknown keys are still rejected.
+    pub fn with_overrides(&self, overrides: &[String]) -> Result<Self, ScenarioError> {
+        if overrides.is_empty() {
+            return Ok(self.clone());
+        }
+        let origin = format!("{} with --set {}", self.origin, overrides.join(" --set "));
+        let bad = |key: &str, problem: String| ScenarioError::Invalid {
+            origin: origin.clone(),
+            key: key.to_owned(),
+            problem,
+        };
+        let mut table: toml::Table =
+            toml::from_str(&self.text).map_err(|e| ScenarioError::Parse {
+                origin: self.origin.clone(),
+                message: e.to_string(),
+            })?;
+        for ov in overrides {
+            let Some((key, raw)) = ov.split_once('=') else {
+                return Err(bad(ov, "expected KEY=VALUE".into()));
+            };
+            let key = key.trim();
+            let value = toml::from_str::<toml::Table>(&format!("v = {}", raw.trim()))
+                .ok()
+                .and_then(|mut t| t.remove("v"))
+                .unwrap_or_else(|| toml::Value::String(raw.trim().to_owned()));
+            let mut parts: Vec<&str> = key.split('.').collect();
+            let Some(last) = parts.pop().filter(|l| !l.is_empty()) else {
+                return Err(bad(key, "empty key".into()));
+            };
+            let mut node = &mut table;
+            for part in parts {
+                let entry = node
+                    .entry(part.to_owned())
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                node = match entry {
+                    toml::Value::Table(t) => t,
+                    _ => return Err(bad(key, format!("`{part}` is not a table"))),
+                };
+            }
+            node.insert(last.to_owned(), value);
+        }
+        let text = toml::to_string(&table).map_err(|e| bad("(all)", e.to_string()))?;
+        Self::from_toml(&text, &origin)
+    }
+
     /// Every built-in scenario, in the order of [`BUILTIN`].
     pub fn all_builtin() -> Result<Vec<Self>, ScenarioError> {
         BUILTIN

@@ -264,3 +264,44 @@ fn operator_and_bode_write_their_csv() {
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.starts_with("omega_rad_s,mag_db,phase_deg,ideal_mag_db,ideal_phase_deg"));
 }
+
+#[test]
+fn set_overrides_keys_and_rejects_unknown_ones() {
+    let o = sim(&[
+        "run",
+        "--scenario",
+        "plane-constant",
+        "--strategy",
+        "foaic",
+        "--plant",
+        "ideal",
+        "--set",
+        "duration=1.5",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    // 1.5 s at 0.2 ms.
+    assert!(String::from_utf8_lossy(&o.stdout).contains("7500 steps"));
+    let o = sim(&[
+        "run",
+        "--scenario",
+        "plane-constant",
+        "--strategy",
+        "foaic",
+        "--set",
+        "controller.omega_hh=100",
+    ]);
+    assert_clean_failure(
+        &o,
+        &["--set controller.omega_hh=100", "omega_hh", "unknown field"],
+    );
+    let o = sim(&[
+        "run",
+        "--scenario",
+        "plane-constant",
+        "--strategy",
+        "foaic",
+        "--set",
+        "surface.stiffness=0",
+    ]);
+    assert_clean_failure(&o, &["surface.stiffness", "> 0"]);
+}
