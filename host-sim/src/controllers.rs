@@ -3,15 +3,16 @@
 //! core's input guard, and run through the closed loop.
 //!
 //! Mapping: the scenario's m, b, T, the estimator gains and initial estimates and the FOPID
-//! gains and Oustaloup band override the preset values; the impedance stiffness `k` applies to
-//! AIC and FOAIC, while CIC and VIC keep the preset `k = 0` (the paper's CIC uses k_r = 0, Fig. 9a;
-//! the VIC reconstruction of Duan et al. has no stiffness along the contact axis). Everything the
-//! scenario does not state (safety bounds, estimator projection, FOPID output limits, VIC σ unless
-//! `vic_sigma` is set, guard limits) comes from `foaic::paper`. FOAIC uses N = 5 sections per
+//! gains, Oustaloup band and derivative roll-off override the preset values; the impedance
+//! stiffness `k` applies to AIC and FOAIC, while CIC and VIC keep the preset `k = 0` (the paper's
+//! CIC uses k_r = 0, Fig. 9a; the VIC reconstruction of Duan et al. has no stiffness along the
+//! contact axis). Everything the scenario does not state (safety bounds, estimator projection,
+//! FOPID output limits, the derivative roll-off and VIC σ unless set, guard limits) comes from
+//! `foaic::paper`. FOAIC uses N = 5 sections per
 //! fractional operator (`Foaic<5>`).
 
 use crate::plant::PlantKind;
-use crate::scenario::{IntegralChoice, Scenario};
+use crate::scenario::{IntegralChoice, Rolloff, Scenario};
 use crate::sim::{simulate, Trace};
 use anyhow::{anyhow, Result};
 use foaic::estimator::EstimatorConfig;
@@ -96,7 +97,11 @@ pub fn configs(scenario: &Scenario) -> Configs {
         omega_b: c.omega_b as f32,
         omega_h: c.omega_h as f32,
         sample_period: t,
-        derivative_rolloff: c.derivative_rolloff.map(|w| w as f32),
+        derivative_rolloff: match &c.derivative_rolloff {
+            None => preset.derivative_rolloff,
+            Some(Rolloff::Corner(w)) => Some(*w as f32),
+            Some(Rolloff::Off(_)) => None,
+        },
         integral: match c.integral {
             None => preset.integral,
             Some(IntegralChoice::Literal) => IntegralRealization::Literal,

@@ -151,7 +151,7 @@ pub struct FopidSection {
 }
 
 /// Controller parameters common to the four strategies (Section 5.2.2) plus the FOAIC gains.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSection {
     /// Impedance mass m_r, kg (eq. 4).
@@ -177,10 +177,10 @@ pub struct ControllerSection {
     /// VIC's adaptation gain σ (default: the core's `paper::vic()` value).
     #[serde(default)]
     pub vic_sigma: Option<f64>,
-    /// Corner ω_r of FOAIC's optional derivative roll-off ω_r/(s + ω_r), rad/s (default none,
-    /// as in the paper).
+    /// FOAIC's derivative roll-off ω_r/(s + ω_r): a corner in rad/s, or `"none"` for the paper's
+    /// bare s^μ. Absent: the core preset (`foaic::paper::FOAIC_DERIVATIVE_ROLLOFF`).
     #[serde(default)]
-    pub derivative_rolloff: Option<f64>,
+    pub derivative_rolloff: Option<Rolloff>,
     /// Realization of FOAIC's fractional integral D^−λ (default: the core's default).
     #[serde(default)]
     pub integral: Option<IntegralChoice>,
@@ -189,6 +189,16 @@ pub struct ControllerSection {
     pub guard: bool,
     /// FOAIC's FOPID gains.
     pub fopid: FopidSection,
+}
+
+/// A derivative roll-off setting: a corner frequency (rad/s) or the word `"none"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Rolloff {
+    /// Corner ω_r, rad/s.
+    Corner(f64),
+    /// Must be `"none"`: no roll-off.
+    Off(String),
 }
 
 /// How FOAIC realizes D^−λ (mirrors `foaic::IntegralRealization`).
@@ -477,8 +487,15 @@ impl Scenario {
                 format!("must be below omega_h = {}, got {}", c.omega_h, c.omega_b),
             ));
         }
-        if let Some(w) = c.derivative_rolloff {
-            positive("controller.derivative_rolloff", w)?;
+        match &c.derivative_rolloff {
+            Some(Rolloff::Corner(w)) => positive("controller.derivative_rolloff", *w)?,
+            Some(Rolloff::Off(word)) if word != "none" => {
+                return Err(invalid(
+                    "controller.derivative_rolloff",
+                    format!("must be a corner in rad/s or \"none\", got \"{word}\""),
+                ))
+            }
+            _ => {}
         }
         if let Some(sig) = c.vic_sigma {
             finite("controller.vic_sigma", sig)?;

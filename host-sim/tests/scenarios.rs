@@ -1,7 +1,7 @@
 //! Every built-in scenario with every strategy on both plants: the run completes, nothing the
 //! controller or the plant produces is NaN, and the printed TOML round-trips. Plus issue 7's
-//! fault table for FOAIC (the two rows that do not hold are `#[ignore]`d with the measured
-//! figures, see their reasons).
+//! fault table for FOAIC (the one requirement that cannot hold is `#[ignore]`d with the measured
+//! figure and the reason).
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
@@ -160,23 +160,66 @@ fn fault_stiffness_jump_ideal_plant_settles() {
     );
     let w = worst_relative_error(&tr, 3.0, 5.0);
     println!("fault-stiffness-jump ideal: worst |f_e - f_r|/f_r on [3, 5] s = {w:.2e}");
-    // Issue 7's requirement: 5 % of f_r on [3, 5] s (measured 3.1 %).
+    // Issue 7's requirement: 5 % of f_r on [3, 5] s.
     assert!(w <= 0.05);
 }
 
 #[test]
-#[ignore = "does not hold on the two-link arm: after k_e jumps to 50 000 N/m the FOAIC loop with the \
-            paper's gains (derivative high-frequency gain kd w_h^mu ~ 75) has its crossover near \
-            Nyquist, so the lag of the 2000 rad/s inner loop makes it oscillate at the FOPID output \
-            limit (+-2000 N) with force pulses of several hundred N (peak 1021 N); the guard's safe \
-            state then retracts only 10 mm and holds 524 N to the end. Measured: a derivative roll-off of 200 rad/s with a 4000 rad/s \
-            inner loop passes (worst error 0.2 %)"]
 fn fault_stiffness_jump_two_link_settles() {
+    // Holds with the built-ins' derivative roll-off (100 rad/s, the core preset); without it
+    // (`derivative_rolloff = "none"`) the two-link loop oscillates at the FOPID output limit
+    // after the jump (peak 1024 N) and the guard ends in its safe state.
     let tr = trace(
         "fault-stiffness-jump",
         StrategyKind::Foaic,
         PlantKind::TwoLink,
     );
     let w = worst_relative_error(&tr, 3.0, 5.0);
+    println!("fault-stiffness-jump two-link: worst |f_e - f_r|/f_r on [3, 5] s = {w:.2e}");
+    // Issue 7's requirement: 5 % of f_r on [3, 5] s.
     assert!(w <= 0.05, "worst relative error {w}");
+    assert!(
+        !tr.rows.iter().any(|r| r.safe_state),
+        "no safe state needed"
+    );
+}
+
+#[test]
+fn derivative_rolloff_defaults_to_the_core_preset() {
+    let base = Scenario::load("plane-constant").unwrap();
+    let preset = foaic::paper::fopid(foaic::paper::PaperSurface::Plane).derivative_rolloff;
+    let without: String = base
+        .text
+        .lines()
+        .filter(|l| !l.starts_with("derivative_rolloff"))
+        .map(|l| format!("{l}\n"))
+        .collect();
+    let absent = Scenario::from_toml(&without, "absent").unwrap();
+    assert_eq!(
+        foaic_sim::controllers::configs(&absent)
+            .foaic
+            .fopid
+            .derivative_rolloff,
+        preset
+    );
+    let none = absent
+        .with_overrides(&["controller.derivative_rolloff=\"none\"".to_owned()])
+        .unwrap();
+    assert_eq!(
+        foaic_sim::controllers::configs(&none)
+            .foaic
+            .fopid
+            .derivative_rolloff,
+        None
+    );
+    let corner = absent
+        .with_overrides(&["controller.derivative_rolloff=250".to_owned()])
+        .unwrap();
+    assert_eq!(
+        foaic_sim::controllers::configs(&corner)
+            .foaic
+            .fopid
+            .derivative_rolloff,
+        Some(250.0)
+    );
 }
