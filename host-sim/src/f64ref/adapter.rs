@@ -9,9 +9,9 @@ use super::oustaloup::OustaloupBand;
 use super::problem::{
     Estimator, FopidGains, Impedance, IntegralRealization, Law, ReferenceProblem,
 };
-use super::scenarios::{StrategyKind, VIC_SIGMA};
+use super::scenarios::{StrategyKind, FOAIC_DERIVATIVE_ROLLOFF, VIC_SIGMA};
 use super::signal::Signal;
-use crate::scenario::{IntegralChoice, Scenario};
+use crate::scenario::{IntegralChoice, Rolloff, Scenario};
 use crate::surface::Schedule;
 
 /// `Schedule` → (switch times, values before/after each switch).
@@ -87,7 +87,13 @@ pub fn from_scenario(scenario: &Scenario, kind: StrategyKind) -> Result<Referenc
                 Some(IntegralChoice::Literal) => IntegralRealization::Literal,
                 Some(IntegralChoice::Split) | None => IntegralRealization::Split,
             },
-            derivative_rolloff: c.derivative_rolloff,
+            // Absent: the preset's corner (restated in `scenarios`, checked equal to the core's
+            // by the conformance tests), as the simulator does.
+            derivative_rolloff: match &c.derivative_rolloff {
+                None => Some(FOAIC_DERIVATIVE_ROLLOFF),
+                Some(Rolloff::Corner(w)) => Some(*w),
+                Some(Rolloff::Off(_)) => None,
+            },
         },
     };
     let k = if matches!(kind, StrategyKind::Cic) {
