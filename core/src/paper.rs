@@ -8,9 +8,12 @@
 //!
 //! Chosen here (not in the paper), each with its reason:
 //! - Oustaloup band [1e-3, 1e3] rad/s, N = 5: FOMCON's defaults.
-//! - Impedance safety bounds |Δx| ≤ 0.5 m, |Δẋ| ≤ 1 m/s: beyond anything the paper's scenarios
-//!   need (they never bind on the ideal plant except for CIC on moving surfaces), small enough to
-//!   stop a runaway inside a 1 m workspace.
+//! - Impedance safety bounds |Δx| ≤ 0.5 m, |Δẋ| ≤ 1 m/s: small enough to stop a runaway inside a
+//!   1 m workspace. They do bind in the paper's scenarios (measured against the unbounded f64
+//!   reference, `fixtures/tolerances.toml`): the velocity bound for FOAIC just after the Table 1
+//!   steps (the law reaches 1.18 m/s after the position step; 1.17 % of f_r max deviation), and
+//!   on the two-link arm in `force-step` it is what keeps FOAIC stable (without it the f64 law and
+//!   the f32 core both diverge, 8500 N).
 //! - Estimator projection k̂_e ∈ [100, 1e6] N/m, x̂_e ∈ [0, 1] m: the arm's reach along x.
 //! - VIC's σ = [`VIC_SIGMA`]; FOPID output limits ±[`FOPID_OUTPUT_LIMIT`] N; a first-order
 //!   roll-off of the FOPID's derivative term at [`FOAIC_DERIVATIVE_ROLLOFF`].
