@@ -6,13 +6,15 @@
 //! [`contact`] (environment), [`reference`] (desired force), [`sensor`] (noise, bias, delay,
 //! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
 //! [`metrics`], [`controllers`] (the four strategies from a scenario), [`plot`], [`compare`],
-//! [`operator`] (fractional operators and Bode sweeps), [`cli`].
+//! [`operator`] (fractional operators and Bode sweeps), [`cli`], [`f64ref`] (the f64 references
+//! independent of the core: continuous-time strategies, exact fractional operators, fixtures).
 
 pub mod arm;
 pub mod cli;
 pub mod compare;
 pub mod contact;
 pub mod controllers;
+pub mod f64ref;
 pub mod integrator;
 pub mod metrics;
 pub mod operator;

@@ -151,7 +151,7 @@ pub struct FopidSection {
 }
 
 /// Controller parameters common to the four strategies (Section 5.2.2) plus the FOAIC gains.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ControllerSection {
     /// Impedance mass m_r, kg (eq. 4).
@@ -177,10 +177,10 @@ pub struct ControllerSection {
     /// VIC's adaptation gain σ (default: the core's `paper::vic()` value).
     #[serde(default)]
     pub vic_sigma: Option<f64>,
-    /// Corner ω_r of FOAIC's optional derivative roll-off ω_r/(s + ω_r), rad/s (default none,
-    /// as in the paper).
+    /// FOAIC's derivative roll-off ω_r/(s + ω_r): a corner in rad/s, or `"none"` for the paper's
+    /// bare s^μ. Absent: the core preset (`foaic::paper::FOAIC_DERIVATIVE_ROLLOFF`).
     #[serde(default)]
-    pub derivative_rolloff: Option<f64>,
+    pub derivative_rolloff: Option<Rolloff>,
     /// Realization of FOAIC's fractional integral D^−λ (default: the core's default).
     #[serde(default)]
     pub integral: Option<IntegralChoice>,
@@ -189,6 +189,16 @@ pub struct ControllerSection {
     pub guard: bool,
     /// FOAIC's FOPID gains.
     pub fopid: FopidSection,
+}
+
+/// A derivative roll-off setting: a corner frequency (rad/s) or the word `"none"`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum Rolloff {
+    /// Corner ω_r, rad/s.
+    Corner(f64),
+    /// Must be `"none"`: no roll-off.
+    Off(String),
 }
 
 /// How FOAIC realizes D^−λ (mirrors `foaic::IntegralRealization`).
@@ -307,6 +317,53 @@ impl Scenario {
             .iter()
             .find(|(n, _)| *n == name)
             .map(|(n, text)| Self::from_toml(text, &format!("builtin:{n}")))
+    }
+
+    /// A copy with `overrides` (`dotted.key=VALUE`, VALUE in TOML syntax, a bare word taken as a
+    /// string) applied to its TOML text and validated again, e.g. `controller.omega_h=100`.
+    /// Intermediate tables are created as needed; unknown keys are still rejected.
+    pub fn with_overrides(&self, overrides: &[String]) -> Result<Self, ScenarioError> {
+        if overrides.is_empty() {
+            return Ok(self.clone());
+        }
+        let origin = format!("{} with --set {}", self.origin, overrides.join(" --set "));
+        let bad = |key: &str, problem: String| ScenarioError::Invalid {
+            origin: origin.clone(),
+            key: key.to_owned(),
+            problem,
+        };
+        let mut table: toml::Table =
+            toml::from_str(&self.text).map_err(|e| ScenarioError::Parse {
+                origin: self.origin.clone(),
+                message: e.to_string(),
+            })?;
+        for ov in overrides {
+            let Some((key, raw)) = ov.split_once('=') else {
+                return Err(bad(ov, "expected KEY=VALUE".into()));
+            };
+            let key = key.trim();
+            let value = toml::from_str::<toml::Table>(&format!("v = {}", raw.trim()))
+                .ok()
+                .and_then(|mut t| t.remove("v"))
+                .unwrap_or_else(|| toml::Value::String(raw.trim().to_owned()));
+            let mut parts: Vec<&str> = key.split('.').collect();
+            let Some(last) = parts.pop().filter(|l| !l.is_empty()) else {
+                return Err(bad(key, "empty key".into()));
+            };
+            let mut node = &mut table;
+            for part in parts {
+                let entry = node
+                    .entry(part.to_owned())
+                    .or_insert_with(|| toml::Value::Table(toml::Table::new()));
+                node = match entry {
+                    toml::Value::Table(t) => t,
+                    _ => return Err(bad(key, format!("`{part}` is not a table"))),
+                };
+            }
+            node.insert(last.to_owned(), value);
+        }
+        let text = toml::to_string(&table).map_err(|e| bad("(all)", e.to_string()))?;
+        Self::from_toml(&text, &origin)
     }
 
     /// Every built-in scenario, in the order of [`BUILTIN`].
@@ -430,8 +487,15 @@ impl Scenario {
                 format!("must be below omega_h = {}, got {}", c.omega_h, c.omega_b),
             ));
         }
-        if let Some(w) = c.derivative_rolloff {
-            positive("controller.derivative_rolloff", w)?;
+        match &c.derivative_rolloff {
+            Some(Rolloff::Corner(w)) => positive("controller.derivative_rolloff", *w)?,
+            Some(Rolloff::Off(word)) if word != "none" => {
+                return Err(invalid(
+                    "controller.derivative_rolloff",
+                    format!("must be a corner in rad/s or \"none\", got \"{word}\""),
+                ))
+            }
+            _ => {}
         }
         if let Some(sig) = c.vic_sigma {
             finite("controller.vic_sigma", sig)?;
