@@ -88,3 +88,54 @@ pub(crate) fn ordered(lo: f64, hi: f64, field: &'static str) -> Result<(f64, f64
         Err(ConfigError::InvertedRange(field))
     }
 }
+
+/// [`finite`] in f32, for the run-time checks of precomputed coefficients (no f64 code).
+pub(crate) fn finite_f32(v: f32, field: &'static str) -> Result<f32, ConfigError> {
+    if v.is_finite() {
+        Ok(v)
+    } else {
+        Err(ConfigError::NonFinite(field))
+    }
+}
+
+/// [`positive`] in f32.
+pub(crate) fn positive_f32(v: f32, field: &'static str) -> Result<f32, ConfigError> {
+    if finite_f32(v, field)? > 0.0 {
+        Ok(v)
+    } else {
+        Err(ConfigError::NotPositive(field))
+    }
+}
+
+/// [`non_negative`] in f32.
+pub(crate) fn non_negative_f32(v: f32, field: &'static str) -> Result<f32, ConfigError> {
+    if finite_f32(v, field)? >= 0.0 {
+        Ok(v)
+    } else {
+        Err(ConfigError::Negative(field))
+    }
+}
+
+/// [`ordered`] in f32.
+pub(crate) fn ordered_f32(
+    lo: f32,
+    hi: f32,
+    field: &'static str,
+) -> Result<(f32, f32), ConfigError> {
+    finite_f32(lo, field)?;
+    finite_f32(hi, field)?;
+    if lo < hi {
+        Ok((lo, hi))
+    } else {
+        Err(ConfigError::InvertedRange(field))
+    }
+}
+
+/// A pole distance `d = 1 − p` of a stable real pole: finite and in (0, 2).
+pub(crate) fn pole_distance_f32(d: f32, field: &'static str) -> Result<f32, ConfigError> {
+    if finite_f32(d, field)? > 0.0 && d < 2.0 {
+        Ok(d)
+    } else {
+        Err(ConfigError::OutOfRange(field))
+    }
+}

@@ -26,7 +26,7 @@
 //! With a single regressor `[x, −1]` and an almost constant `x`, `k_e` and `x_e` are not
 //! separately identifiable: `f̂_e → f_e`, but `k̂_e` need not reach `k_e`.
 
-use crate::error::{finite, ordered, positive, ConfigError};
+use crate::error::{finite_f32, ordered_f32, positive_f32, ConfigError};
 
 /// Smallest admissible lower projection bound of `k̂_e`, N/m. The reference `x_r = x̂_e + f_r/k̂_e`
 /// divides by `k̂_e`: a bound near zero (a subnormal, say) turns a finite `f_r` into an infinite
@@ -83,6 +83,19 @@ pub struct EnvironmentEstimator {
     config: EstimatorConfig,
 }
 
+/// Precomputed coefficients of an [`EnvironmentEstimator`]: plain `Copy` data for building it
+/// on a target without f64 code ([`EnvironmentEstimator::from_coefficients`]); produced on the
+/// host by [`EnvironmentEstimator::coefficients`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct EstimatorCoefficients {
+    /// `T η1`, m⁻¹·N⁻¹·… per sample (the f32 rounding of the f64 product), > 0.
+    pub t_eta1: f32,
+    /// `T η2` per sample, > 0.
+    pub t_eta2: f32,
+    /// The configuration (initial estimates, bounds, gating, law) they belong to.
+    pub config: EstimatorConfig,
+}
+
 /// Estimator state, stored as deviations from the initial estimates so that `Default` is the
 /// state at t = 0 and f32 resolution is spent on the change, not on the 0.3 m offset.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -120,6 +133,32 @@ impl Estimate {
     }
 }
 
+/// The checks of [`EnvironmentEstimator::new`], in f32 (every field is f32, so the checks are
+/// the same as in f64).
+fn validate(config: &EstimatorConfig) -> Result<(), ConfigError> {
+    positive_f32(config.eta1, "eta1")?;
+    positive_f32(config.eta2, "eta2")?;
+    positive_f32(config.sample_period, "sample_period")?;
+    let (k_lo, k_hi) = ordered_f32(config.k_e_bounds.0, config.k_e_bounds.1, "k_e_bounds")?;
+    positive_f32(k_lo, "k_e_bounds")?;
+    if k_lo < MIN_STIFFNESS_BOUND {
+        return Err(ConfigError::OutOfRange("k_e_bounds"));
+    }
+    let (x_lo, x_hi) = ordered_f32(config.x_e_bounds.0, config.x_e_bounds.1, "x_e_bounds")?;
+    let k0 = finite_f32(config.k_e_hat0, "k_e_hat0")?;
+    let x0 = finite_f32(config.x_e_hat0, "x_e_hat0")?;
+    if !(k_lo..=k_hi).contains(&k0) {
+        return Err(ConfigError::OutOfRange("k_e_hat0"));
+    }
+    if !(x_lo..=x_hi).contains(&x0) {
+        return Err(ConfigError::OutOfRange("x_e_hat0"));
+    }
+    if let Some(th) = config.contact_threshold {
+        finite_f32(th, "contact_threshold")?;
+    }
+    Ok(())
+}
+
 /// Kahan-compensated `sum += inc`.
 fn kahan(sum: &mut f32, lo: &mut f32, inc: f32) {
     let y = inc - *lo;
@@ -133,37 +172,38 @@ impl EnvironmentEstimator {
     /// pairs ordered; `k_e_bounds.0 ≥` [`MIN_STIFFNESS_BOUND`]; the initial estimates finite and inside their bounds;
     /// a gating threshold, if any, finite.
     pub fn new(config: &EstimatorConfig) -> Result<Self, ConfigError> {
-        let eta1 = positive(config.eta1.into(), "eta1")?;
-        let eta2 = positive(config.eta2.into(), "eta2")?;
-        let t = positive(config.sample_period.into(), "sample_period")?;
-        let (k_lo, k_hi) = ordered(
-            config.k_e_bounds.0.into(),
-            config.k_e_bounds.1.into(),
-            "k_e_bounds",
-        )?;
-        positive(k_lo, "k_e_bounds")?;
-        if k_lo < f64::from(MIN_STIFFNESS_BOUND) {
-            return Err(ConfigError::OutOfRange("k_e_bounds"));
+        validate(config)?;
+        let t = f64::from(config.sample_period);
+        Ok(Self::assemble(
+            (t * f64::from(config.eta1)) as f32,
+            (t * f64::from(config.eta2)) as f32,
+            config,
+        ))
+    }
+
+    /// Builds the estimator from precomputed coefficients, checked in f32 (no f64 code): the
+    /// checks of [`EnvironmentEstimator::new`] on `config`, and `t_eta1`, `t_eta2` finite
+    /// and > 0 (`NonFinite`/`NotPositive`).
+    pub fn from_coefficients(c: &EstimatorCoefficients) -> Result<Self, ConfigError> {
+        validate(&c.config)?;
+        let t_eta1 = positive_f32(c.t_eta1, "t_eta1")?;
+        let t_eta2 = positive_f32(c.t_eta2, "t_eta2")?;
+        Ok(Self::assemble(t_eta1, t_eta2, &c.config))
+    }
+
+    /// The precomputed coefficients, for [`EnvironmentEstimator::from_coefficients`].
+    pub fn coefficients(&self) -> EstimatorCoefficients {
+        EstimatorCoefficients {
+            t_eta1: self.t_eta1,
+            t_eta2: self.t_eta2,
+            config: self.config,
         }
-        let (x_lo, x_hi) = ordered(
-            config.x_e_bounds.0.into(),
-            config.x_e_bounds.1.into(),
-            "x_e_bounds",
-        )?;
-        let k0 = finite(config.k_e_hat0.into(), "k_e_hat0")?;
-        let x0 = finite(config.x_e_hat0.into(), "x_e_hat0")?;
-        if !(k_lo..=k_hi).contains(&k0) {
-            return Err(ConfigError::OutOfRange("k_e_hat0"));
-        }
-        if !(x_lo..=x_hi).contains(&x0) {
-            return Err(ConfigError::OutOfRange("x_e_hat0"));
-        }
-        if let Some(th) = config.contact_threshold {
-            finite(th.into(), "contact_threshold")?;
-        }
-        Ok(Self {
-            t_eta1: (t * eta1) as f32,
-            t_eta2: (t * eta2) as f32,
+    }
+
+    fn assemble(t_eta1: f32, t_eta2: f32, config: &EstimatorConfig) -> Self {
+        Self {
+            t_eta1,
+            t_eta2,
             sign: match config.law {
                 EstimatorLaw::Eq23 => 1.0,
                 EstimatorLaw::Eq25Printed => -1.0,
@@ -174,7 +214,7 @@ impl EnvironmentEstimator {
             x_bounds: config.x_e_bounds,
             threshold: config.contact_threshold,
             config: *config,
-        })
+        }
     }
 
     /// The configuration this estimator was built from.
@@ -194,6 +234,7 @@ impl EnvironmentEstimator {
 
     /// One Euler step of eq. 23 with the measured force `f_e` (N) and position `x` (m), then the
     /// projection. Non-finite inputs leave the state unchanged (the guard upstream rejects them).
+    #[inline(always)]
     pub fn step(&self, state: &mut EstimatorState, f_e: f32, x: f32) -> Estimate {
         let before = self.estimate(state);
         let in_contact = match self.threshold {

@@ -29,10 +29,13 @@
 //!
 //! # Bad input
 //!
-//! A non-finite error is replaced by the last finite error (held). If a finite but huge error
-//! makes the unsaturated sum non-finite, the whole sample is discarded: the state is left as it
-//! was and the previous output is returned with `saturated = true`. The state never holds a
-//! non-finite value.
+//! A non-finite error is replaced by the last finite error (held). The operators cannot
+//! overflow (each holds inputs beyond its design-time `input_limit`, see
+//! [`Oustaloup::step`](crate::fractional::Oustaloup::step), and the split accumulator skips
+//! an overflowing update). If a finite but huge error (≳ f32::MAX/k_p) still makes the
+//! unsaturated sum non-finite, the previous output is returned with `saturated = true`; the
+//! operators keep that sample (finite), the last error, integral term and output are not
+//! updated. The state never holds a non-finite value.
 //!
 //! # Bumpless retuning
 //!
@@ -45,11 +48,12 @@
 //! offset that decays at the literal filter's slowest pole, which is what an integral state
 //! of that filter would do). The next `step` with the same error returns the last output.
 
-use crate::error::{finite, non_negative, ConfigError};
+use crate::error::{finite, non_negative, non_negative_f32, ordered_f32, ConfigError};
 use crate::fractional::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState};
-use crate::fractional::section::{Section, SectionState};
+use crate::fractional::section::{Form, Section, SectionState};
 use crate::fractional::{
-    FractionalIntegral, FractionalIntegralState, IntegralRealization, OustaloupConfig,
+    FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralState,
+    IntegralRealization, OustaloupCoefficients, OustaloupConfig, SectionCoefficients,
 };
 use core::f64::consts::PI;
 
@@ -145,6 +149,30 @@ pub struct Fopid<const S: usize> {
     offset_decay: f32,
 }
 
+/// Precomputed coefficients of a [`Fopid`]: plain `Copy` data (f32, `bool`, enums), for
+/// building the controller on a target without the f64 design maths
+/// ([`Fopid::from_coefficients`]); produced on the host by [`Fopid::coefficients`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FopidCoefficients<const S: usize> {
+    /// Proportional gain k_p, ≥ 0.
+    pub kp: f32,
+    /// Integral gain k_i (1/s^λ), ≥ 0.
+    pub ki: f32,
+    /// Derivative gain k_d (s^μ), ≥ 0.
+    pub kd: f32,
+    /// The operator `D^−λ`.
+    pub integral: FractionalIntegralCoefficients<S>,
+    /// The Oustaloup operator of `s^μ`.
+    pub derivative: OustaloupCoefficients<S>,
+    /// The derivative roll-off `ω_r/(s + ω_r)` as one low-pass-form section, if any.
+    pub rolloff: Option<SectionCoefficients>,
+    /// (lower, upper) output limits, N; finite, lower < upper.
+    pub output_limits: (f32, f32),
+    /// Per-sample decay distance of the literal form's retuning offset, in [0, 2) (0 for the
+    /// split form).
+    pub offset_decay: f32,
+}
+
 /// State of a [`Fopid`]. `Default` is at rest with zero error and zero output.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FopidState<const S: usize> {
@@ -226,6 +254,59 @@ impl<const S: usize> Fopid<S> {
         })
     }
 
+    /// Builds the controller from precomputed coefficients, checked in f32 without the f64
+    /// design maths. Rejects: `kp`, `ki`, `kd` non-finite or negative; every error of
+    /// [`FractionalIntegral::from_coefficients`] and [`Oustaloup::from_coefficients`]; a
+    /// derivative whose sample period differs from the integral's
+    /// (`OutOfRange("derivative")`); a roll-off section that is not finite and stable
+    /// (`NonFinite`/`OutOfRange("rolloff")`); non-finite or inverted `output_limits`;
+    /// `offset_decay` outside [0, 2) (`OutOfRange("offset_decay")`).
+    pub fn from_coefficients(c: &FopidCoefficients<S>) -> Result<Self, ConfigError> {
+        let kp = non_negative_f32(c.kp, "kp")?;
+        let ki = non_negative_f32(c.ki, "ki")?;
+        let kd = non_negative_f32(c.kd, "kd")?;
+        let integral = FractionalIntegral::from_coefficients(&c.integral)?;
+        let derivative = Oustaloup::from_coefficients(&c.derivative)?;
+        if derivative.sample_period() != integral.filter().sample_period() {
+            return Err(ConfigError::OutOfRange("derivative"));
+        }
+        let rolloff = match &c.rolloff {
+            None => None,
+            Some(r) => Some(Section::from_coefficients(Form::LowPass, r, "rolloff")?),
+        };
+        let (lo, hi) = ordered_f32(c.output_limits.0, c.output_limits.1, "output_limits")?;
+        let offset_decay = non_negative_f32(c.offset_decay, "offset_decay")
+            .map_err(|_| ConfigError::OutOfRange("offset_decay"))?;
+        if !(offset_decay < 2.0) {
+            return Err(ConfigError::OutOfRange("offset_decay"));
+        }
+        Ok(Self {
+            kp,
+            ki,
+            kd,
+            integral,
+            derivative,
+            rolloff,
+            lo,
+            hi,
+            offset_decay,
+        })
+    }
+
+    /// The precomputed coefficients, for [`Fopid::from_coefficients`].
+    pub fn coefficients(&self) -> FopidCoefficients<S> {
+        FopidCoefficients {
+            kp: self.kp,
+            ki: self.ki,
+            kd: self.kd,
+            integral: self.integral.coefficients(),
+            derivative: self.derivative.coefficients(),
+            rolloff: self.rolloff.as_ref().map(Section::coefficients),
+            output_limits: (self.lo, self.hi),
+            offset_decay: self.offset_decay,
+        }
+    }
+
     /// The integral operator `D^−λ`.
     pub fn integral(&self) -> &FractionalIntegral<S> {
         &self.integral
@@ -262,39 +343,61 @@ impl<const S: usize> Fopid<S> {
 
     /// One control sample on the force error `error` = Δf = f_r − f_e (N). Constant time,
     /// never fails; see the module docs for anti-windup and the handling of bad input.
+    ///
+    /// The operators advance in place (no snapshot of the state: a 68-byte copy measured at
+    /// ~100 instructions per step on the Cortex-M4F, and local copies committed at the end
+    /// cost ~30 more in register spills); the derivative roll-off, the one block without an
+    /// input limit, advances on a copy of its two words committed only if they stay finite.
+    #[inline(always)]
     pub fn step(&self, state: &mut FopidState<S>, error: f32) -> FopidOutput {
         let e = if error.is_finite() {
             error
         } else {
             state.last_error
         };
-        let entry = *state;
-        let (p, d, offset) = self.p_d(state, e);
+        let p = self.kp * e;
+        let offset = state.offset - self.offset_decay * state.offset;
+        let raw_d = self.derivative.step(&mut state.derivative, e);
+        // The roll-off is always in the low-pass form (its zero is at z = −1, d_z = 2).
+        let mut rolloff = state.rolloff;
+        let d = self.kd
+            * match &self.rolloff {
+                Some(sec) => sec.step_lowpass(&mut rolloff, raw_d),
+                None => raw_d,
+            };
+        if rolloff[0].is_finite() && rolloff[1].is_finite() {
+            state.rolloff = rolloff;
+        }
         // Room the limits leave for the integral term, given this sample's P and D.
         let room_hi = self.hi - p - d - offset;
         let room_lo = self.lo - p - d - offset;
         let (raw_i, limited) = self.integral.step_limited(
             &mut state.integral,
             self.ki * e,
-            entry.last_i - offset,
+            state.last_i - offset,
             room_lo,
             room_hi,
         );
         let i = raw_i + offset;
         let unsat = p + i + d;
-        if !(unsat.is_finite() && state.rolloff.iter().all(|x| x.is_finite())) {
-            *state = entry;
+        if !unsat.is_finite() {
             return FopidOutput {
-                p: entry.last_total - entry.last_i,
-                i: entry.last_i,
+                p: state.last_total - state.last_i,
+                i: state.last_i,
                 d: 0.0,
-                total: entry.last_total,
+                total: state.last_total,
                 saturated: true,
             };
         }
         state.offset = offset;
-        let saturated = limited || unsat > self.hi || unsat < self.lo;
-        let total = unsat.max(self.lo).min(self.hi);
+        // Clamp by compares (`f32::max/min` are library calls on ARMv7E-M); `unsat` is finite.
+        let (total, saturated) = if unsat > self.hi {
+            (self.hi, true)
+        } else if unsat < self.lo {
+            (self.lo, true)
+        } else {
+            (unsat, limited)
+        };
         state.last_error = e;
         state.last_i = i;
         state.last_total = total;

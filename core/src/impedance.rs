@@ -11,7 +11,7 @@
 //! `Φ − I` is stored instead of `Φ` so that the slow pole (≈ −0.27 rad/s, `Φ₁₁ ≈ 1 − 5e-5`)
 //! keeps its full f32 precision.
 
-use crate::error::{non_negative, positive, ConfigError};
+use crate::error::{finite_f32, non_negative_f32, positive_f32, ConfigError};
 
 /// Physical parameters of the impedance model (eq. 4 / 37) and its safety bounds.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -41,6 +41,20 @@ pub struct ImpedanceModel {
     max_displacement: f32,
     max_velocity: f32,
     config: ImpedanceConfig,
+}
+
+/// Precomputed coefficients of an [`ImpedanceModel`]: plain `Copy` data for building it on a
+/// target without the f64 matrix exponential ([`ImpedanceModel::from_coefficients`]);
+/// produced on the host by [`ImpedanceModel::coefficients`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ImpedanceCoefficients {
+    /// `Φ − I`, row-major, dimensionless / 1/s / s.
+    pub phi_minus_i: [[f32; 2]; 2],
+    /// `Γ = [Γ₁, Γ₂]`, m/N and m/(N·s).
+    pub gamma: [f32; 2],
+    /// The physical parameters and bounds the coefficients were designed from (the bounds
+    /// are used by the step).
+    pub config: ImpedanceConfig,
 }
 
 /// State of the impedance model: the correction `Δx = x_d − x_r` (m) and its rate (m/s).
@@ -78,12 +92,13 @@ impl ImpedanceModel {
     /// Designs the exact-ZOH model. Rejects non-finite or non-positive `m`, `b`,
     /// `sample_period`, `max_displacement`, `max_velocity`, and negative `k`.
     pub fn new(config: &ImpedanceConfig) -> Result<Self, ConfigError> {
-        let m = positive(config.m.into(), "m")?;
-        let b = positive(config.b.into(), "b")?;
-        let k = non_negative(config.k.into(), "k")?;
-        let t = positive(config.sample_period.into(), "sample_period")?;
-        positive(config.max_displacement.into(), "max_displacement")?;
-        positive(config.max_velocity.into(), "max_velocity")?;
+        validate(config)?;
+        let (m, b, k, t) = (
+            f64::from(config.m),
+            f64::from(config.b),
+            f64::from(config.k),
+            f64::from(config.sample_period),
+        );
         let (phi, gamma) = zoh(m, b, k, t);
         let f = |v: f64| v as f32;
         Ok(Self {
@@ -98,6 +113,47 @@ impl ImpedanceModel {
         })
     }
 
+    /// Builds the model from precomputed coefficients, checked in f32 without the f64 design
+    /// maths: the checks of [`ImpedanceModel::new`] on `config`; `phi_minus_i` and `gamma`
+    /// finite (`NonFinite`); `Φ` stable by Jury's test on `P = Φ − I`, evaluated without the
+    /// cancellation of forming `Φ` (`OutOfRange("phi_minus_i")`): `det P ≥ 0` (the slow pole
+    /// may sit at z = 1 exactly, k = 0), `|det Φ| < 1` and `1 + tr Φ + det Φ > 0`.
+    pub fn from_coefficients(c: &ImpedanceCoefficients) -> Result<Self, ConfigError> {
+        validate(&c.config)?;
+        for v in c.phi_minus_i.iter().flatten() {
+            finite_f32(*v, "phi_minus_i")?;
+        }
+        for v in &c.gamma {
+            finite_f32(*v, "gamma")?;
+        }
+        let [[p11, p12], [p21, p22]] = c.phi_minus_i;
+        let det_p = p11 * p22 - p12 * p21;
+        // det Φ − 1 = tr P + det P; 1 + tr Φ + det Φ = 4 + 2 tr P + det P.
+        let stable = det_p >= 0.0
+            && p11 + p22 + det_p < 0.0
+            && 2.0 + p11 + p22 + det_p > 0.0
+            && 4.0 + 2.0 * (p11 + p22) + det_p > 0.0;
+        if !stable {
+            return Err(ConfigError::OutOfRange("phi_minus_i"));
+        }
+        Ok(Self {
+            phi_minus_i: c.phi_minus_i,
+            gamma: c.gamma,
+            max_displacement: c.config.max_displacement,
+            max_velocity: c.config.max_velocity,
+            config: c.config,
+        })
+    }
+
+    /// The precomputed coefficients, for [`ImpedanceModel::from_coefficients`].
+    pub fn coefficients(&self) -> ImpedanceCoefficients {
+        ImpedanceCoefficients {
+            phi_minus_i: self.phi_minus_i,
+            gamma: self.gamma,
+            config: self.config,
+        }
+    }
+
     /// The configuration this model was built from.
     pub fn config(&self) -> &ImpedanceConfig {
         &self.config
@@ -107,6 +163,7 @@ impl ImpedanceModel {
     /// then clamps `|Δẋ| ≤ max_velocity` and `|Δx| ≤ max_displacement` (at the displacement
     /// bound the velocity pushing outward is zeroed, so the state does not wind up).
     /// A non-finite `u` is treated as 0 (documented safe behaviour: the model coasts).
+    #[inline(always)]
     pub fn step(&self, state: &mut ImpedanceState, u: f32) -> ImpedanceOutput {
         let u = if u.is_finite() { u } else { 0.0 };
         let [[a11, a12], [a21, a22]] = self.phi_minus_i;
@@ -143,6 +200,17 @@ impl ImpedanceModel {
         state.dv = dv;
         ImpedanceOutput { dx, saturated }
     }
+}
+
+/// The checks of [`ImpedanceModel::new`] on the configuration, in f32 (no f64 code).
+fn validate(config: &ImpedanceConfig) -> Result<(), ConfigError> {
+    positive_f32(config.m, "m")?;
+    positive_f32(config.b, "b")?;
+    non_negative_f32(config.k, "k")?;
+    positive_f32(config.sample_period, "sample_period")?;
+    positive_f32(config.max_displacement, "max_displacement")?;
+    positive_f32(config.max_velocity, "max_velocity")?;
+    Ok(())
 }
 
 type M3 = [[f64; 3]; 3];

@@ -9,6 +9,14 @@
 //! maths in f64 at construction time, errors naming the bad field, see [`ConfigError`]) and a
 //! separate state (`Default`, `reset`) stepped in f32 by a method that cannot fail, never
 //! panics and runs in constant time. Transcendental functions go through `libm` explicitly.
+//!
+//! **Design off target.** Every coefficient type also has a `coefficients()` method returning
+//! plain `Copy` data (`…Coefficients`, f32 fields, constructible in a `const`) and a
+//! `from_coefficients` constructor that checks such data in f32 (finite values, stable poles,
+//! ordered bounds; errors name the field) without linking the f64 design maths. A firmware
+//! embeds coefficients generated on the host (e.g. [`strategy::FoaicCoefficients`]) and
+//! carries only the step and the checks: see `tests/firmware/BENCHMARKS-firmware.md` for the
+//! flash this saves.
 #![cfg_attr(not(test), no_std)]
 #![forbid(unsafe_code)]
 #![deny(missing_docs)]
@@ -28,10 +36,11 @@ pub mod stability;
 pub mod strategy;
 
 pub use error::ConfigError;
-pub use fopid::{Fopid, FopidConfig, FopidOutput, FopidState};
+pub use fopid::{Fopid, FopidCoefficients, FopidConfig, FopidOutput, FopidState};
 pub use fractional::{
-    FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, GrunwaldLetnikov,
-    GrunwaldState, IntegralRealization, Oustaloup, OustaloupConfig, OustaloupForm, OustaloupState,
-    OustaloupStateF64,
+    FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralConfig,
+    FractionalIntegralState, GrunwaldLetnikov, GrunwaldState, IntegralRealization, Oustaloup,
+    OustaloupCoefficients, OustaloupConfig, OustaloupForm, OustaloupState, OustaloupStateF64,
+    SectionCoefficients,
 };
 pub use strategy::{Command, Rejection, Sample, Status, Strategy};

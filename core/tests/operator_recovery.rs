@@ -1,7 +1,7 @@
 //! Recovery of the fractional operators from bad input: a NaN or infinite sample is replaced
 //! by the last finite input (the operator then behaves exactly like one fed the held value),
-//! and a finite input so large that a section would overflow is discarded (state unchanged,
-//! output saturated and finite). In no case does the state hold a non-finite value afterwards.
+//! and so is a finite input beyond the operator's `input_limit` (the largest input for which
+//! nothing in the cascade can overflow). In no case does the state hold a non-finite value.
 
 // A test reports failure by panicking: unwrap/expect/panic are the point here.
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::panic)]
@@ -45,24 +45,43 @@ fn oustaloup_holds_the_last_input_over_nan_and_inf() {
 }
 
 #[test]
-fn oustaloup_discards_an_overflowing_sample() {
-    let o = Oustaloup::<5>::new(&OustaloupConfig::new(1.0, 1e-3)).unwrap();
-    let (mut hit, mut reference) = (OustaloupState::default(), OustaloupState::default());
-    for n in 0..2_000 {
-        if n == 700 {
-            let before = hit;
-            let y = o.step(&mut hit, f32::MAX);
-            assert!(y.is_finite());
-            assert_eq!(
-                hit, before,
-                "the overflowing sample must leave the state unchanged"
-            );
-            continue;
-        }
-        assert_eq!(
-            o.step(&mut hit, signal(n)),
-            o.step(&mut reference, signal(n))
+fn oustaloup_holds_the_last_input_over_an_input_beyond_its_limit() {
+    for alpha in [-1.0f32, -0.5, 0.5, 1.0] {
+        let o = Oustaloup::<5>::new(&OustaloupConfig::new(alpha, 1e-3)).unwrap();
+        let limit = o.input_limit();
+        // The limit is far above any physical input (documented: ≥ 1e20) and below f32::MAX.
+        println!("α={alpha}: input limit {limit:e}");
+        assert!(
+            (1e20..f32::MAX).contains(&limit),
+            "α={alpha}: limit {limit}"
         );
+        let (mut hit, mut reference) = (OustaloupState::default(), OustaloupState::default());
+        let mut held = 0.0;
+        for n in 0..2_000 {
+            let (a, b) = if n % 300 == 70 {
+                // Just beyond the limit, and the largest finite value, of either sign.
+                let x = match (n / 300) % 3 {
+                    0 => limit * 1.0001,
+                    1 => f32::MAX,
+                    _ => -f32::MAX,
+                };
+                (o.step(&mut hit, x), o.step(&mut reference, held))
+            } else {
+                held = signal(n);
+                (o.step(&mut hit, held), o.step(&mut reference, held))
+            };
+            assert_eq!(a, b, "α={alpha}, sample {n}");
+            assert!(a.is_finite());
+        }
+        assert_eq!(hit, reference);
+        // At the limit itself the input is accepted and nothing overflows, even when held
+        // there long enough for the slowest state (1/ω_b = 1000 s) to grow: 2e6 samples.
+        let mut st = OustaloupState::default();
+        for n in 0..2_000_000 {
+            let sign = if (n / 500_000) % 2 == 0 { 1.0 } else { -1.0 };
+            let y = o.step(&mut st, sign * limit);
+            assert!(y.is_finite(), "α={alpha}: output overflowed at sample {n}");
+        }
     }
 }
 

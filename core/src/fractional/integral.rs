@@ -13,8 +13,10 @@
 //! The figures measured by `tests/integral_oracle.rs` are listed in the [`super`] module docs;
 //! [`IntegralRealization::default`] is chosen from them.
 
-use super::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState, OustaloupStateF64};
-use crate::error::{finite, ConfigError};
+use super::oustaloup::{
+    Band, Oustaloup, OustaloupCoefficients, OustaloupForm, OustaloupState, OustaloupStateF64,
+};
+use crate::error::{finite, positive_f32, ConfigError};
 
 /// How `D^−λ` is realized (see the module docs for the measured comparison).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -68,6 +70,19 @@ pub struct FractionalIntegral<const S: usize> {
     half_period: f32,
 }
 
+/// Precomputed coefficients of a [`FractionalIntegral`]: plain `Copy` data for the
+/// design-off-target path ([`FractionalIntegral::from_coefficients`]), produced on the host by
+/// [`FractionalIntegral::coefficients`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FractionalIntegralCoefficients<const S: usize> {
+    /// The Oustaloup part: of s^−λ (literal) or s^(1−λ) (split).
+    pub filter: OustaloupCoefficients<S>,
+    /// Literal or split.
+    pub realization: IntegralRealization,
+    /// T/2, s: half the filter's sample period (the split form's trapezoidal integrator).
+    pub half_period: f32,
+}
+
 /// State of a [`FractionalIntegral`]: the Oustaloup sections, and for the split form the
 /// previous filter output and the integrator accumulator. `Default` is at rest.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -116,6 +131,31 @@ impl<const S: usize> FractionalIntegral<S> {
         Ok(Self::design(lambda, &band, cfg.realization))
     }
 
+    /// Builds the operator from precomputed coefficients without the f64 design maths: the
+    /// checks of [`Oustaloup::from_coefficients`] on `filter`, and `half_period` finite, > 0
+    /// and equal to half the filter's sample period (`OutOfRange("half_period")`).
+    pub fn from_coefficients(c: &FractionalIntegralCoefficients<S>) -> Result<Self, ConfigError> {
+        let filter = Oustaloup::from_coefficients(&c.filter)?;
+        let half_period = positive_f32(c.half_period, "half_period")?;
+        if half_period != 0.5 * filter.sample_period() {
+            return Err(ConfigError::OutOfRange("half_period"));
+        }
+        Ok(Self {
+            filter,
+            realization: c.realization,
+            half_period,
+        })
+    }
+
+    /// The precomputed coefficients, for [`FractionalIntegral::from_coefficients`].
+    pub fn coefficients(&self) -> FractionalIntegralCoefficients<S> {
+        FractionalIntegralCoefficients {
+            filter: self.filter.coefficients(),
+            realization: self.realization,
+            half_period: self.half_period,
+        }
+    }
+
     pub(crate) fn design(lambda: f64, band: &Band, realization: IntegralRealization) -> Self {
         let alpha = match realization {
             IntegralRealization::Literal => -lambda,
@@ -140,6 +180,7 @@ impl<const S: usize> FractionalIntegral<S> {
 
     /// One sample of `y ≈ D^−λ u` (y in u's unit·s^λ). Non-finite input is held as in
     /// [`Oustaloup::step`]; an accumulator update that would overflow is skipped (held).
+    #[inline(always)]
     pub fn step(&self, state: &mut FractionalIntegralState<S>, u: f32) -> f32 {
         let v = self.filter.step(&mut state.filter, u);
         match self.realization {
@@ -170,6 +211,7 @@ impl<const S: usize> FractionalIntegral<S> {
     ///   of the zero-input and full-input successor states.
     ///
     /// Returns the output and whether the limit acted.
+    #[inline(always)]
     pub(crate) fn step_limited(
         &self,
         state: &mut FractionalIntegralState<S>,
@@ -178,26 +220,54 @@ impl<const S: usize> FractionalIntegral<S> {
         room_lo: f32,
         room_hi: f32,
     ) -> (f32, bool) {
-        let entry = *state;
-        let y = self.step(state, u);
-        let over = y > room_hi && y > last;
-        let under = y < room_lo && y < last;
-        if !(over || under) {
-            return (y, false);
-        }
-        let room = if over { room_hi } else { room_lo };
         match self.realization {
             IntegralRealization::Split => {
+                // Only the accumulator is needed from before the step (no state snapshot).
+                let entry_acc = state.acc;
+                let y = self.step(state, u);
+                let over = y > room_hi && y > last;
+                let under = y < room_lo && y < last;
+                if !(over || under) {
+                    return (y, false);
+                }
+                // `y` and `entry_acc` are finite (the accumulator never holds a non-finite
+                // value); `room` may not be, and a NaN room is ignored as `f32::max/min` do.
                 let held = if over {
-                    y.min(entry.acc.max(room))
+                    let bound = if room_hi > entry_acc {
+                        room_hi
+                    } else {
+                        entry_acc
+                    };
+                    if bound < y {
+                        bound
+                    } else {
+                        y
+                    }
                 } else {
-                    y.max(entry.acc.min(room))
+                    let bound = if room_lo < entry_acc {
+                        room_lo
+                    } else {
+                        entry_acc
+                    };
+                    if bound > y {
+                        bound
+                    } else {
+                        y
+                    }
                 };
                 state.acc = held;
                 state.comp = 0.0;
                 (held, true)
             }
             IntegralRealization::Literal => {
+                let entry = *state;
+                let y = self.step(state, u);
+                let over = y > room_hi && y > last;
+                let under = y < room_lo && y < last;
+                if !(over || under) {
+                    return (y, false);
+                }
+                let room = if over { room_hi } else { room_lo };
                 let full = *state;
                 let mut free = entry;
                 let y0 = self.step(&mut free, 0.0);

@@ -63,8 +63,13 @@ pub mod response;
 pub(crate) mod section;
 
 pub use grunwald::{GrunwaldLetnikov, GrunwaldState};
+pub use integral::FractionalIntegralCoefficients;
 pub use integral::{
     FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, IntegralRealization,
 };
-pub use oustaloup::{Oustaloup, OustaloupConfig, OustaloupForm, OustaloupState, OustaloupStateF64};
+pub use oustaloup::{
+    Oustaloup, OustaloupCoefficients, OustaloupConfig, OustaloupForm, OustaloupState,
+    OustaloupStateF64,
+};
 pub use response::{ideal_response, Complex};
+pub use section::SectionCoefficients;

@@ -2,8 +2,8 @@
 //! cascade of `S` first-order Tustin sections stepped in f32.
 
 use super::response::Complex;
-use super::section::{Section, SectionState};
-use crate::error::{finite, ordered, positive, ConfigError};
+use super::section::{Form, Section, SectionCoefficients, SectionState};
+use crate::error::{finite, ordered, positive, positive_f32, ConfigError};
 use core::f64::consts::PI;
 
 /// Which indexing of the Oustaloup corner frequencies to use.
@@ -116,8 +116,31 @@ pub struct Oustaloup<const S: usize> {
     sections: [Section; S],
     /// α = 0: the operator is the identity and is stepped by a bypass (exact).
     identity: bool,
+    /// Largest accepted input magnitude (see [`Oustaloup::input_limit`]), in the input's unit.
+    input_limit: f32,
+    /// The realized form every section shares: an Oustaloup zero lies below its pole in every
+    /// section for α > 0 (all differentiating: high-pass form) and above it for α < 0 (all
+    /// integrating: low-pass form; α = 0 gives identity sections, low-pass form too).
+    form: Form,
     /// Sample period T, s (for [`Oustaloup::frequency_response`]).
     sample_period: f32,
+}
+
+/// Precomputed coefficients of an [`Oustaloup`] cascade: plain `Copy` data (f32 and `bool`),
+/// constructible in a `const`, for building the operator on a target without linking the f64
+/// design maths ([`Oustaloup::from_coefficients`]). Produced on the host by
+/// [`Oustaloup::coefficients`]; `from_coefficients(&o.coefficients())` equals `o`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct OustaloupCoefficients<const S: usize> {
+    /// `true`: every section is in the high-pass (differentiating, α > 0) form; `false`: in
+    /// the low-pass (integrating, α ≤ 0) form (see the `section` module docs).
+    pub differentiating: bool,
+    /// The sections in cascade order.
+    pub sections: [SectionCoefficients; S],
+    /// α = 0: every section must then be an exact pass-through (`a = 1`, `b = 0`, low-pass).
+    pub identity: bool,
+    /// Sample period T, s (> 0).
+    pub sample_period: f32,
 }
 
 /// Per-operator state of an [`Oustaloup`] cascade: two f32 per section (its internal state
@@ -129,6 +152,47 @@ pub struct OustaloupState<const S: usize> {
     pub(crate) x: [SectionState; S],
     /// Last finite input of the cascade.
     pub(crate) last_input: f32,
+}
+
+/// Largest input magnitude for which no value in the cascade can overflow (see
+/// [`Oustaloup::step`] for the derivation), from the stored coefficients. Computed in f32 (the
+/// deduction for rounding covers the f32 evaluation of the decay) so that the design path and
+/// [`Oustaloup::from_coefficients`] give the same limit without f64 code on a target; 0 if
+/// the bound overflows.
+fn input_limit(sections: &[Section]) -> f32 {
+    // Deduction from each decay for f32 rounding, and its floor (a stalled pole), see `step`.
+    const ROUNDING: f32 = 1.0 / 8_388_608.0; // 2^-23
+    const STALL: f32 = 1.0 / 67_108_864.0; // 2^-26
+    const MARGIN: f32 = 1024.0; // 2^10
+    let mut gain = 1.0f32; // bound on the section's input per unit cascade input
+    let mut peak = 1.0f32;
+    for sec in sections {
+        let dp = sec.pole_distance;
+        // 1 − |1 − d_p| without cancellation (2 − d_p is exact for d_p in [1, 2]).
+        let d = if dp <= 1.0 { dp } else { 2.0 - dp };
+        let decay = d - ROUNDING;
+        let decay = if decay > STALL { decay } else { STALL };
+        let (a, b) = (sec.a.abs(), sec.b.abs());
+        let (s, y) = match sec.form {
+            Form::LowPass => {
+                let s = b * gain / decay;
+                (s, a * (gain + s))
+            }
+            Form::HighPass => {
+                let s = gain * (1.0 + dp / decay);
+                (s, a * gain + b * s)
+            }
+        };
+        peak = if s > peak { s } else { peak };
+        peak = if y > peak { y } else { peak };
+        gain = y;
+    }
+    let limit = f32::MAX / MARGIN / peak;
+    if limit.is_finite() {
+        limit
+    } else {
+        0.0
+    }
 }
 
 /// The state of the f64 twin recursion [`Oustaloup::step_f64`] (host references and tests).
@@ -180,6 +244,55 @@ impl<const S: usize> Oustaloup<S> {
         Ok(Self::design(alpha, &band, cfg.form))
     }
 
+    /// Builds the operator from precomputed coefficients (the design-off-target path: no f64
+    /// design maths is linked). Checked in f32: every section finite with its pole distance
+    /// in (0, 2), i.e. stable (`NonFinite("sections")`, `OutOfRange("sections")`); `identity`
+    /// only with pass-through sections (`OutOfRange("identity")`); `sample_period` > 0
+    /// (`NotPositive`/`NonFinite("sample_period")`); a cascade whose internal gain bound
+    /// overflows f32, leaving no input it could accept (`OutOfRange("sections")`).
+    pub fn from_coefficients(c: &OustaloupCoefficients<S>) -> Result<Self, ConfigError> {
+        let () = Self::NONZERO;
+        let form = if c.differentiating {
+            Form::HighPass
+        } else {
+            Form::LowPass
+        };
+        let mut sections = [Section::IDENTITY; S];
+        for (sec, sc) in sections.iter_mut().zip(c.sections.iter()) {
+            *sec = Section::from_coefficients(form, sc, "sections")?;
+        }
+        if c.identity && (c.differentiating || !c.sections.iter().all(|s| s.a == 1.0 && s.b == 0.0))
+        {
+            return Err(ConfigError::OutOfRange("identity"));
+        }
+        let sample_period = positive_f32(c.sample_period, "sample_period")?;
+        let input_limit = input_limit(&sections);
+        if !(input_limit > 0.0) {
+            return Err(ConfigError::OutOfRange("sections"));
+        }
+        Ok(Self {
+            sections,
+            identity: c.identity,
+            input_limit,
+            form,
+            sample_period,
+        })
+    }
+
+    /// The precomputed coefficients of this operator, for [`Oustaloup::from_coefficients`].
+    pub fn coefficients(&self) -> OustaloupCoefficients<S> {
+        let mut sections = [Section::IDENTITY.coefficients(); S];
+        for (c, sec) in sections.iter_mut().zip(self.sections.iter()) {
+            *c = sec.coefficients();
+        }
+        OustaloupCoefficients {
+            differentiating: self.form == Form::HighPass,
+            sections,
+            identity: self.identity,
+            sample_period: self.sample_period,
+        }
+    }
+
     /// The design proper, on a validated band (`alpha` in [−1, 1]).
     pub(crate) fn design(alpha: f64, band: &Band, form: OustaloupForm) -> Self {
         let () = Self::NONZERO;
@@ -188,6 +301,14 @@ impl<const S: usize> Oustaloup<S> {
         // Gain K = ω_h^α spread evenly: K^(1/S) per section.
         let share = libm::exp(alpha * libm::log(wh) / n);
         let mut sections = [Section::IDENTITY; S];
+        // Every zero lies below its pole for α > 0 and above it for α < 0 (the exponents of
+        // eq. 33 differ by 2α/N), so one form serves the cascade; chosen from the sign of α,
+        // not per section, so that rounding of a tiny α cannot mix forms.
+        let form_of_sections = if alpha > 0.0 {
+            Form::HighPass
+        } else {
+            Form::LowPass
+        };
         for (j, sec) in sections.iter_mut().enumerate() {
             let (zero, pole) = match form {
                 OustaloupForm::Xue => {
@@ -210,46 +331,75 @@ impl<const S: usize> Oustaloup<S> {
                     )
                 }
             };
-            *sec = Section::tustin(zero, pole, band.kappa, share);
+            *sec = Section::tustin_in(form_of_sections, zero, pole, band.kappa, share);
         }
         Self {
             sections,
             identity: alpha == 0.0,
+            input_limit: input_limit(&sections),
+            form: form_of_sections,
             sample_period: band.t as f32,
         }
     }
 
+    /// Largest input magnitude `step` accepts, in the input's unit; a larger (or non-finite)
+    /// input is replaced by the last accepted one. Computed at design time so that no state,
+    /// intermediate value or output of the cascade can overflow f32 for inputs up to it
+    /// (bounded-input bound of every section, see [`Oustaloup::step`]); ≥ 1e20 for the
+    /// default designs (asserted by `core/tests/operator_recovery.rs`), far above any
+    /// physical input.
+    pub fn input_limit(&self) -> f32 {
+        self.input_limit
+    }
+
     /// One sample of `y ≈ D^α u` (u in any unit, y in that unit·s^−α).
     ///
-    /// Constant time (3S multiplies), no design work. Recovery rules: a non-finite `u` is
-    /// replaced by the last finite input (zero-order hold over the dropout); a finite `u` so
-    /// large that a section would overflow discards the sample (the state is left unchanged)
-    /// and the output saturates at ±`f32::MAX` (0 when its sign is undefined). The state is
-    /// never written with a non-finite value, so the filter continues normally afterwards.
+    /// Constant time (3S multiplies), no design work. Recovery rule: an input that is
+    /// non-finite or larger in magnitude than [`Oustaloup::input_limit`] is replaced by the
+    /// last accepted input (zero-order hold over the dropout). The limit is chosen at design
+    /// time so that, for every input up to it, no section state, intermediate value or output
+    /// can leave the f32 range (see below), so the state is never written with a non-finite
+    /// value and one compare on the input replaces a finiteness test per section (12 for
+    /// S = 5 on the M4F and M0 alike; measured in `tests/firmware/BENCHMARKS-firmware.md`).
     /// Inputs of physically impossible size must be rejected upstream (see the input guard);
     /// this rule only keeps the arithmetic finite.
+    ///
+    /// The bound: a section with pole distance `d_p` (decay `δ = 1 − |1 − d_p|` per sample)
+    /// and input bounded by `U` keeps its state below `|b| U/δ` in the low-pass form and, in
+    /// the high-pass form (a filtered sum of input differences, which telescopes),
+    /// `U (1 + d_p/δ)`; its output stays below `|g| (U + s)` resp. `|c_0| U + |c_1| s`. For
+    /// f32 rounding (a few ulps of the state per sample) δ is reduced by `2^−23`; a pole whose
+    /// decay rounds away entirely stalls instead of decaying and grows no further than
+    /// `2^26` times its increment, so δ is floored at `2^−26`. The limit is
+    /// `f32::MAX / (2^10 · peak)`, peak the largest of these bounds over the cascade per unit
+    /// input; the factor 2^10 covers the intermediate sums (≤ 4× a bound) and rounding.
+    /// `core/tests/operator_recovery.rs` drives every default design at ± its limit for
+    /// 2·10^6 samples and checks that nothing overflows.
+    #[inline(always)]
     pub fn step(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
-        let u = if u.is_finite() { u } else { state.last_input };
-        if self.identity {
-            state.last_input = u;
-            return u;
-        }
-        let mut x = state.x;
-        let mut y = u;
-        let mut ok = true;
-        for (sec, xs) in self.sections.iter().zip(x.iter_mut()) {
-            y = sec.step(xs, y);
-            ok &= xs[0].is_finite() && xs[1].is_finite();
-        }
-        if ok && y.is_finite() {
-            state.x = x;
-            state.last_input = u;
-            y
-        } else if y.is_nan() {
-            0.0
+        let u = if u.abs() <= self.input_limit {
+            u
         } else {
-            y.clamp(-f32::MAX, f32::MAX)
+            state.last_input
+        };
+        state.last_input = u;
+        // One form for the whole cascade (see `form`): one branch per cascade instead of one
+        // per section. The identity (α = 0) needs no bypass: its sections are exact
+        // pass-throughs (g = 1, e = 0, state 0).
+        let mut y = u;
+        match self.form {
+            Form::LowPass => {
+                for (sec, xs) in self.sections.iter().zip(state.x.iter_mut()) {
+                    y = sec.step_lowpass(xs, y);
+                }
+            }
+            Form::HighPass => {
+                for (sec, xs) in self.sections.iter().zip(state.x.iter_mut()) {
+                    y = sec.step_highpass(xs, y);
+                }
+            }
         }
+        y
     }
 
     /// The same recursion in f64 on the same f32-stored coefficients: the reference for the

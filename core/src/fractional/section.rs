@@ -40,6 +40,7 @@
 //! size of the output); the DC + high-pass form has zero state at DC and does not drift.
 
 use super::response::Complex;
+use crate::error::{finite_f32, pole_distance_f32, ConfigError};
 
 /// How a [`Section`] is realized (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -62,6 +63,19 @@ pub struct Section {
     pub(crate) pole_distance: f32,
 }
 
+/// Precomputed coefficients of one [`Section`]: plain data for the design-off-target path
+/// (see [`crate::fractional::OustaloupCoefficients`]). Which realized form they belong to is
+/// set by the operator holding them (the module docs give both forms).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionCoefficients {
+    /// `g` (low-pass form) or `c_0` (high-pass form), in the operator's gain unit.
+    pub a: f32,
+    /// `e = d_z − d_p` (low-pass form, dimensionless) or `c_1` (high-pass form, gain unit).
+    pub b: f32,
+    /// Pole distance `d_p = 1 − p_d`, in (0, 2) (a stable real pole).
+    pub pole_distance: f32,
+}
+
 /// State of one section: `[s, previous input]`.
 pub(crate) type SectionState = [f32; 2];
 
@@ -75,9 +89,38 @@ impl Section {
         pole_distance: 1.0,
     };
 
-    /// From the f64 design quantities: gain `g`, distances `dz`, `dp`.
-    fn from_design(g: f64, dz: f64, dp: f64) -> Self {
-        if dz >= dp {
+    /// The stored coefficients, for [`Section::from_coefficients`].
+    pub(crate) fn coefficients(&self) -> SectionCoefficients {
+        SectionCoefficients {
+            a: self.a,
+            b: self.b,
+            pole_distance: self.pole_distance,
+        }
+    }
+
+    /// A section in `form` from precomputed coefficients, checked in f32: `a`, `b` finite
+    /// (`NonFinite(field)`), the pole distance in (0, 2) so that the section is stable
+    /// (`OutOfRange(field)`).
+    pub(crate) fn from_coefficients(
+        form: Form,
+        c: &SectionCoefficients,
+        field: &'static str,
+    ) -> Result<Self, ConfigError> {
+        finite_f32(c.a, field)?;
+        finite_f32(c.b, field)?;
+        pole_distance_f32(c.pole_distance, field)?;
+        Ok(Self {
+            form,
+            a: c.a,
+            b: c.b,
+            pole_distance: c.pole_distance,
+        })
+    }
+
+    /// From the f64 design quantities in the given form (both are exact realizations of the
+    /// same section; the other form only loses precision, see the module docs).
+    fn from_design_in(form: Form, g: f64, dz: f64, dp: f64) -> Self {
+        if form == Form::LowPass {
             Self {
                 form: Form::LowPass,
                 a: g as f32,
@@ -98,13 +141,24 @@ impl Section {
     /// (`zero`, `pole` in rad/s, > 0; `kappa` in 1/s, = 2/T for plain Tustin):
     /// `d_z = 2 zero/(κ + zero)`, `d_p = 2 pole/(κ + pole)`, `g = gain_share (κ + zero)/(κ + pole)`,
     /// and `d_z − d_p = 2κ (zero − pole)/((κ + zero)(κ + pole))`, all in f64 without cancellation.
+    #[cfg(test)]
     pub(crate) fn tustin(zero: f64, pole: f64, kappa: f64, gain_share: f64) -> Self {
+        let form = if zero >= pole {
+            Form::LowPass
+        } else {
+            Form::HighPass
+        };
+        Self::tustin_in(form, zero, pole, kappa, gain_share)
+    }
+
+    /// [`Section::tustin`] in a given form (an Oustaloup cascade uses one form throughout).
+    pub(crate) fn tustin_in(form: Form, zero: f64, pole: f64, kappa: f64, gain_share: f64) -> Self {
         let kz = kappa + zero;
         let kp = kappa + pole;
         let dz = 2.0 * zero / kz;
         let dp = 2.0 * pole / kp;
         let g = gain_share * kz / kp;
-        let mut sec = Self::from_design(g, dz, dp);
+        let mut sec = Self::from_design_in(form, g, dz, dp);
         if sec.form == Form::LowPass {
             sec.b = (2.0 * kappa * (zero - pole) / (kz * kp)) as f32;
         }
@@ -115,24 +169,33 @@ impl Section {
     /// at z = −1 (`d_z = 2`), `g = ω_r/(κ + ω_r)`, `d_p = 2 ω_r/(κ + ω_r)`.
     pub(crate) fn tustin_lowpass(corner: f64, kappa: f64) -> Self {
         let kp = kappa + corner;
-        Self::from_design(corner / kp, 2.0, 2.0 * corner / kp)
+        Self::from_design_in(Form::LowPass, corner / kp, 2.0, 2.0 * corner / kp)
     }
 
     /// One sample (state `[s, previous input]`).
     #[inline(always)]
     pub(crate) fn step(&self, st: &mut SectionState, u: f32) -> f32 {
-        let [s, prev] = *st;
         match self.form {
-            Form::LowPass => {
-                *st = [s - self.pole_distance * s + self.b * u, u];
-                self.a * (u + s)
-            }
-            Form::HighPass => {
-                let s = s - self.pole_distance * s + (u - prev);
-                *st = [s, u];
-                self.a * u + self.b * s
-            }
+            Form::LowPass => self.step_lowpass(st, u),
+            Form::HighPass => self.step_highpass(st, u),
         }
+    }
+
+    /// One sample in the low-pass form, whatever `form` says (the caller knows the form).
+    #[inline(always)]
+    pub(crate) fn step_lowpass(&self, st: &mut SectionState, u: f32) -> f32 {
+        let [s, _] = *st;
+        *st = [s - self.pole_distance * s + self.b * u, u];
+        self.a * (u + s)
+    }
+
+    /// One sample in the high-pass form, whatever `form` says (the caller knows the form).
+    #[inline(always)]
+    pub(crate) fn step_highpass(&self, st: &mut SectionState, u: f32) -> f32 {
+        let [s, prev] = *st;
+        let s = s - self.pole_distance * s + (u - prev);
+        *st = [s, u];
+        self.a * u + self.b * s
     }
 
     /// The same recursion in f64 on the same (f32-stored) coefficients: the reference the f32

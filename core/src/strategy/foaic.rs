@@ -11,10 +11,10 @@
 //! impact that saturates the FOPID leaves a longer tail (0.8 % of f_r for tens of seconds).
 
 use crate::error::ConfigError;
-use crate::estimator::{EnvironmentEstimator, EstimatorConfig};
-use crate::fopid::{Fopid, FopidConfig, FopidState};
-use crate::impedance::{ImpedanceConfig, ImpedanceModel};
-use crate::strategy::loop_core::{LoopCore, LoopCoreState, Reference};
+use crate::estimator::{EnvironmentEstimator, EstimatorCoefficients, EstimatorConfig};
+use crate::fopid::{Fopid, FopidCoefficients, FopidConfig, FopidState};
+use crate::impedance::{ImpedanceCoefficients, ImpedanceConfig, ImpedanceModel};
+use crate::strategy::loop_core::{LoopCore, LoopCoreState};
 use crate::strategy::{Command, Sample, Strategy};
 
 /// Configuration of [`Foaic`].
@@ -29,10 +29,26 @@ pub struct FoaicConfig {
     pub fopid: FopidConfig,
 }
 
+/// Precomputed coefficients of [`Foaic`]: plain `Copy` data (f32, `bool`, enums, arrays),
+/// constructible in a `const`, for the design-off-target path: produce them on the host with
+/// `Foaic::<S>::new(&config)?.coefficients()` and build the controller on the target with
+/// [`Foaic::from_coefficients`], which checks them in f32 and links none of the f64 design
+/// maths (Tustin prewarp `tan`, Oustaloup corners `pow`, the impedance's matrix exponential,
+/// soft-double arithmetic). `tests/firmware` embeds them as a generated Rust `const`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FoaicCoefficients<const S: usize> {
+    /// The impedance model (eq. 37, left-hand side).
+    pub impedance: ImpedanceCoefficients,
+    /// The environment estimator (Section 3.2).
+    pub estimator: EstimatorCoefficients,
+    /// The fractional-order PID on `Δf` (eq. 36 / 37, right-hand side).
+    pub fopid: FopidCoefficients<S>,
+}
+
 /// Fractional-order PID adaptive impedance control. Coefficients: immutable, `Copy`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Foaic<const S: usize> {
-    core: LoopCore,
+    core: LoopCore<EnvironmentEstimator>,
     fopid: Fopid<S>,
 }
 
@@ -56,11 +72,34 @@ impl<const S: usize> Foaic<S> {
     pub fn new(config: &FoaicConfig) -> Result<Self, ConfigError> {
         Ok(Self {
             core: LoopCore {
-                reference: Reference::Adaptive(EnvironmentEstimator::new(&config.estimator)?),
+                reference: EnvironmentEstimator::new(&config.estimator)?,
                 impedance: ImpedanceModel::new(&config.impedance)?,
             },
             fopid: Fopid::new(&config.fopid)?,
         })
+    }
+
+    /// Builds the controller from precomputed coefficients without the f64 design maths (see
+    /// [`FoaicCoefficients`]): the checks of [`ImpedanceModel::from_coefficients`],
+    /// [`EnvironmentEstimator::from_coefficients`] and [`Fopid::from_coefficients`], each
+    /// error naming the bad field. `Foaic::from_coefficients(&f.coefficients())` equals `f`.
+    pub fn from_coefficients(c: &FoaicCoefficients<S>) -> Result<Self, ConfigError> {
+        Ok(Self {
+            core: LoopCore {
+                reference: EnvironmentEstimator::from_coefficients(&c.estimator)?,
+                impedance: ImpedanceModel::from_coefficients(&c.impedance)?,
+            },
+            fopid: Fopid::from_coefficients(&c.fopid)?,
+        })
+    }
+
+    /// The precomputed coefficients, for [`Foaic::from_coefficients`] (run on the host).
+    pub fn coefficients(&self) -> FoaicCoefficients<S> {
+        FoaicCoefficients {
+            impedance: self.core.impedance.coefficients(),
+            estimator: self.core.reference.coefficients(),
+            fopid: self.fopid.coefficients(),
+        }
     }
 
     /// The FOPID coefficients.
@@ -80,6 +119,7 @@ impl<const S: usize> Foaic<S> {
 impl<const S: usize> Strategy for Foaic<S> {
     type State = FoaicState<S>;
 
+    #[inline]
     fn step(&self, state: &mut FoaicState<S>, sample: Sample) -> Command {
         let fopid = &self.fopid;
         let fopid_state = &mut state.fopid;

@@ -21,10 +21,57 @@ pub(crate) enum Reference {
     Adaptive(EnvironmentEstimator),
 }
 
+/// Where the estimates come from: [`Reference`] (fixed or adaptive, chosen at run time) or
+/// the estimator itself (FOAIC, whose reference is always adaptive: no run-time branch, and
+/// its coefficients can be handed out without an impossible case).
+pub(crate) trait ReferenceSource {
+    /// Updates the estimates from the sample and returns them.
+    fn estimate(&self, state: &mut EstimatorState, sample: &Sample) -> Estimate;
+    /// The estimates at the current state, without an update.
+    fn current(&self, state: &EstimatorState) -> Estimate;
+}
+
+impl ReferenceSource for EnvironmentEstimator {
+    #[inline(always)]
+    fn estimate(&self, state: &mut EstimatorState, sample: &Sample) -> Estimate {
+        self.step(state, sample.f_e, sample.x)
+    }
+
+    fn current(&self, state: &EstimatorState) -> Estimate {
+        EnvironmentEstimator::estimate(self, state)
+    }
+}
+
+impl ReferenceSource for Reference {
+    #[inline(always)]
+    fn estimate(&self, state: &mut EstimatorState, sample: &Sample) -> Estimate {
+        match self {
+            Reference::Fixed { k_e_hat, x_e_hat } => Estimate {
+                k_e_hat: *k_e_hat,
+                x_e_hat: *x_e_hat,
+                projected: false,
+                in_contact: sample.f_e > 0.0,
+            },
+            Reference::Adaptive(est) => est.step(state, sample.f_e, sample.x),
+        }
+    }
+
+    fn current(&self, state: &EstimatorState) -> Estimate {
+        match self {
+            Reference::Fixed { k_e_hat, x_e_hat } => Estimate {
+                k_e_hat: *k_e_hat,
+                x_e_hat: *x_e_hat,
+                ..Estimate::default()
+            },
+            Reference::Adaptive(est) => est.estimate(state),
+        }
+    }
+}
+
 /// Reference source + impedance model.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub(crate) struct LoopCore {
-    pub(crate) reference: Reference,
+pub(crate) struct LoopCore<R = Reference> {
+    pub(crate) reference: R,
     pub(crate) impedance: ImpedanceModel,
 }
 
@@ -35,39 +82,21 @@ pub(crate) struct LoopCoreState {
     pub(crate) impedance: ImpedanceState,
 }
 
-impl LoopCore {
-    fn estimate(&self, state: &mut LoopCoreState, sample: &Sample) -> Estimate {
-        match &self.reference {
-            Reference::Fixed { k_e_hat, x_e_hat } => Estimate {
-                k_e_hat: *k_e_hat,
-                x_e_hat: *x_e_hat,
-                projected: false,
-                in_contact: sample.f_e > 0.0,
-            },
-            Reference::Adaptive(est) => est.step(&mut state.estimator, sample.f_e, sample.x),
-        }
-    }
-
+impl<R: ReferenceSource> LoopCore<R> {
     /// The estimates at the current state, without an update.
     pub(crate) fn current(&self, state: &LoopCoreState) -> Estimate {
-        match &self.reference {
-            Reference::Fixed { k_e_hat, x_e_hat } => Estimate {
-                k_e_hat: *k_e_hat,
-                x_e_hat: *x_e_hat,
-                ..Estimate::default()
-            },
-            Reference::Adaptive(est) => est.estimate(&state.estimator),
-        }
+        self.reference.current(&state.estimator)
     }
 
     /// One sample with the force law `law(Δf) -> (u, saturated)`.
+    #[inline(always)]
     pub(crate) fn step(
         &self,
         state: &mut LoopCoreState,
         sample: Sample,
         law: impl FnOnce(f32) -> (f32, bool),
     ) -> Command {
-        let est = self.estimate(state, &sample);
+        let est = self.reference.estimate(&mut state.estimator, &sample);
         let x_r = est.reference(sample.f_r);
         let (u, law_saturated) = law(sample.f_r - sample.f_e);
         let out = self.impedance.step(&mut state.impedance, u);

@@ -9,6 +9,7 @@
 #![no_std]
 #![no_main]
 
+mod coefficients;
 mod components;
 mod stack;
 
@@ -16,6 +17,8 @@ use core::mem::size_of;
 use cortex_m_rt::entry;
 use cortex_m_semihosting::debug;
 use defmt_semihosting as _;
+use foaic::paper::{self, PaperSurface};
+use foaic::strategy::Foaic;
 use foaic::{Command, Sample, Strategy};
 use foaic_loop1d::{for_each_case, run, Case, CaseVisitor};
 
@@ -135,6 +138,25 @@ fn main() -> ! {
         pipeline_ok
     );
 
+    // The design-off-target path: the host's precomputed coefficients (src/coefficients.rs)
+    // must build, on the target and without the design maths, the very controller that the
+    // target's own design of the same configuration gives.
+    let mut precomputed_ok = true;
+    for (name, coefficients, surface) in [
+        ("plane", &coefficients::FOAIC_PLANE, PaperSurface::Plane),
+        ("sine", &coefficients::FOAIC_SINE, PaperSurface::Sine),
+    ] {
+        let rebuilt = Foaic::<{ coefficients::SECTIONS }>::from_coefficients(coefficients);
+        let designed = Foaic::<{ coefficients::SECTIONS }>::new(&paper::foaic(surface));
+        let ok = matches!((rebuilt, designed), (Ok(r), Ok(d)) if r == d);
+        defmt::info!(
+            "CHECK precomputed surface={=str} Foaic::from_coefficients == Foaic::new ok={=bool}",
+            name,
+            ok
+        );
+        precomputed_ok &= ok;
+    }
+
     let mut runner = Runner {
         cases: 0,
         failed: 0,
@@ -151,6 +173,7 @@ fn main() -> ! {
         high_water.painted
     );
     let ok = pipeline_ok
+        && precomputed_ok
         && components_ok
         && runner.failed == 0
         && runner.cases > 0

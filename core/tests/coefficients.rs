@@ -1,0 +1,141 @@
+//! The design-off-target path: every coefficient type rebuilt from its precomputed
+//! coefficients (`from_coefficients(&x.coefficients())`) equals the designed one, steps
+//! identically, and bad coefficient data is rejected with an error naming the field.
+
+// A test reports failure by panicking: unwrap/expect are the point here.
+#![allow(clippy::unwrap_used, clippy::expect_used)]
+
+use foaic::estimator::EnvironmentEstimator;
+use foaic::impedance::ImpedanceModel;
+use foaic::paper::{self, PaperSurface};
+use foaic::strategy::{Foaic, FoaicCoefficients};
+use foaic::{
+    ConfigError, Fopid, FopidConfig, IntegralRealization, Oustaloup, OustaloupConfig, Sample,
+    Strategy,
+};
+
+fn paper_foaic(surface: PaperSurface) -> Foaic<5> {
+    Foaic::<5>::new(&paper::foaic(surface)).unwrap()
+}
+
+#[test]
+fn foaic_round_trips_and_steps_bit_identically() {
+    for surface in [PaperSurface::Plane, PaperSurface::Sine] {
+        let designed = paper_foaic(surface);
+        let rebuilt = Foaic::<5>::from_coefficients(&designed.coefficients()).unwrap();
+        assert_eq!(rebuilt, designed);
+        let (mut a, mut b) = (Default::default(), Default::default());
+        for n in 0..5_000 {
+            let sample = Sample {
+                f_e: 12.0 * libm::sinf(n as f32 * 1e-3).abs(),
+                x: 0.3 + 1e-3 * libm::sinf(n as f32 * 3e-3),
+                f_r: 12.0,
+            };
+            assert_eq!(designed.step(&mut a, sample), rebuilt.step(&mut b, sample));
+        }
+    }
+}
+
+#[test]
+fn every_block_round_trips() {
+    for alpha in [-1.0f32, -0.3, 0.0, 0.5, 1.0] {
+        let o = Oustaloup::<5>::new(&OustaloupConfig::new(alpha, 2e-4)).unwrap();
+        assert_eq!(Oustaloup::from_coefficients(&o.coefficients()).unwrap(), o);
+    }
+    // The literal integral (non-zero offset decay) and a derivative roll-off.
+    let f = Fopid::<5>::new(&FopidConfig {
+        integral: IntegralRealization::Literal,
+        derivative_rolloff: Some(500.0),
+        ..FopidConfig::paper(0.85, 0.1, 0.3, 0.5, 0.8, 2e-4)
+    })
+    .unwrap();
+    assert_eq!(Fopid::from_coefficients(&f.coefficients()).unwrap(), f);
+    let imp = ImpedanceModel::new(&paper::impedance()).unwrap();
+    assert_eq!(
+        ImpedanceModel::from_coefficients(&imp.coefficients()).unwrap(),
+        imp
+    );
+    let est = EnvironmentEstimator::new(&paper::estimator()).unwrap();
+    assert_eq!(
+        EnvironmentEstimator::from_coefficients(&est.coefficients()).unwrap(),
+        est
+    );
+}
+
+fn rejected(edit: impl Fn(&mut FoaicCoefficients<5>)) -> Option<ConfigError> {
+    let mut c = paper_foaic(PaperSurface::Plane).coefficients();
+    edit(&mut c);
+    Foaic::<5>::from_coefficients(&c).err()
+}
+
+#[test]
+fn bad_coefficients_are_rejected_naming_the_field() {
+    assert_eq!(rejected(|_| ()), None);
+    // An unstable section (pole at z = 1 or outside the unit circle) and a non-finite one.
+    assert_eq!(
+        rejected(|c| c.fopid.derivative.sections[2].pole_distance = 0.0),
+        Some(ConfigError::OutOfRange("sections"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.integral.filter.sections[0].pole_distance = 2.0),
+        Some(ConfigError::OutOfRange("sections"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.derivative.sections[4].a = f32::NAN),
+        Some(ConfigError::NonFinite("sections"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.derivative.identity = true),
+        Some(ConfigError::OutOfRange("identity"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.integral.half_period *= 2.0),
+        Some(ConfigError::OutOfRange("half_period"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.derivative.sample_period *= 2.0),
+        Some(ConfigError::OutOfRange("derivative"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.kd = -0.1),
+        Some(ConfigError::Negative("kd"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.output_limits = (5.0, -5.0)),
+        Some(ConfigError::InvertedRange("output_limits"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.offset_decay = 2.0),
+        Some(ConfigError::OutOfRange("offset_decay"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.rolloff = Some(foaic::SectionCoefficients {
+            a: 0.1,
+            b: 1.8,
+            pole_distance: -0.1,
+        })),
+        Some(ConfigError::OutOfRange("rolloff"))
+    );
+    // The impedance: Φ with a pole outside the unit circle (Δẋ' = 1.5 Δẋ), a bad bound.
+    assert_eq!(
+        rejected(|c| c.impedance.phi_minus_i[1][1] = 0.5),
+        Some(ConfigError::OutOfRange("phi_minus_i"))
+    );
+    assert_eq!(
+        rejected(|c| c.impedance.gamma[0] = f32::INFINITY),
+        Some(ConfigError::NonFinite("gamma"))
+    );
+    assert_eq!(
+        rejected(|c| c.impedance.config.max_velocity = 0.0),
+        Some(ConfigError::NotPositive("max_velocity"))
+    );
+    // The estimator: its rates and its configuration.
+    assert_eq!(
+        rejected(|c| c.estimator.t_eta1 = 0.0),
+        Some(ConfigError::NotPositive("t_eta1"))
+    );
+    assert_eq!(
+        rejected(|c| c.estimator.config.k_e_bounds = (0.5, 1e6)),
+        Some(ConfigError::OutOfRange("k_e_bounds"))
+    );
+}
