@@ -159,6 +159,13 @@ fn validate(config: &EstimatorConfig) -> Result<(), ConfigError> {
     Ok(())
 }
 
+/// `a` and `b` both finite, tested on their exponent bits together (integer code, as cheap
+/// on a soft-float target as on an FPU).
+fn both_finite(a: f32, b: f32) -> bool {
+    const EXP: u32 = 0x7f80_0000;
+    (a.to_bits() & EXP != EXP) & (b.to_bits() & EXP != EXP)
+}
+
 /// Kahan-compensated `sum += inc`.
 fn kahan(sum: &mut f32, lo: &mut f32, inc: f32) {
     let y = inc - *lo;
@@ -242,7 +249,7 @@ impl EnvironmentEstimator {
             None => f_e > 0.0,
         };
         let gated = self.threshold.is_some() && !in_contact;
-        if gated || !f_e.is_finite() || !x.is_finite() {
+        if gated || !both_finite(f_e, x) {
             return Estimate {
                 in_contact,
                 ..before

@@ -29,7 +29,9 @@
 //!
 //! # Bad input
 //!
-//! A non-finite error is replaced by the last finite error (held). The operators cannot
+//! A non-finite error, or one beyond the derivative's input limit
+//! ([`Oustaloup::input_limit`](crate::fractional::Oustaloup::input_limit), ≥ 1e20 N for the
+//! default designs), is replaced by the last accepted error (held). The operators cannot
 //! overflow (each holds inputs beyond its design-time `input_limit`, see
 //! [`Oustaloup::step`](crate::fractional::Oustaloup::step), and the split accumulator skips
 //! an overflowing update). If a finite but huge error (≳ f32::MAX/k_p) still makes the
@@ -350,24 +352,28 @@ impl<const S: usize> Fopid<S> {
     /// input limit, advances on a copy of its two words committed only if they stay finite.
     #[inline(always)]
     pub fn step(&self, state: &mut FopidState<S>, error: f32) -> FopidOutput {
-        let e = if error.is_finite() {
+        // One test for NaN, ±∞ and errors beyond the derivative's input limit (≥ 1e20 N).
+        let e = if error.abs() <= self.derivative.input_limit() {
             error
         } else {
             state.last_error
         };
         let p = self.kp * e;
         let offset = state.offset - self.offset_decay * state.offset;
-        let raw_d = self.derivative.step(&mut state.derivative, e);
-        // The roll-off is always in the low-pass form (its zero is at z = −1, d_z = 2).
-        let mut rolloff = state.rolloff;
+        let raw_d = self.derivative.step_accepted(&mut state.derivative, e);
         let d = self.kd
             * match &self.rolloff {
-                Some(sec) => sec.step_lowpass(&mut rolloff, raw_d),
+                Some(sec) => {
+                    // Always in the low-pass form (its zero is at z = −1, d_z = 2).
+                    let mut rolloff = state.rolloff;
+                    let y = sec.step_lowpass(&mut rolloff, raw_d);
+                    if rolloff[0].is_finite() && rolloff[1].is_finite() {
+                        state.rolloff = rolloff;
+                    }
+                    y
+                }
                 None => raw_d,
             };
-        if rolloff[0].is_finite() && rolloff[1].is_finite() {
-            state.rolloff = rolloff;
-        }
         // Room the limits leave for the integral term, given this sample's P and D.
         let room_hi = self.hi - p - d - offset;
         let room_lo = self.lo - p - d - offset;

@@ -108,12 +108,8 @@ impl<const S: usize> FractionalIntegralState<S> {
     pub(crate) fn scale_filter(&mut self, k: f32) {
         let mut scaled = *self;
         scaled.filter.x.iter_mut().flatten().for_each(|x| *x *= k);
-        scaled.filter.last_input *= k;
         scaled.prev *= k;
-        if scaled.filter.x.iter().flatten().all(|x| x.is_finite())
-            && scaled.filter.last_input.is_finite()
-            && scaled.prev.is_finite()
-        {
+        if scaled.filter.x.iter().flatten().all(|x| x.is_finite()) && scaled.prev.is_finite() {
             *self = scaled;
         }
     }
@@ -288,9 +284,8 @@ impl<const S: usize> FractionalIntegral<S> {
                 {
                     *b = f0 + frac * (f1 - f0);
                 }
-                // The cascade's last input is part of the state: the blended step saw frac·u.
-                blended.filter.last_input = free.filter.last_input
-                    + frac * (full.filter.last_input - free.filter.last_input);
+                // The sections' previous inputs (the first one is the cascade's last input)
+                // are blended with the rest: the blended step saw frac·u.
                 *state = blended;
                 (y0 + frac * span, true)
             }

@@ -144,14 +144,19 @@ pub struct OustaloupCoefficients<const S: usize> {
 }
 
 /// Per-operator state of an [`Oustaloup`] cascade: two f32 per section (its internal state
-/// and its previous input) and the last finite input of the cascade (held in place of a bad
-/// one), 2S + 1 f32. `Default` is at rest.
+/// and its previous input), 2S f32. The first section's previous input is the cascade's last
+/// accepted input, the value held in place of a bad one. `Default` is at rest.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OustaloupState<const S: usize> {
     /// Per-section state.
     pub(crate) x: [SectionState; S],
-    /// Last finite input of the cascade.
-    pub(crate) last_input: f32,
+}
+
+impl<const S: usize> OustaloupState<S> {
+    /// The cascade's last accepted input (0 at rest).
+    pub(crate) fn last_input(&self) -> f32 {
+        self.x.first().map_or(0.0, |x| x[1])
+    }
 }
 
 /// Largest input magnitude for which no value in the cascade can overflow (see
@@ -209,10 +214,7 @@ impl<const S: usize> Default for OustaloupStateF64<S> {
 
 impl<const S: usize> Default for OustaloupState<S> {
     fn default() -> Self {
-        Self {
-            x: [[0.0; 2]; S],
-            last_input: 0.0,
-        }
+        Self { x: [[0.0; 2]; S] }
     }
 }
 
@@ -380,9 +382,16 @@ impl<const S: usize> Oustaloup<S> {
         let u = if u.abs() <= self.input_limit {
             u
         } else {
-            state.last_input
+            state.last_input()
         };
-        state.last_input = u;
+        self.step_accepted(state, u)
+    }
+
+    /// [`Oustaloup::step`] on an input the caller has already accepted: `|u| ≤`
+    /// [`Oustaloup::input_limit`] (so finite). The FOPID tests its error against the limit
+    /// once, for all three terms.
+    #[inline(always)]
+    pub(crate) fn step_accepted(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
         // One form for the whole cascade (see `form`): one branch per cascade instead of one
         // per section. The identity (α = 0) needs no bypass: its sections are exact
         // pass-throughs (g = 1, e = 0, state 0).
@@ -489,13 +498,8 @@ impl<const S: usize> Oustaloup<S> {
     /// The state at rest under the constant input `u`: stepping it with `u` returns
     /// `dc_gain() · u` and leaves it (up to rounding) unchanged. Used for bumpless retuning.
     pub fn steady_state(&self, u: f32) -> OustaloupState<S> {
-        let mut st = OustaloupState::<S> {
-            last_input: u,
-            ..OustaloupState::default()
-        };
-        if self.identity {
-            return st;
-        }
+        // Identity sections included: their equilibrium is `[0, u]`, so the held input is u.
+        let mut st = OustaloupState::<S>::default();
         let mut v = f64::from(u);
         for (sec, xs) in self.sections.iter().zip(st.x.iter_mut()) {
             let (y, x) = sec.equilibrium(v);
