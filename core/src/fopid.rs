@@ -29,12 +29,12 @@
 //!
 //! # Bad input
 //!
-//! A non-finite error, or one beyond the derivative's input limit
-//! ([`Oustaloup::input_limit`](crate::fractional::Oustaloup::input_limit), ≥ 1e20 N for the
-//! default designs), is replaced by the last accepted error (held). The operators cannot
-//! overflow (each holds inputs beyond its design-time `input_limit`, see
-//! [`Oustaloup::step`](crate::fractional::Oustaloup::step), and the split accumulator skips
-//! an overflowing update). If a finite but huge error (≳ f32::MAX/k_p) still makes the
+//! A non-finite error, or one beyond [`Fopid::error_limit`] (≥ 1e20 N for the paper's
+//! designs), is replaced by the last accepted error (held). The operators cannot overflow:
+//! below that limit neither the derivative nor its roll-off can (bounded-input bound, see
+//! [`Oustaloup::step`](crate::fractional::Oustaloup::step)), the integral's Oustaloup part
+//! holds inputs beyond its own input limit, and the split accumulator skips an overflowing
+//! update. If a finite but huge error (≳ f32::MAX/k_p) still makes the
 //! unsaturated sum non-finite, the previous output is returned with `saturated = true`; the
 //! operators keep that sample (finite), the last error, integral term and output are not
 //! updated. The state never holds a non-finite value.
@@ -51,7 +51,7 @@
 //! of that filter would do). The next `step` with the same error returns the last output.
 
 use crate::error::{finite, non_negative, non_negative_f32, ordered_f32, ConfigError};
-use crate::fractional::oustaloup::{Band, Oustaloup, OustaloupForm, OustaloupState};
+use crate::fractional::oustaloup::{input_limit, Band, Oustaloup, OustaloupForm, OustaloupState};
 use crate::fractional::section::{Form, Section, SectionState};
 use crate::fractional::{
     FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralState,
@@ -128,7 +128,7 @@ pub struct FopidOutput {
     pub i: f32,
     /// Derivative term `kd D^μ e` (after the optional roll-off), N.
     pub d: f32,
-    /// `p + i + d` clamped to the output limits, N.
+    /// `p + i + d` clamped to the output limits, N. Always finite.
     pub total: f32,
     /// The output limits acted in this sample: the unsaturated sum was outside them, or the
     /// anti-windup limited the integral to the room they leave (or the sample was discarded).
@@ -149,6 +149,8 @@ pub struct Fopid<const S: usize> {
     hi: f32,
     /// Per-sample decay distance of the retuning offset (literal form; 0 for split).
     offset_decay: f32,
+    /// Largest accepted |error|, N (see [`Fopid::error_limit`]).
+    error_limit: f32,
 }
 
 /// Precomputed coefficients of a [`Fopid`]: plain `Copy` data (f32, `bool`, enums), for
@@ -201,6 +203,12 @@ impl<const S: usize> FopidState<S> {
     }
 }
 
+/// The input limit of the derivative chain, Oustaloup of s^μ then the roll-off (in f32, the
+/// same in [`Fopid::new`] and [`Fopid::from_coefficients`]); 0 if its bound overflows.
+fn error_limit<const S: usize>(derivative: &Oustaloup<S>, rolloff: Option<&Section>) -> f32 {
+    input_limit(derivative.sections().iter().chain(rolloff).copied())
+}
+
 impl<const S: usize> Fopid<S> {
     /// Builds the controller. Rejects: `kp`, `ki`, `kd` non-finite (`NonFinite`) or negative
     /// (`Negative`); `lambda`, `mu` outside (0, 1] (`OutOfRange`); every band error of
@@ -243,12 +251,14 @@ impl<const S: usize> Fopid<S> {
             IntegralRealization::Literal => integral.filter().slowest_pole_distance(),
             IntegralRealization::Split => 0.0,
         };
+        let derivative = Oustaloup::design(mu, &band, OustaloupForm::Xue);
         Ok(Self {
             kp,
             ki,
             kd,
             integral,
-            derivative: Oustaloup::design(mu, &band, OustaloupForm::Xue),
+            error_limit: error_limit(&derivative, rolloff.as_ref()),
+            derivative,
             rolloff,
             lo,
             hi,
@@ -261,7 +271,8 @@ impl<const S: usize> Fopid<S> {
     /// [`FractionalIntegral::from_coefficients`] and [`Oustaloup::from_coefficients`]; a
     /// derivative whose sample period differs from the integral's
     /// (`OutOfRange("derivative")`); a roll-off section that is not finite and stable
-    /// (`NonFinite`/`OutOfRange("rolloff")`); non-finite or inverted `output_limits`;
+    /// (`NonFinite`/`OutOfRange("rolloff")`), or one that makes the derivative chain's gain
+    /// bound overflow (`OutOfRange("rolloff")`); non-finite or inverted `output_limits`;
     /// `offset_decay` outside [0, 2) (`OutOfRange("offset_decay")`).
     pub fn from_coefficients(c: &FopidCoefficients<S>) -> Result<Self, ConfigError> {
         let kp = non_negative_f32(c.kp, "kp")?;
@@ -282,6 +293,10 @@ impl<const S: usize> Fopid<S> {
         if !(offset_decay < 2.0) {
             return Err(ConfigError::OutOfRange("offset_decay"));
         }
+        let error_limit = error_limit(&derivative, rolloff.as_ref());
+        if !(error_limit > 0.0) {
+            return Err(ConfigError::OutOfRange("rolloff"));
+        }
         Ok(Self {
             kp,
             ki,
@@ -292,6 +307,7 @@ impl<const S: usize> Fopid<S> {
             lo,
             hi,
             offset_decay,
+            error_limit,
         })
     }
 
@@ -307,6 +323,15 @@ impl<const S: usize> Fopid<S> {
             output_limits: (self.lo, self.hi),
             offset_decay: self.offset_decay,
         }
+    }
+
+    /// Largest |error| `step` accepts, N; a larger (or non-finite) error is replaced by the
+    /// last accepted one. It is the input limit of the derivative chain (the Oustaloup of
+    /// s^μ followed by the roll-off, bounded as one cascade, see
+    /// [`Oustaloup::step`]): below it neither can overflow, so neither needs a test of its
+    /// own. ≥ 1e20 N for the paper's designs.
+    pub fn error_limit(&self) -> f32 {
+        self.error_limit
     }
 
     /// The integral operator `D^−λ`.
@@ -346,14 +371,14 @@ impl<const S: usize> Fopid<S> {
     /// One control sample on the force error `error` = Δf = f_r − f_e (N). Constant time,
     /// never fails; see the module docs for anti-windup and the handling of bad input.
     ///
-    /// The operators advance in place (no snapshot of the state: a 68-byte copy measured at
-    /// ~100 instructions per step on the Cortex-M4F, and local copies committed at the end
-    /// cost ~30 more in register spills); the derivative roll-off, the one block without an
-    /// input limit, advances on a copy of its two words committed only if they stay finite.
+    /// The operators advance in place: no snapshot of the state (a 68-byte copy measured at
+    /// ~100 instructions per step on the Cortex-M4F; local copies committed at the end cost
+    /// ~30 more in register spills), and no finiteness test per block (the error limit
+    /// bounds the derivative chain). Inlined, see `tests/firmware/BENCHMARKS-firmware.md`.
     #[inline(always)]
     pub fn step(&self, state: &mut FopidState<S>, error: f32) -> FopidOutput {
-        // One test for NaN, ±∞ and errors beyond the derivative's input limit (≥ 1e20 N).
-        let e = if error.abs() <= self.derivative.input_limit() {
+        // One test for NaN, ±∞ and errors beyond the derivative chain's input limit.
+        let e = if error.abs() <= self.error_limit {
             error
         } else {
             state.last_error
@@ -363,15 +388,9 @@ impl<const S: usize> Fopid<S> {
         let raw_d = self.derivative.step_accepted(&mut state.derivative, e);
         let d = self.kd
             * match &self.rolloff {
-                Some(sec) => {
-                    // Always in the low-pass form (its zero is at z = −1, d_z = 2).
-                    let mut rolloff = state.rolloff;
-                    let y = sec.step_lowpass(&mut rolloff, raw_d);
-                    if rolloff[0].is_finite() && rolloff[1].is_finite() {
-                        state.rolloff = rolloff;
-                    }
-                    y
-                }
+                // Always in the low-pass form (its zero is at z = −1, d_z = 2); bounded by
+                // the error limit, like the derivative.
+                Some(sec) => sec.step_lowpass(&mut state.rolloff, raw_d),
                 None => raw_d,
             };
         // Room the limits leave for the integral term, given this sample's P and D.

@@ -166,6 +166,13 @@ impl ImpedanceModel {
     #[inline(always)]
     pub fn step(&self, state: &mut ImpedanceState, u: f32) -> ImpedanceOutput {
         let u = if u.is_finite() { u } else { 0.0 };
+        self.step_finite(state, u)
+    }
+
+    /// [`ImpedanceModel::step`] for an input the caller guarantees finite (FOAIC: the FOPID's
+    /// output always is), without the test.
+    #[inline(always)]
+    pub(crate) fn step_finite(&self, state: &mut ImpedanceState, u: f32) -> ImpedanceOutput {
         let [[a11, a12], [a21, a22]] = self.phi_minus_i;
         let ddx = a11 * state.dx + a12 * state.dv + self.gamma[0] * u;
         let ddv = a21 * state.dx + a22 * state.dv + self.gamma[1] * u;

@@ -160,7 +160,7 @@ fn bounded_over_a_million_samples() {
         rng ^= rng << 13;
         rng ^= rng >> 7;
         rng ^= rng << 17;
-        if rng % 64 == 0 {
+        if rng.is_multiple_of(64) {
             e = ((rng >> 40) as f32 / (1u64 << 24) as f32 * 2.0 - 1.0) * 50.0;
         }
         let o = f.step(&mut st, e);

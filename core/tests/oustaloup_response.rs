@@ -270,7 +270,7 @@ fn f32_matches_f64<const S: usize>(
         rng ^= rng << 13;
         rng ^= rng >> 7;
         rng ^= rng << 17;
-        if rng % 16 == 0 {
+        if rng.is_multiple_of(16) {
             u = ((rng >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0) as f32;
         }
         let y32 = f64::from(o.step(&mut st, u));

@@ -164,40 +164,49 @@ impl<const S: usize> OustaloupState<S> {
 /// deduction for rounding covers the f32 evaluation of the decay) so that the design path and
 /// [`Oustaloup::from_coefficients`] give the same limit without f64 code on a target; 0 if
 /// the bound overflows.
-fn input_limit(sections: &[Section]) -> f32 {
-    // Deduction from each decay for f32 rounding, and its floor (a stalled pole), see `step`.
-    const ROUNDING: f32 = 1.0 / 8_388_608.0; // 2^-23
-    const STALL: f32 = 1.0 / 67_108_864.0; // 2^-26
+pub(crate) fn input_limit(sections: impl IntoIterator<Item = Section>) -> f32 {
     const MARGIN: f32 = 1024.0; // 2^10
     let mut gain = 1.0f32; // bound on the section's input per unit cascade input
     let mut peak = 1.0f32;
     for sec in sections {
-        let dp = sec.pole_distance;
-        // 1 − |1 − d_p| without cancellation (2 − d_p is exact for d_p in [1, 2]).
-        let d = if dp <= 1.0 { dp } else { 2.0 - dp };
-        let decay = d - ROUNDING;
-        let decay = if decay > STALL { decay } else { STALL };
-        let (a, b) = (sec.a.abs(), sec.b.abs());
-        let (s, y) = match sec.form {
-            Form::LowPass => {
-                let s = b * gain / decay;
-                (s, a * (gain + s))
-            }
-            Form::HighPass => {
-                let s = gain * (1.0 + dp / decay);
-                (s, a * gain + b * s)
-            }
-        };
-        peak = if s > peak { s } else { peak };
-        peak = if y > peak { y } else { peak };
+        let (p, y) = section_bound(&sec, gain);
+        peak = if p > peak { p } else { peak };
         gain = y;
     }
     let limit = f32::MAX / MARGIN / peak;
-    if limit.is_finite() {
+    // A NaN bound (∞ · 0 in a section) propagates to the last output bound.
+    if limit.is_finite() && gain.is_finite() {
         limit
     } else {
         0.0
     }
+}
+
+/// (largest of the state and output bounds, output bound) of one section whose input is
+/// bounded by `gain`, see [`Oustaloup::step`]. Out of line: construction-time code, one copy
+/// for every cascade (flash).
+#[inline(never)]
+fn section_bound(sec: &Section, gain: f32) -> (f32, f32) {
+    // Deduction from each decay for f32 rounding, and its floor (a stalled pole), see `step`.
+    const ROUNDING: f32 = 1.0 / 8_388_608.0; // 2^-23
+    const STALL: f32 = 1.0 / 67_108_864.0; // 2^-26
+    let dp = sec.pole_distance;
+    // 1 − |1 − d_p| without cancellation (2 − d_p is exact for d_p in [1, 2]).
+    let d = if dp <= 1.0 { dp } else { 2.0 - dp };
+    let decay = d - ROUNDING;
+    let decay = if decay > STALL { decay } else { STALL };
+    let (a, b) = (sec.a.abs(), sec.b.abs());
+    let (s, y) = match sec.form {
+        Form::LowPass => {
+            let s = b * gain / decay;
+            (s, a * (gain + s))
+        }
+        Form::HighPass => {
+            let s = gain * (1.0 + dp / decay);
+            (s, a * gain + b * s)
+        }
+    };
+    (if s > y { s } else { y }, y)
 }
 
 /// The state of the f64 twin recursion [`Oustaloup::step_f64`] (host references and tests).
@@ -240,7 +249,7 @@ impl<const S: usize> Oustaloup<S> {
             return Err(ConfigError::OutOfRange("order"));
         }
         let band = Band::new(cfg.omega_b, cfg.omega_h, cfg.sample_period)?;
-        if cfg.form == OustaloupForm::Fomcon && S % 2 == 0 {
+        if cfg.form == OustaloupForm::Fomcon && S.is_multiple_of(2) {
             return Err(ConfigError::OutOfRange("form"));
         }
         Ok(Self::design(alpha, &band, cfg.form))
@@ -259,21 +268,22 @@ impl<const S: usize> Oustaloup<S> {
         } else {
             Form::LowPass
         };
-        let mut sections = [Section::IDENTITY; S];
-        for (sec, sc) in sections.iter_mut().zip(c.sections.iter()) {
-            *sec = Section::from_coefficients(form, sc, "sections")?;
+        // Checked first, then mapped straight into the result (filling a local array and
+        // moving it costs a memcpy: ~900 B of flash).
+        for sc in &c.sections {
+            Section::from_coefficients(form, sc, "sections")?;
         }
         if c.identity && (c.differentiating || !c.sections.iter().all(|s| s.a == 1.0 && s.b == 0.0))
         {
             return Err(ConfigError::OutOfRange("identity"));
         }
         let sample_period = positive_f32(c.sample_period, "sample_period")?;
-        let input_limit = input_limit(&sections);
+        let input_limit = input_limit(c.sections.iter().map(|sc| Section::with_form(form, sc)));
         if !(input_limit > 0.0) {
             return Err(ConfigError::OutOfRange("sections"));
         }
         Ok(Self {
-            sections,
+            sections: c.sections.map(|sc| Section::with_form(form, &sc)),
             identity: c.identity,
             input_limit,
             form,
@@ -293,6 +303,11 @@ impl<const S: usize> Oustaloup<S> {
             identity: self.identity,
             sample_period: self.sample_period,
         }
+    }
+
+    /// The sections, in cascade order (for bounds over a longer chain, see the FOPID).
+    pub(crate) fn sections(&self) -> &[Section; S] {
+        &self.sections
     }
 
     /// The design proper, on a validated band (`alpha` in [−1, 1]).
@@ -338,7 +353,7 @@ impl<const S: usize> Oustaloup<S> {
         Self {
             sections,
             identity: alpha == 0.0,
-            input_limit: input_limit(&sections),
+            input_limit: input_limit(sections.iter().copied()),
             form: form_of_sections,
             sample_period: band.t as f32,
         }

@@ -109,12 +109,17 @@ impl Section {
         finite_f32(c.a, field)?;
         finite_f32(c.b, field)?;
         pole_distance_f32(c.pole_distance, field)?;
-        Ok(Self {
+        Ok(Self::with_form(form, c))
+    }
+
+    /// The section in `form` with coefficients `c`, unchecked (see `from_coefficients`).
+    pub(crate) fn with_form(form: Form, c: &SectionCoefficients) -> Self {
+        Self {
             form,
             a: c.a,
             b: c.b,
             pole_distance: c.pole_distance,
-        })
+        }
     }
 
     /// From the f64 design quantities in the given form (both are exact realizations of the

@@ -123,7 +123,8 @@ impl<const S: usize> Strategy for Foaic<S> {
     fn step(&self, state: &mut FoaicState<S>, sample: Sample) -> Command {
         let fopid = &self.fopid;
         let fopid_state = &mut state.fopid;
-        self.core.step(&mut state.core, sample, |df| {
+        // The FOPID's output is finite for every input (clamped, or the last output held).
+        self.core.step_finite_law(&mut state.core, sample, |df| {
             let out = fopid.step(fopid_state, df);
             (out.total, out.saturated)
         })

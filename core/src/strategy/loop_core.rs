@@ -96,10 +96,36 @@ impl<R: ReferenceSource> LoopCore<R> {
         sample: Sample,
         law: impl FnOnce(f32) -> (f32, bool),
     ) -> Command {
+        self.step_with::<false>(state, sample, law)
+    }
+
+    /// [`LoopCore::step`] with a force law whose `u` is finite for every input (FOAIC's
+    /// FOPID), so that the impedance model can skip its test of `u`.
+    #[inline(always)]
+    pub(crate) fn step_finite_law(
+        &self,
+        state: &mut LoopCoreState,
+        sample: Sample,
+        law: impl FnOnce(f32) -> (f32, bool),
+    ) -> Command {
+        self.step_with::<true>(state, sample, law)
+    }
+
+    #[inline(always)]
+    fn step_with<const FINITE_LAW: bool>(
+        &self,
+        state: &mut LoopCoreState,
+        sample: Sample,
+        law: impl FnOnce(f32) -> (f32, bool),
+    ) -> Command {
         let est = self.reference.estimate(&mut state.estimator, &sample);
         let x_r = est.reference(sample.f_r);
         let (u, law_saturated) = law(sample.f_r - sample.f_e);
-        let out = self.impedance.step(&mut state.impedance, u);
+        let out = if FINITE_LAW {
+            self.impedance.step_finite(&mut state.impedance, u)
+        } else {
+            self.impedance.step(&mut state.impedance, u)
+        };
         Command {
             x_d: x_r + out.dx,
             x_r,
