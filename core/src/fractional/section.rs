@@ -63,9 +63,10 @@ pub struct Section {
     pub(crate) pole_distance: f32,
 }
 
-/// Precomputed coefficients of one [`Section`]: plain data for the design-off-target path
-/// (see [`crate::fractional::OustaloupCoefficients`]). Which realized form they belong to is
-/// set by the operator holding them (the module docs give both forms).
+/// Precomputed coefficients of one first-order section: plain data for the design-off-target
+/// path (see [`crate::fractional::OustaloupCoefficients`]). The operator holding them sets the
+/// realized form: low-pass `y = a (u + s)`, `s ← s − d_p s + b u`, or high-pass
+/// `s ← s − d_p s + (u − u_prev)`, `y = a u + b s`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SectionCoefficients {
     /// `g` (low-pass form) or `c_0` (high-pass form), in the operator's gain unit.
