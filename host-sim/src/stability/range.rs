@@ -1,0 +1,170 @@
+//! Stability of one gain set over a range of environment stiffness k_e: eq. 43 (Routh–Hurwitz on
+//! the integer-order loop, eq. 42) and Matignon's criterion (Lemma 1 on eq. 40) at log-spaced
+//! samples of the range, plus the exact worst case of eq. 43 over the whole interval.
+//!
+//! Eq. 43's margin `(b + kd k_e)(k + kp k_e) − m ki k_e` is a quadratic in k_e,
+//! `kd kp k_e² + (b kp + k kd − m ki) k_e + b k`, so its minimum over `[lo, hi]` is found in closed
+//! form (at an end or at the vertex); Matignon's margin has no such form and is sampled.
+
+use foaic::stability::{matignon, routh_hurwitz, LoopParameters, Verdict};
+use foaic::ConfigError;
+use std::fmt;
+use std::str::FromStr;
+
+/// A closed stiffness interval `[lo, hi]`, N/m, `0 < lo ≤ hi`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffnessRange {
+    /// Lower end, N/m.
+    pub lo: f64,
+    /// Upper end, N/m.
+    pub hi: f64,
+}
+
+impl StiffnessRange {
+    /// The range `[lo, hi]`; `Err` says what is wrong.
+    pub fn new(lo: f64, hi: f64) -> Result<Self, String> {
+        if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo <= hi) {
+            return Err(format!(
+                "stiffness range must satisfy 0 < LO <= HI (N/m, finite), got {lo}:{hi}"
+            ));
+        }
+        Ok(Self { lo, hi })
+    }
+
+    /// A single stiffness.
+    pub fn point(k_e: f64) -> Result<Self, String> {
+        Self::new(k_e, k_e)
+    }
+
+    /// `n` samples spaced evenly in log k_e, both ends included (`n ≥ 2`; one sample when
+    /// `lo == hi` or `n < 2`).
+    pub fn samples(&self, n: usize) -> Vec<f64> {
+        if self.lo == self.hi || n < 2 {
+            return vec![self.lo];
+        }
+        let (a, b) = (self.lo.ln(), self.hi.ln());
+        (0..n)
+            .map(|i| (a + (b - a) * i as f64 / (n - 1) as f64).exp())
+            .collect()
+    }
+}
+
+impl FromStr for StiffnessRange {
+    type Err = String;
+
+    /// Parses `LO:HI` (N/m), e.g. `2000:50000`, or a single value.
+    fn from_str(s: &str) -> Result<Self, String> {
+        let num = |t: &str| {
+            t.trim()
+                .parse::<f64>()
+                .map_err(|e| format!("stiffness `{t}` in `{s}` is not a number: {e}"))
+        };
+        match s.split_once(':') {
+            Some((lo, hi)) => Self::new(num(lo)?, num(hi)?),
+            None => Self::point(num(s)?),
+        }
+    }
+}
+
+impl fmt::Display for StiffnessRange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}:{}", self.lo, self.hi)
+    }
+}
+
+/// Both verdicts at one stiffness.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StiffnessVerdict {
+    /// Environment stiffness k_e, N/m.
+    pub k_e: f64,
+    /// Eq. 43 (Routh–Hurwitz, integer orders λ = μ = 1). Margin in N²/m²-like units of eq. 43.
+    pub routh_hurwitz: Verdict,
+    /// Eq. 43's margin divided by `(b + kd k_e)(k + kp k_e)`: `1 − m ki k_e / (a2 a1)`,
+    /// dimensionless, comparable across k_e (> 0 stable, at most 1).
+    pub routh_hurwitz_relative: f64,
+    /// Matignon's criterion on eq. 40 with the gain set's λ, μ. Margin in rad.
+    pub matignon: Verdict,
+}
+
+/// The verdicts of one gain set over a stiffness range.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RangeReport {
+    /// One row per stiffness sample, in increasing k_e.
+    pub samples: Vec<StiffnessVerdict>,
+    /// The exact minimum of eq. 43's relative margin over the whole interval, and where.
+    pub routh_hurwitz_worst: StiffnessVerdict,
+    /// The sample with the smallest Matignon margin.
+    pub matignon_worst: StiffnessVerdict,
+}
+
+impl RangeReport {
+    /// Stable by Matignon at every sample (the criterion for the fractional loop).
+    pub fn matignon_stable(&self) -> bool {
+        self.samples.iter().all(|s| s.matignon.stable)
+    }
+
+    /// Stable by eq. 43 over the whole interval (exact).
+    pub fn routh_hurwitz_stable(&self) -> bool {
+        self.routh_hurwitz_worst.routh_hurwitz.stable
+    }
+}
+
+fn verdict_at(template: &LoopParameters, k_e: f64) -> Result<StiffnessVerdict, ConfigError> {
+    let p = LoopParameters { k_e, ..*template };
+    let rh = routh_hurwitz(&p)?;
+    let a2a1 = (p.b + p.kd * k_e) * (p.k + p.kp * k_e);
+    Ok(StiffnessVerdict {
+        k_e,
+        routh_hurwitz: rh,
+        routh_hurwitz_relative: rh.margin / a2a1,
+        matignon: matignon(&p)?,
+    })
+}
+
+/// Checks `template` (its `k_e` ignored) at `n` log-spaced stiffness samples of `range`, and
+/// finds the exact worst case of eq. 43 over the interval. Errors: the core's, naming the field
+/// (for example λ, μ without a common denominator ≤ 20).
+pub fn check_range(
+    template: &LoopParameters,
+    range: StiffnessRange,
+    n: usize,
+) -> Result<RangeReport, ConfigError> {
+    let samples = range
+        .samples(n)
+        .into_iter()
+        .map(|k_e| verdict_at(template, k_e))
+        .collect::<Result<Vec<_>, _>>()?;
+    // Relative margin 1 − m ki k_e / ((b + kd k_e)(k + kp k_e)): its minimum over k_e is where
+    // g(k_e) = k_e / ((b + kd k_e)(k + kp k_e)) is largest, at sqrt(b k / (kd kp)) (g' = 0) when
+    // that lies inside the interval, else at an end.
+    let p = template;
+    let mut candidates = vec![range.lo, range.hi];
+    if p.kd * p.kp > 0.0 {
+        let vertex = (p.b * p.k / (p.kd * p.kp)).sqrt();
+        if vertex > range.lo && vertex < range.hi {
+            candidates.push(vertex);
+        }
+    }
+    let mut rh_worst: Option<StiffnessVerdict> = None;
+    for k_e in candidates {
+        let v = verdict_at(template, k_e)?;
+        if rh_worst.is_none_or(|w| v.routh_hurwitz_relative < w.routh_hurwitz_relative) {
+            rh_worst = Some(v);
+        }
+    }
+    let mut m_worst: Option<StiffnessVerdict> = None;
+    for v in &samples {
+        if m_worst.is_none_or(|w| v.matignon.margin < w.matignon.margin) {
+            m_worst = Some(*v);
+        }
+    }
+    match (rh_worst, m_worst) {
+        (Some(routh_hurwitz_worst), Some(matignon_worst)) => Ok(RangeReport {
+            samples,
+            routh_hurwitz_worst,
+            matignon_worst,
+        }),
+        // Unreachable: `samples(n)` is never empty and the candidates hold both ends.
+        _ => Err(ConfigError::OutOfRange("k_e")),
+    }
+}

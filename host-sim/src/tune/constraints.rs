@@ -1,0 +1,164 @@
+//! What makes a gain set unacceptable to the tuner, checked in this order: not stable by
+//! Matignon's criterion (Lemma 1 on eq. 40) at some stiffness — rejected before any simulation —;
+//! the simulated run diverged; a controller or actuator limit was active in more than a small
+//! share of the samples (the run left the unsaturated regime the gains are meant for; a few
+//! samples are tolerated because the paper's own gains hit the impedance velocity bound for a
+//! few milliseconds at first contact, through the derivative's response to the force step);
+//! the overshoot exceeded the bound.
+//!
+//! An unacceptable gain set costs [`INFEASIBLE`] × (1 + severity), far above any acceptable
+//! cost (an acceptable cost is the normalized score, about 1 for the paper's gains), and ordered
+//! so that the swarm is still pulled towards the acceptable region: a small overshoot excess is
+//! better than saturation, which is better than divergence, which is better than instability.
+
+use crate::stability::StiffnessRange;
+use crate::tune::gains::Gains;
+use crate::tune::objective::Outcome;
+use foaic::stability::matignon;
+use std::fmt;
+
+/// Base cost of an unacceptable gain set.
+pub const INFEASIBLE: f64 = 1e3;
+
+/// The constraints of a tuning run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Constraints {
+    /// Largest acceptable overshoot, % (`None`: no bound).
+    pub max_overshoot_pct: Option<f64>,
+    /// Largest acceptable share (0–1) of samples with a controller or actuator limit active
+    /// (`None`: no bound).
+    pub max_saturated_fraction: Option<f64>,
+    /// Stiffnesses (N/m) at which Matignon's criterion must hold besides each case's own.
+    pub stability_stiffness: Vec<f64>,
+}
+
+impl Default for Constraints {
+    /// Overshoot ≤ 1 % (the goal of issue 10); limits active in at most 1 % of the samples
+    /// (50 ms of a 5 s run: an order of magnitude more than the paper's gains need at contact);
+    /// no extra stiffnesses.
+    fn default() -> Self {
+        Self {
+            max_overshoot_pct: Some(1.0),
+            max_saturated_fraction: Some(0.01),
+            stability_stiffness: Vec::new(),
+        }
+    }
+}
+
+impl Constraints {
+    /// Adds 8 log-spaced samples of `range` to the stiffnesses checked for stability.
+    pub fn with_stability_range(mut self, range: StiffnessRange) -> Self {
+        self.stability_stiffness.extend(range.samples(8));
+        self
+    }
+}
+
+/// Why a gain set was rejected.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Violation {
+    /// Matignon's criterion fails at `k_e` (N/m) with margin `margin` (rad, ≤ 0).
+    Unstable {
+        /// Stiffness, N/m.
+        k_e: f64,
+        /// Matignon margin, rad.
+        margin: f64,
+    },
+    /// The check itself failed (e.g. the root finder did not converge); the message says why.
+    Unchecked(String),
+    /// The simulated run produced a non-finite force.
+    Diverged,
+    /// A controller or actuator limit was active in a share `fraction` (0–1) of the samples,
+    /// above the bound `max`.
+    Saturated {
+        /// Measured share.
+        fraction: f64,
+        /// Bound.
+        max: f64,
+    },
+    /// The overshoot `pct` (%) exceeded the bound `max` (%).
+    Overshoot {
+        /// Measured overshoot, %.
+        pct: f64,
+        /// Bound, %.
+        max: f64,
+    },
+}
+
+impl Violation {
+    /// The cost of a gain set rejected for this reason.
+    pub fn cost(&self) -> f64 {
+        let severity = match self {
+            Self::Overshoot { pct, max } => ((pct - max) / 100.0).clamp(0.0, 1.0),
+            Self::Saturated { .. } => 1.5,
+            Self::Diverged => 2.5,
+            Self::Unchecked(_) => 3.5,
+            Self::Unstable { margin, .. } => 4.0 + (-margin).clamp(0.0, 1.0),
+        };
+        INFEASIBLE * (1.0 + severity)
+    }
+}
+
+impl fmt::Display for Violation {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            Self::Unstable { k_e, margin } => write!(
+                f,
+                "unstable by Matignon at k_e = {k_e:.0} N/m (margin {margin:.4} rad)"
+            ),
+            Self::Unchecked(why) => write!(f, "stability not checkable: {why}"),
+            Self::Diverged => f.write_str("the simulation diverged"),
+            Self::Saturated { fraction, max } => write!(
+                f,
+                "a controller or actuator limit was active in {:.2} % of the samples (bound {:.2} %)",
+                100.0 * fraction,
+                100.0 * max
+            ),
+            Self::Overshoot { pct, max } => {
+                write!(f, "overshoot {pct:.3} % above the bound {max} %")
+            }
+        }
+    }
+}
+
+/// Matignon's criterion for `gains` with impedance `(m, b, k)` at every stiffness of `k_e`.
+pub fn stability_violation(
+    gains: &Gains,
+    impedance: (f64, f64, f64),
+    k_e: impl IntoIterator<Item = f64>,
+) -> Option<Violation> {
+    for k in k_e {
+        match matignon(&gains.loop_parameters(impedance, k)) {
+            Ok(v) if v.stable => {}
+            Ok(v) => {
+                return Some(Violation::Unstable {
+                    k_e: k,
+                    margin: v.margin,
+                })
+            }
+            Err(e) => return Some(Violation::Unchecked(format!("{e} at k_e = {k} N/m"))),
+        }
+    }
+    None
+}
+
+/// The first constraint a simulated run breaks, if any.
+pub fn run_violation(o: &Outcome, c: &Constraints) -> Option<Violation> {
+    if o.diverged() {
+        return Some(Violation::Diverged);
+    }
+    if let Some(max) = c.max_saturated_fraction {
+        if o.saturated_fraction > max {
+            return Some(Violation::Saturated {
+                fraction: o.saturated_fraction,
+                max,
+            });
+        }
+    }
+    match c.max_overshoot_pct {
+        Some(max) if o.overshoot_pct > max => Some(Violation::Overshoot {
+            pct: o.overshoot_pct,
+            max,
+        }),
+        _ => None,
+    }
+}

@@ -1,0 +1,183 @@
+//! The gain set the tuner searches — the FOPID parameters (kp, ki, kd, λ, μ) of eq. 36/37 — its
+//! search box, and the map between the optimizer's coordinates and gains.
+//!
+//! Coordinates: `[log10 kp, log10 ki, log10 kd, λ, μ]`. Gains are searched in log scale because
+//! good values span decades; the orders are snapped to multiples of 1/10 on decoding so that
+//! Matignon's criterion applies to every candidate: it needs commensurate orders, and the core's
+//! root finder converges for denominators ≤ 10 but not on the degree-41–60 polynomials of
+//! denominator 20 (measured, `host-sim/tests/stability_analysis.rs`).
+
+use foaic::paper::{fopid_gains, PaperSurface};
+use foaic::stability::LoopParameters;
+use serde::{Deserialize, Serialize};
+
+/// Grid of the orders λ, μ (module documentation).
+pub const ORDER_STEP: f64 = 0.1;
+
+/// FOPID gains of eq. 36: `C(s) = kp + ki / s^λ + kd s^μ`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Gains {
+    /// Proportional gain kp (N/N).
+    pub kp: f64,
+    /// Integral gain ki, 1/s^λ.
+    pub ki: f64,
+    /// Derivative gain kd, s^μ.
+    pub kd: f64,
+    /// Integral order λ in (0, 1].
+    pub lambda: f64,
+    /// Derivative order μ in (0, 1].
+    pub mu: f64,
+}
+
+impl Gains {
+    /// The paper's hand-tuned FOAIC gains for `surface` (Section 5.2.2).
+    pub fn paper(surface: PaperSurface) -> Self {
+        let (kp, ki, kd, lambda, mu) = fopid_gains(surface);
+        Self {
+            kp: f64::from(kp),
+            ki: f64::from(ki),
+            kd: f64::from(kd),
+            lambda: f64::from(lambda),
+            mu: f64::from(mu),
+        }
+    }
+
+    /// The linear loop of Section 4.2 with these gains, impedance `(m, b, k)` (kg, N·s/m, N/m)
+    /// and environment stiffness `k_e` (N/m).
+    pub fn loop_parameters(&self, (m, b, k): (f64, f64, f64), k_e: f64) -> LoopParameters {
+        LoopParameters {
+            m,
+            b,
+            k,
+            k_e,
+            kp: self.kp,
+            ki: self.ki,
+            kd: self.kd,
+            lambda: self.lambda,
+            mu: self.mu,
+        }
+    }
+}
+
+impl std::fmt::Display for Gains {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "kp = {:.4}, ki = {:.4}, kd = {:.4}, lambda = {:.2}, mu = {:.2}",
+            self.kp, self.ki, self.kd, self.lambda, self.mu
+        )
+    }
+}
+
+/// The box the search stays in: `(lower, upper)` per parameter.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SearchBox {
+    /// kp range.
+    pub kp: (f64, f64),
+    /// ki range, 1/s^λ.
+    pub ki: (f64, f64),
+    /// kd range, s^μ.
+    pub kd: (f64, f64),
+    /// λ range (snapped to multiples of [`ORDER_STEP`]).
+    pub lambda: (f64, f64),
+    /// μ range (snapped to multiples of [`ORDER_STEP`]).
+    pub mu: (f64, f64),
+}
+
+impl Default for SearchBox {
+    /// A decade or more either side of the paper's gains (kp 0.85–0.96, ki 0.1–0.3, kd 0.25–0.3),
+    /// orders over [0.1, 1].
+    fn default() -> Self {
+        Self {
+            kp: (0.05, 20.0),
+            ki: (0.01, 50.0),
+            kd: (0.005, 3.0),
+            lambda: (0.1, 1.0),
+            mu: (0.1, 1.0),
+        }
+    }
+}
+
+/// Snaps an order to the nearest multiple of [`ORDER_STEP`] inside `(lo, hi)` and (0, 1].
+fn snap_order(v: f64, (lo, hi): (f64, f64)) -> f64 {
+    let first = (lo / ORDER_STEP).ceil().max(1.0);
+    let last = (hi / ORDER_STEP).floor().min(1.0 / ORDER_STEP);
+    (v / ORDER_STEP).round().clamp(first, last.max(first)) * ORDER_STEP
+}
+
+impl SearchBox {
+    /// Checks that every range is finite, ordered, gains > 0, orders inside (0, 1] and each
+    /// order range holds a multiple of [`ORDER_STEP`]. `Err` names the parameter.
+    pub fn validate(&self) -> Result<(), String> {
+        for (name, (lo, hi)) in [("kp", self.kp), ("ki", self.ki), ("kd", self.kd)] {
+            if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && lo < hi) {
+                return Err(format!(
+                    "search range of `{name}` must satisfy 0 < lo < hi, got {lo}:{hi}"
+                ));
+            }
+        }
+        for (name, (lo, hi)) in [("lambda", self.lambda), ("mu", self.mu)] {
+            let ok = lo.is_finite() && hi.is_finite() && lo > 0.0 && lo <= hi && hi <= 1.0;
+            if !ok || (lo / ORDER_STEP).ceil() > (hi / ORDER_STEP).floor() {
+                return Err(format!(
+                    "search range of `{name}` must lie in (0, 1] and contain a multiple of {ORDER_STEP}, got {lo}:{hi}"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Lower corner in coordinates.
+    pub fn lower(&self) -> Vec<f64> {
+        vec![
+            self.kp.0.log10(),
+            self.ki.0.log10(),
+            self.kd.0.log10(),
+            self.lambda.0,
+            self.mu.0,
+        ]
+    }
+
+    /// Upper corner in coordinates.
+    pub fn upper(&self) -> Vec<f64> {
+        vec![
+            self.kp.1.log10(),
+            self.ki.1.log10(),
+            self.kd.1.log10(),
+            self.lambda.1,
+            self.mu.1,
+        ]
+    }
+
+    /// The gains at coordinates `x` (clamped into the box, orders snapped); `None` unless `x`
+    /// has 5 finite entries.
+    pub fn decode(&self, x: &[f64]) -> Option<Gains> {
+        let [a, b, c, d, e] = <[f64; 5]>::try_from(x).ok()?;
+        if ![a, b, c, d, e].iter().all(|v| v.is_finite()) {
+            return None;
+        }
+        let gain = |v: f64, (lo, hi): (f64, f64)| 10f64.powf(v).clamp(lo, hi);
+        Some(Gains {
+            kp: gain(a, self.kp),
+            ki: gain(b, self.ki),
+            kd: gain(c, self.kd),
+            lambda: snap_order(d, self.lambda),
+            mu: snap_order(e, self.mu),
+        })
+    }
+
+    /// The coordinates of `g` (not clamped).
+    pub fn encode(&self, g: &Gains) -> Vec<f64> {
+        vec![g.kp.log10(), g.ki.log10(), g.kd.log10(), g.lambda, g.mu]
+    }
+
+    /// True if every parameter of `g` lies inside its range.
+    pub fn contains(&self, g: &Gains) -> bool {
+        let within = |v: f64, (lo, hi): (f64, f64)| v >= lo && v <= hi;
+        within(g.kp, self.kp)
+            && within(g.ki, self.ki)
+            && within(g.kd, self.kd)
+            && within(g.lambda, self.lambda)
+            && within(g.mu, self.mu)
+    }
+}

@@ -1,0 +1,20 @@
+//! Automatic tuning of the FOAIC's FOPID gains (kp, ki, kd, λ, μ of eq. 36/37) by a
+//! derivative-free global search, every evaluation a full closed-loop simulation.
+//!
+//! - [`gains`]: the gain set, the search box and the optimizer's coordinates;
+//! - [`objective`]: what one run scores (MSE of eq. 45, ITAE) and how cases combine (worst, mean);
+//! - [`constraints`]: what makes a gain set unacceptable (Matignon-unstable, diverged, saturated,
+//!   too much overshoot) and the penalty that steers the search away from it;
+//! - [`search`]: the [`search::Evaluate`] interface the simulator implements, and the search:
+//!   argmin's particle swarm (every swarm generation simulated in parallel with rayon), then
+//!   argmin's Nelder–Mead on (kp, ki, kd) from the best point.
+
+pub mod constraints;
+pub mod gains;
+pub mod objective;
+pub mod search;
+
+pub use constraints::{Constraints, Violation};
+pub use gains::{Gains, SearchBox};
+pub use objective::{Aggregate, Objective, Outcome};
+pub use search::{tune, CaseResult, Evaluate, Settings, TuneReport};

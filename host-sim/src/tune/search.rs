@@ -1,0 +1,399 @@
+//! The search: argmin's particle swarm over the [`SearchBox`] (each generation's particles are
+//! simulated in parallel through argmin's rayon-backed `bulk_cost`), then argmin's Nelder–Mead
+//! on (log kp, log ki, log kd) with the orders fixed at the swarm's best, keeping whichever is
+//! best of the swarm, the polish and the cases' own hand-tuned gains (so the result is never
+//! worse than the starting point).
+//!
+//! The simulator plugs in through [`Evaluate`]: a list of cases (a scenario on a plant at one
+//! stiffness), each with its impedance, stiffness and hand-tuned gains, and a `run` that
+//! simulates one case with given gains. Cost of a gain set (see [`crate::tune::objective`] and
+//! [`crate::tune::constraints`]): Matignon at every case's stiffness and the extra ones, else the
+//! runs of all cases (in parallel), else the aggregate of the normalized scores.
+
+use crate::tune::constraints::{run_violation, stability_violation, Constraints, Violation};
+use crate::tune::gains::{Gains, SearchBox};
+use crate::tune::objective::{Aggregate, Objective, Outcome};
+use anyhow::{anyhow, Context, Result};
+use argmin::core::{CostFunction, Executor, State};
+use argmin::solver::neldermead::NelderMead;
+use argmin::solver::particleswarm::ParticleSwarm;
+use indicatif::ProgressBar;
+use rand_xoshiro::rand_core::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use rayon::prelude::*;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::{Duration, Instant};
+
+/// The closed loop the tuner drives: a fixed list of cases.
+pub trait Evaluate: Sync {
+    /// Number of cases (≥ 1).
+    fn cases(&self) -> usize;
+    /// A short label of case `case` (scenario, plant, stiffness).
+    fn case_name(&self, case: usize) -> String;
+    /// The impedance `(m, b, k)` of case `case` (kg, N·s/m, N/m), for the stability check.
+    fn impedance(&self, case: usize) -> (f64, f64, f64);
+    /// The environment stiffness of case `case`, N/m.
+    fn stiffness(&self, case: usize) -> f64;
+    /// The hand-tuned gains of case `case` (its scenario's), the reference of the normalization.
+    fn baseline(&self, case: usize) -> Gains;
+    /// Simulates case `case` with `gains`. `Err` only for a case that cannot run at all (it
+    /// aborts the tuning); a diverging run is an `Ok` outcome with non-finite scores.
+    fn run(&self, case: usize, gains: &Gains) -> Result<Outcome>;
+}
+
+/// Settings of a tuning run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Settings {
+    /// Score of one run.
+    pub objective: Objective,
+    /// How cases combine.
+    pub aggregate: Aggregate,
+    /// What is rejected.
+    pub constraints: Constraints,
+    /// Where to search.
+    pub search_box: SearchBox,
+    /// Swarm size.
+    pub particles: usize,
+    /// Swarm generations after the initial one.
+    pub iterations: u64,
+    /// Nelder–Mead iterations of the polish (0: no polish).
+    pub polish_iterations: u64,
+    /// Seed of the swarm's random numbers (runs are reproducible for a given seed).
+    pub seed: u64,
+}
+
+impl Default for Settings {
+    /// MSE, worst case, the default constraints and box, 12 particles × 10 generations and a
+    /// 20-iteration polish: 150–200 gain sets, about 10 s per case on the ideal plant on 2 cores.
+    fn default() -> Self {
+        Self {
+            objective: Objective::Mse,
+            aggregate: Aggregate::Worst,
+            constraints: Constraints::default(),
+            search_box: SearchBox::default(),
+            particles: 12,
+            iterations: 10,
+            polish_iterations: 20,
+            seed: 1,
+        }
+    }
+}
+
+/// One case's figures before and after tuning.
+#[derive(Debug, Clone, PartialEq)]
+pub struct CaseResult {
+    /// Case label.
+    pub name: String,
+    /// The case's hand-tuned gains.
+    pub baseline_gains: Gains,
+    /// The run with the hand-tuned gains.
+    pub baseline: Outcome,
+    /// Why the hand-tuned gains break the constraints, if they do.
+    pub baseline_violation: Option<Violation>,
+    /// The run with the tuned gains.
+    pub tuned: Outcome,
+    /// Why the tuned gains break the constraints on this case, if they do.
+    pub tuned_violation: Option<Violation>,
+}
+
+impl CaseResult {
+    /// Tuned score / hand-tuned score for `objective` (< 1: the tuning improved the case).
+    pub fn ratio(&self, objective: Objective) -> f64 {
+        objective.of(&self.tuned) / objective.of(&self.baseline)
+    }
+}
+
+/// The result of a tuning run.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TuneReport {
+    /// The best gain set found.
+    pub best: Gains,
+    /// Its cost (aggregate of normalized scores; ≥ [`crate::tune::constraints::INFEASIBLE`]
+    /// if no acceptable gain set was found).
+    pub cost: f64,
+    /// Which stage produced `best`: `swarm`, `polish` or `baseline`.
+    pub found_by: &'static str,
+    /// Per-case figures.
+    pub cases: Vec<CaseResult>,
+    /// Closed-loop simulations run (all cases, all candidates, including the baselines).
+    pub simulations: usize,
+    /// Gain sets rejected by the stability check before simulation.
+    pub rejected_unstable: usize,
+    /// Wall time of the whole run.
+    pub wall_time: Duration,
+}
+
+/// The cost function handed to argmin.
+struct Problem<'a, E: Evaluate> {
+    eval: &'a E,
+    settings: &'a Settings,
+    /// Per-case normalizer: the hand-tuned score (1.0 where that is not finite and positive).
+    norm: Vec<f64>,
+    /// Stiffnesses of the stability check: every case's and the extra ones.
+    stiffness: Vec<f64>,
+    simulations: AtomicUsize,
+    rejected: AtomicUsize,
+    progress: Option<ProgressBar>,
+}
+
+impl<E: Evaluate> Problem<'_, E> {
+    /// Runs every case with `g` in parallel.
+    fn run_all(&self, g: &Gains) -> Result<Vec<Outcome>> {
+        (0..self.eval.cases())
+            .into_par_iter()
+            .map(|c| {
+                let o = self
+                    .eval
+                    .run(c, g)
+                    .with_context(|| format!("case `{}`", self.eval.case_name(c)));
+                self.simulations.fetch_add(1, Ordering::Relaxed);
+                if let Some(p) = &self.progress {
+                    p.inc(1);
+                }
+                o
+            })
+            .collect()
+    }
+
+    /// The cost of `g` (module documentation).
+    fn cost_of(&self, g: &Gains) -> Result<f64> {
+        // Every case shares the controller's impedance in practice; check each case's own.
+        for c in 0..self.eval.cases() {
+            let imp = self.eval.impedance(c);
+            if let Some(v) = stability_violation(g, imp, self.stiffness.iter().copied()) {
+                self.rejected.fetch_add(1, Ordering::Relaxed);
+                if let Some(p) = &self.progress {
+                    p.inc(self.eval.cases() as u64);
+                }
+                return Ok(v.cost());
+            }
+        }
+        let outcomes = self.run_all(g)?;
+        let mut worst: Option<Violation> = None;
+        for o in &outcomes {
+            if let Some(v) = run_violation(o, &self.settings.constraints) {
+                if worst.as_ref().is_none_or(|w| v.cost() > w.cost()) {
+                    worst = Some(v);
+                }
+            }
+        }
+        if let Some(v) = worst {
+            return Ok(v.cost());
+        }
+        let scores: Vec<f64> = outcomes
+            .iter()
+            .zip(&self.norm)
+            .map(|(o, n)| self.settings.objective.of(o) / n)
+            .collect();
+        Ok(self.settings.aggregate.combine(&scores))
+    }
+}
+
+impl<E: Evaluate> CostFunction for Problem<'_, E> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        let g = self
+            .settings
+            .search_box
+            .decode(x)
+            .ok_or_else(|| anyhow!("the optimizer proposed a non-finite point {x:?}"))?;
+        self.cost_of(&g)
+    }
+}
+
+/// The swarm's view: all five coordinates (argmin takes the problem by value).
+struct Full<'a, 'b, E: Evaluate>(&'b Problem<'a, E>);
+
+impl<E: Evaluate> CostFunction for Full<'_, '_, E> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        self.0.cost(x)
+    }
+}
+
+/// Nelder–Mead's view: (log kp, log ki, log kd) with the orders fixed.
+struct Polish<'a, 'b, E: Evaluate> {
+    inner: &'b Problem<'a, E>,
+    orders: (f64, f64),
+}
+
+impl<E: Evaluate> CostFunction for Polish<'_, '_, E> {
+    type Param = Vec<f64>;
+    type Output = f64;
+
+    fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        let full = [x.as_slice(), &[self.orders.0, self.orders.1]].concat();
+        self.inner.cost(&full)
+    }
+}
+
+/// Tunes the gains for `eval`'s cases under `settings`. `progress`, if given, advances once per
+/// simulated case (its length is set here to the planned number of simulations).
+pub fn tune<E: Evaluate>(
+    eval: &E,
+    settings: &Settings,
+    progress: Option<ProgressBar>,
+) -> Result<TuneReport> {
+    let start = Instant::now();
+    settings
+        .search_box
+        .validate()
+        .map_err(|e| anyhow!("tune: {e}"))?;
+    let n = eval.cases();
+    if n == 0 {
+        return Err(anyhow!("tune: no case to tune for"));
+    }
+    if settings.particles < 2 {
+        return Err(anyhow!("tune: the swarm needs at least 2 particles"));
+    }
+    if let Some(p) = &progress {
+        let candidates = settings.particles as u64 * (settings.iterations + 1)
+            + 2 * settings.polish_iterations
+            + 2;
+        p.set_length((candidates + 2) * n as u64);
+    }
+    let mut stiffness: Vec<f64> = (0..n).map(|c| eval.stiffness(c)).collect();
+    stiffness.extend(&settings.constraints.stability_stiffness);
+    stiffness.sort_by(f64::total_cmp);
+    stiffness.dedup();
+    let mut problem = Problem {
+        eval,
+        settings,
+        norm: vec![1.0; n],
+        stiffness,
+        simulations: AtomicUsize::new(0),
+        rejected: AtomicUsize::new(0),
+        progress,
+    };
+
+    // Baselines: every case with its own hand-tuned gains; their scores normalize the cost.
+    let baselines: Vec<(Gains, Outcome)> = (0..n)
+        .into_par_iter()
+        .map(|c| {
+            let g = eval.baseline(c);
+            let o = eval
+                .run(c, &g)
+                .with_context(|| format!("case `{}` with its own gains", eval.case_name(c)))?;
+            problem.simulations.fetch_add(1, Ordering::Relaxed);
+            if let Some(p) = &problem.progress {
+                p.inc(1);
+            }
+            Ok((g, o))
+        })
+        .collect::<Result<_>>()?;
+    problem.norm = baselines
+        .iter()
+        .map(|(_, o)| {
+            let s = settings.objective.of(o);
+            if s.is_finite() && s > 0.0 {
+                s
+            } else {
+                1.0
+            }
+        })
+        .collect();
+
+    // Global stage: particle swarm.
+    let sb = &settings.search_box;
+    let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
+        .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(settings.seed));
+    let res = Executor::new(Full(&problem), swarm)
+        .configure(|s| s.max_iters(settings.iterations))
+        .run()
+        .context("particle swarm")?;
+    let state = res.state();
+    let mut best_x = state
+        .get_best_param()
+        .map(|p| p.position.clone())
+        .ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
+    let mut best_cost = state.get_best_cost();
+    let mut found_by = "swarm";
+
+    // Local stage: Nelder–Mead on the three gains, orders fixed.
+    if settings.polish_iterations > 0 {
+        if let Some(g) = sb.decode(&best_x) {
+            let x0 = vec![g.kp.log10(), g.ki.log10(), g.kd.log10()];
+            // Initial simplex: x0 and x0 + 0.1 decade (26 %) along each gain.
+            let mut simplex = vec![x0.clone()];
+            for i in 0..3 {
+                let mut v = x0.clone();
+                if let Some(c) = v.get_mut(i) {
+                    *c += 0.1;
+                }
+                simplex.push(v);
+            }
+            let polish = Polish {
+                inner: &problem,
+                orders: (g.lambda, g.mu),
+            };
+            let nm = NelderMead::new(simplex)
+                .with_sd_tolerance(1e-4)
+                .context("Nelder-Mead settings")?;
+            let res = Executor::new(polish, nm)
+                .configure(|s| s.max_iters(settings.polish_iterations))
+                .run()
+                .context("Nelder-Mead polish")?;
+            let st = res.state();
+            if let Some(p) = st.get_best_param() {
+                let c = st.get_best_cost();
+                if c < best_cost {
+                    best_cost = c;
+                    best_x = [p.as_slice(), &[g.lambda, g.mu]].concat();
+                    found_by = "polish";
+                }
+            }
+        }
+    }
+    let mut best = sb
+        .decode(&best_x)
+        .ok_or_else(|| anyhow!("the optimizer's best point {best_x:?} is not finite"))?;
+
+    // Never worse than the hand-tuned gains the cases came with.
+    let mut distinct: Vec<Gains> = Vec::new();
+    for (g, _) in &baselines {
+        if !distinct.contains(g) {
+            distinct.push(*g);
+        }
+    }
+    for g in distinct {
+        let c = problem.cost_of(&g)?;
+        if c < best_cost {
+            best_cost = c;
+            best = g;
+            found_by = "baseline";
+        }
+    }
+
+    let tuned = problem.run_all(&best)?;
+    let cases = baselines
+        .into_iter()
+        .zip(tuned)
+        .enumerate()
+        .map(|(c, ((bg, bo), to))| CaseResult {
+            name: eval.case_name(c),
+            baseline_gains: bg,
+            baseline: bo,
+            baseline_violation: stability_violation(&bg, eval.impedance(c), [eval.stiffness(c)])
+                .or_else(|| run_violation(&bo, &settings.constraints)),
+            tuned: to,
+            tuned_violation: stability_violation(&best, eval.impedance(c), [eval.stiffness(c)])
+                .or_else(|| run_violation(&to, &settings.constraints)),
+        })
+        .collect();
+    if let Some(p) = &problem.progress {
+        p.finish_and_clear();
+    }
+    Ok(TuneReport {
+        best,
+        cost: best_cost,
+        found_by,
+        cases,
+        simulations: problem.simulations.load(Ordering::Relaxed),
+        rejected_unstable: problem.rejected.load(Ordering::Relaxed),
+        wall_time: start.elapsed(),
+    })
+}
