@@ -13,6 +13,7 @@ pub mod constraints;
 pub mod gains;
 pub mod objective;
 pub mod search;
+pub mod simulated;
 
 pub use constraints::{Constraints, Violation};
 pub use gains::{Gains, SearchBox};
