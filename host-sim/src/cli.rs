@@ -1,5 +1,5 @@
 //! The `foaic-sim` command line (clap derive): `list`, `run`, `compare`, `operator`, `bode`,
-//! `scenario show`. Errors name the file, the key and the problem and exit non-zero.
+//! `scenario show`, `stability`, `tune`. Errors name the file, the key and the problem and exit non-zero.
 
 use crate::compare::{self, CompareOptions};
 use crate::controllers::{self, StrategyKind};
@@ -104,6 +104,76 @@ pub enum Command {
         /// Bode plot (.png or .svg).
         #[arg(long)]
         plot: Option<PathBuf>,
+    },
+    /// Eq. 43 and Matignon's criterion for a scenario's gains over a stiffness range; map.
+    Stability {
+        /// Built-in scenario name or path to a scenario TOML file.
+        #[arg(long)]
+        scenario: String,
+        /// Stiffness range LO:HI in N/m (default: the scenario's own stiffness and its steps).
+        #[arg(long)]
+        ke_range: Option<crate::stability::StiffnessRange>,
+        /// Stiffness samples (log-spaced) over the range.
+        #[arg(long, default_value_t = 9)]
+        samples: usize,
+        /// Draw the stability region over two parameters, e.g. kp:kd or lambda:mu.
+        #[arg(long)]
+        map: Option<String>,
+        /// Grid points per gain axis of the map (orders use steps of 0.1).
+        #[arg(long, default_value_t = 60)]
+        grid: usize,
+        /// Map file (.png or .svg; default stability-X-Y.png).
+        #[arg(long)]
+        out: Option<PathBuf>,
+    },
+    /// Tune kp, ki, kd, lambda, mu by closed-loop simulation (particle swarm + Nelder-Mead).
+    Tune {
+        /// Built-in scenario names or TOML paths; several tune one robust gain set.
+        #[arg(long, num_args = 1.., required = true)]
+        scenario: Vec<String>,
+        /// Score of one run: mse (eq. 45 over the error window) or itae.
+        #[arg(long, default_value = "mse")]
+        objective: crate::tune::Objective,
+        /// How cases combine (each normalized by its hand-tuned score): worst or mean.
+        #[arg(long, default_value = "worst")]
+        aggregate: crate::tune::Aggregate,
+        /// Divide each case's score by its hand-tuned score (hand-tuned) or by its own optimum,
+        /// found first by tuning each case alone (optimum; robust runs).
+        #[arg(long, default_value = "hand-tuned")]
+        normalize: crate::tune::Normalization,
+        /// Overshoot bound, % (negative: none).
+        #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+        max_overshoot: f64,
+        /// Bound on the share of samples with a controller or actuator limit active, %.
+        #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
+        max_saturation: f64,
+        /// Robust over stiffness LO:HI, N/m (simulated at --ke-samples log-spaced values).
+        #[arg(long)]
+        ke_range: Option<crate::stability::StiffnessRange>,
+        /// Stiffness samples simulated over --ke-range.
+        #[arg(long, default_value_t = 3)]
+        ke_samples: usize,
+        /// Plant.
+        #[arg(long, value_enum, default_value = "ideal")]
+        plant: PlantKind,
+        /// Particle-swarm size.
+        #[arg(long, default_value_t = 12)]
+        particles: usize,
+        /// Particle-swarm generations after the first.
+        #[arg(long, default_value_t = 10)]
+        iterations: u64,
+        /// Nelder-Mead iterations on (kp, ki, kd) after the swarm (0: none).
+        #[arg(long, default_value_t = 20)]
+        polish: u64,
+        /// Random seed of the swarm.
+        #[arg(long, default_value_t = 1)]
+        seed: u64,
+        /// Write the tuned gains as a scenario TOML (based on the first scenario).
+        #[arg(long)]
+        out: Option<PathBuf>,
+        /// No progress bar.
+        #[arg(long)]
+        quiet: bool,
     },
     /// Scenario files.
     Scenario {
@@ -231,6 +301,54 @@ pub fn execute(cli: Cli) -> Result<()> {
                 plot: plot_path,
             })
         }
+        Command::Stability {
+            scenario,
+            ke_range,
+            samples,
+            map,
+            grid,
+            out,
+        } => crate::stability::command::stability(&crate::stability::command::StabilityOptions {
+            scenario,
+            ke_range,
+            samples,
+            map,
+            grid,
+            out,
+        }),
+        Command::Tune {
+            scenario,
+            objective,
+            aggregate,
+            normalize,
+            max_overshoot,
+            max_saturation,
+            ke_range,
+            ke_samples,
+            plant,
+            particles,
+            iterations,
+            polish,
+            seed,
+            out,
+            quiet,
+        } => crate::tune::command::tune_command(&crate::tune::command::TuneOptions {
+            scenarios: scenario,
+            objective,
+            aggregate,
+            normalize,
+            max_overshoot,
+            max_saturation,
+            ke_range,
+            ke_samples,
+            plant,
+            particles,
+            iterations,
+            polish,
+            seed,
+            out,
+            quiet,
+        }),
         Command::Scenario {
             action: ScenarioAction::Show { name },
         } => {

@@ -28,7 +28,8 @@ pub const STRATEGY_COLORS: [RGBColor; 4] = [
 
 static FONT: Once = Once::new();
 
-fn register_font() {
+/// Registers the embedded DejaVu Sans as "sans-serif" (once; also used by the stability maps).
+pub(crate) fn register_font() {
     FONT.call_once(|| {
         // DejaVu Sans is a valid TrueType font shipped inside the `dejavu` crate; a failure here
         // would only make the text disappear, which the plot tests would notice.

@@ -9,7 +9,9 @@
 //! differ near the boundary; `host-sim/tests/stability.rs` measures by how much.
 
 pub mod boundary;
+pub mod command;
 pub mod map;
+pub mod plot;
 pub mod range;
 
 pub use boundary::{critical_ki, Crossing};

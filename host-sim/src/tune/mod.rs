@@ -9,6 +9,7 @@
 //!   argmin's particle swarm (every swarm generation simulated in parallel with rayon), then
 //!   argmin's Nelder–Mead on (kp, ki, kd) from the best point.
 
+pub mod command;
 pub mod constraints;
 pub mod gains;
 pub mod objective;
@@ -18,4 +19,4 @@ pub mod simulated;
 pub use constraints::{Constraints, Violation};
 pub use gains::{Gains, SearchBox};
 pub use objective::{Aggregate, Objective, Outcome};
-pub use search::{tune, CaseResult, Evaluate, Settings, TuneReport};
+pub use search::{tune, CaseResult, Evaluate, Normalization, Settings, TuneReport};

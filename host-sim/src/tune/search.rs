@@ -1,8 +1,8 @@
 //! The search: argmin's particle swarm over the [`SearchBox`] (each generation's particles are
-//! simulated in parallel through argmin's rayon-backed `bulk_cost`), then argmin's Nelder–Mead
-//! on (log kp, log ki, log kd) with the orders fixed at the swarm's best, keeping whichever is
-//! best of the swarm, the polish and the cases' own hand-tuned gains (so the result is never
-//! worse than the starting point).
+//! simulated in parallel through argmin's rayon-backed `bulk_cost`); the best of the swarm's
+//! best, the per-case optima (if computed) and the cases' own hand-tuned gains (so the result is
+//! never worse than the starting point); then argmin's Nelder–Mead on (log kp, log ki, log kd)
+//! from there with the orders fixed.
 //!
 //! The simulator plugs in through [`Evaluate`]: a list of cases (a scenario on a plant at one
 //! stiffness), each with its impedance, stiffness and hand-tuned gains, and a `run` that
@@ -10,7 +10,9 @@
 //! [`crate::tune::constraints`]): Matignon at every case's stiffness and the extra ones, else the
 //! runs of all cases (in parallel), else the aggregate of the normalized scores.
 
-use crate::tune::constraints::{run_violation, stability_violation, Constraints, Violation};
+use crate::tune::constraints::{
+    run_violation, stability_violation, Constraints, Violation, INFEASIBLE,
+};
 use crate::tune::gains::{Gains, SearchBox};
 use crate::tune::objective::{Aggregate, Objective, Outcome};
 use anyhow::{anyhow, Context, Result};
@@ -60,6 +62,61 @@ pub struct Settings {
     pub polish_iterations: u64,
     /// Seed of the swarm's random numbers (runs are reproducible for a given seed).
     pub seed: u64,
+    /// What each case's score is divided by.
+    pub normalization: Normalization,
+}
+
+/// What each case's score is divided by before the cases are combined.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Normalization {
+    /// The score of the case's own hand-tuned gains (the paper's for the built-ins): a cost of
+    /// 0.8 is 20 % better than the paper.
+    #[default]
+    HandTuned,
+    /// The score of the case's own optimum, found first by tuning each case alone with the
+    /// same settings: a worst-case cost of 2 means "within 2× of every per-case optimum". The
+    /// per-case optima also start the search. Costs about `cases + 1` tuning runs.
+    PerCaseOptimum,
+}
+
+impl std::str::FromStr for Normalization {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Self, String> {
+        match s {
+            "hand-tuned" => Ok(Self::HandTuned),
+            "optimum" => Ok(Self::PerCaseOptimum),
+            _ => Err(format!(
+                "unknown normalization `{s}`: expected hand-tuned or optimum"
+            )),
+        }
+    }
+}
+
+/// One case of another evaluator, as an evaluator of its own (per-case optima).
+struct OneCase<'a> {
+    inner: &'a dyn Evaluate,
+    case: usize,
+}
+
+impl Evaluate for OneCase<'_> {
+    fn cases(&self) -> usize {
+        1
+    }
+    fn case_name(&self, _: usize) -> String {
+        self.inner.case_name(self.case)
+    }
+    fn impedance(&self, _: usize) -> (f64, f64, f64) {
+        self.inner.impedance(self.case)
+    }
+    fn stiffness(&self, _: usize) -> f64 {
+        self.inner.stiffness(self.case)
+    }
+    fn baseline(&self, _: usize) -> Gains {
+        self.inner.baseline(self.case)
+    }
+    fn run(&self, _: usize, gains: &Gains) -> Result<Outcome> {
+        self.inner.run(self.case, gains)
+    }
 }
 
 impl Default for Settings {
@@ -75,6 +132,7 @@ impl Default for Settings {
             iterations: 10,
             polish_iterations: 20,
             seed: 1,
+            normalization: Normalization::HandTuned,
         }
     }
 }
@@ -111,8 +169,11 @@ pub struct TuneReport {
     /// Its cost (aggregate of normalized scores; ≥ [`crate::tune::constraints::INFEASIBLE`]
     /// if no acceptable gain set was found).
     pub cost: f64,
-    /// Which stage produced `best`: `swarm`, `polish` or `baseline`.
-    pub found_by: &'static str,
+    /// Where `best` came from: `swarm`, `per-case optimum` or `hand-tuned`, with
+    /// ` + Nelder-Mead` if the polish improved it.
+    pub found_by: String,
+    /// Per-case normalizers used in the cost (the hand-tuned or the per-case optimal score).
+    pub normalizers: Vec<f64>,
     /// Per-case figures.
     pub cases: Vec<CaseResult>,
     /// Closed-loop simulations run (all cases, all candidates, including the baselines).
@@ -124,7 +185,7 @@ pub struct TuneReport {
 }
 
 /// The cost function handed to argmin.
-struct Problem<'a, E: Evaluate> {
+struct Problem<'a, E: Evaluate + ?Sized> {
     eval: &'a E,
     settings: &'a Settings,
     /// Per-case normalizer: the hand-tuned score (1.0 where that is not finite and positive).
@@ -136,7 +197,7 @@ struct Problem<'a, E: Evaluate> {
     progress: Option<ProgressBar>,
 }
 
-impl<E: Evaluate> Problem<'_, E> {
+impl<E: Evaluate + ?Sized> Problem<'_, E> {
     /// Runs every case with `g` in parallel.
     fn run_all(&self, g: &Gains) -> Result<Vec<Outcome>> {
         (0..self.eval.cases())
@@ -189,7 +250,7 @@ impl<E: Evaluate> Problem<'_, E> {
     }
 }
 
-impl<E: Evaluate> CostFunction for Problem<'_, E> {
+impl<E: Evaluate + ?Sized> CostFunction for Problem<'_, E> {
     type Param = Vec<f64>;
     type Output = f64;
 
@@ -204,9 +265,9 @@ impl<E: Evaluate> CostFunction for Problem<'_, E> {
 }
 
 /// The swarm's view: all five coordinates (argmin takes the problem by value).
-struct Full<'a, 'b, E: Evaluate>(&'b Problem<'a, E>);
+struct Full<'a, 'b, E: Evaluate + ?Sized>(&'b Problem<'a, E>);
 
-impl<E: Evaluate> CostFunction for Full<'_, '_, E> {
+impl<E: Evaluate + ?Sized> CostFunction for Full<'_, '_, E> {
     type Param = Vec<f64>;
     type Output = f64;
 
@@ -216,12 +277,12 @@ impl<E: Evaluate> CostFunction for Full<'_, '_, E> {
 }
 
 /// Nelder–Mead's view: (log kp, log ki, log kd) with the orders fixed.
-struct Polish<'a, 'b, E: Evaluate> {
+struct Polish<'a, 'b, E: Evaluate + ?Sized> {
     inner: &'b Problem<'a, E>,
     orders: (f64, f64),
 }
 
-impl<E: Evaluate> CostFunction for Polish<'_, '_, E> {
+impl<E: Evaluate + ?Sized> CostFunction for Polish<'_, '_, E> {
     type Param = Vec<f64>;
     type Output = f64;
 
@@ -235,6 +296,15 @@ impl<E: Evaluate> CostFunction for Polish<'_, '_, E> {
 /// simulated case (its length is set here to the planned number of simulations).
 pub fn tune<E: Evaluate>(
     eval: &E,
+    settings: &Settings,
+    progress: Option<ProgressBar>,
+) -> Result<TuneReport> {
+    tune_dyn(eval, settings, progress)
+}
+
+/// [`tune`] behind a trait object (the per-case sub-runs recurse through it).
+fn tune_dyn(
+    eval: &dyn Evaluate,
     settings: &Settings,
     progress: Option<ProgressBar>,
 ) -> Result<TuneReport> {
@@ -297,6 +367,37 @@ pub fn tune<E: Evaluate>(
         })
         .collect();
 
+    // Per-case optima (normalization by them): each case tuned alone with the same settings.
+    let mut per_case: Vec<Gains> = Vec::new();
+    let mut sub_simulations = 0;
+    if settings.normalization == Normalization::PerCaseOptimum && n > 1 {
+        let sub = Settings {
+            normalization: Normalization::HandTuned,
+            ..settings.clone()
+        };
+        for c in 0..n {
+            let r = tune_dyn(
+                &OneCase {
+                    inner: eval,
+                    case: c,
+                },
+                &sub,
+                None,
+            )
+            .with_context(|| format!("per-case optimum of `{}`", eval.case_name(c)))?;
+            sub_simulations += r.simulations;
+            let score = r.cases.first().map(|cr| settings.objective.of(&cr.tuned));
+            if let (true, Some(sc), Some(slot)) =
+                (r.cost < INFEASIBLE, score, problem.norm.get_mut(c))
+            {
+                if sc.is_finite() && sc > 0.0 {
+                    *slot = sc;
+                    per_case.push(r.best);
+                }
+            }
+        }
+    }
+
     // Global stage: particle swarm.
     let sb = &settings.search_box;
     let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
@@ -306,65 +407,65 @@ pub fn tune<E: Evaluate>(
         .run()
         .context("particle swarm")?;
     let state = res.state();
-    let mut best_x = state
+    let swarm_x = state
         .get_best_param()
         .map(|p| p.position.clone())
         .ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
-    let mut best_cost = state.get_best_cost();
-    let mut found_by = "swarm";
-
-    // Local stage: Nelder–Mead on the three gains, orders fixed.
-    if settings.polish_iterations > 0 {
-        if let Some(g) = sb.decode(&best_x) {
-            let x0 = vec![g.kp.log10(), g.ki.log10(), g.kd.log10()];
-            // Initial simplex: x0 and x0 + 0.1 decade (26 %) along each gain.
-            let mut simplex = vec![x0.clone()];
-            for i in 0..3 {
-                let mut v = x0.clone();
-                if let Some(c) = v.get_mut(i) {
-                    *c += 0.1;
-                }
-                simplex.push(v);
-            }
-            let polish = Polish {
-                inner: &problem,
-                orders: (g.lambda, g.mu),
-            };
-            let nm = NelderMead::new(simplex)
-                .with_sd_tolerance(1e-4)
-                .context("Nelder-Mead settings")?;
-            let res = Executor::new(polish, nm)
-                .configure(|s| s.max_iters(settings.polish_iterations))
-                .run()
-                .context("Nelder-Mead polish")?;
-            let st = res.state();
-            if let Some(p) = st.get_best_param() {
-                let c = st.get_best_cost();
-                if c < best_cost {
-                    best_cost = c;
-                    best_x = [p.as_slice(), &[g.lambda, g.mu]].concat();
-                    found_by = "polish";
-                }
-            }
-        }
-    }
     let mut best = sb
-        .decode(&best_x)
-        .ok_or_else(|| anyhow!("the optimizer's best point {best_x:?} is not finite"))?;
+        .decode(&swarm_x)
+        .ok_or_else(|| anyhow!("the swarm's best point {swarm_x:?} is not finite"))?;
+    let mut best_cost = state.get_best_cost();
+    let mut found_by = "swarm".to_owned();
 
-    // Never worse than the hand-tuned gains the cases came with.
-    let mut distinct: Vec<Gains> = Vec::new();
+    // Other starting points: the per-case optima and the cases' own hand-tuned gains (so the
+    // result is never worse than what the cases came with).
+    let mut candidates: Vec<(Gains, String)> = per_case
+        .iter()
+        .map(|g| (*g, "per-case optimum".to_owned()))
+        .collect();
     for (g, _) in &baselines {
-        if !distinct.contains(g) {
-            distinct.push(*g);
+        if !candidates.iter().any(|(c, _)| c == g) {
+            candidates.push((*g, "hand-tuned".to_owned()));
         }
     }
-    for g in distinct {
+    for (g, origin) in candidates {
         let c = problem.cost_of(&g)?;
         if c < best_cost {
-            best_cost = c;
-            best = g;
-            found_by = "baseline";
+            (best, best_cost, found_by) = (g, c, origin);
+        }
+    }
+
+    // Local stage: Nelder–Mead on the three gains from the best point, orders fixed.
+    if settings.polish_iterations > 0 {
+        let x0 = vec![best.kp.log10(), best.ki.log10(), best.kd.log10()];
+        // Initial simplex: x0 and x0 + 0.1 decade (26 %) along each gain.
+        let mut simplex = vec![x0.clone()];
+        for i in 0..3 {
+            let mut v = x0.clone();
+            if let Some(c) = v.get_mut(i) {
+                *c += 0.1;
+            }
+            simplex.push(v);
+        }
+        let polish = Polish {
+            inner: &problem,
+            orders: (best.lambda, best.mu),
+        };
+        let nm = NelderMead::new(simplex)
+            .with_sd_tolerance(1e-4)
+            .context("Nelder-Mead settings")?;
+        let res = Executor::new(polish, nm)
+            .configure(|s| s.max_iters(settings.polish_iterations))
+            .run()
+            .context("Nelder-Mead polish")?;
+        let st = res.state();
+        if let Some(p) = st.get_best_param() {
+            let c = st.get_best_cost();
+            let x = [p.as_slice(), &[best.lambda, best.mu]].concat();
+            if let (true, Some(g)) = (c < best_cost, sb.decode(&x)) {
+                (best, best_cost) = (g, c);
+                found_by = format!("{found_by} + Nelder-Mead");
+            }
         }
     }
 
@@ -391,8 +492,9 @@ pub fn tune<E: Evaluate>(
         best,
         cost: best_cost,
         found_by,
+        normalizers: problem.norm.clone(),
         cases,
-        simulations: problem.simulations.load(Ordering::Relaxed),
+        simulations: problem.simulations.load(Ordering::Relaxed) + sub_simulations,
         rejected_unstable: problem.rejected.load(Ordering::Relaxed),
         wall_time: start.elapsed(),
     })

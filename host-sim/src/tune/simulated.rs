@@ -57,8 +57,12 @@ pub fn run_foaic(
     }
     let mut cfg = controllers::configs(&s);
     cfg.foaic.estimator.contact_threshold = Some(f32::MAX);
-    let ctl = Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic)
-        .map_err(|e| anyhow!("scenario file `{}`: FOAIC rejected by the core: {e}", s.origin))?;
+    let ctl = Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic).map_err(|e| {
+        anyhow!(
+            "scenario file `{}`: FOAIC rejected by the core: {e}",
+            s.origin
+        )
+    })?;
     let trace = if s.file.controller.guard {
         let g = Guarded::new(ctl, &cfg.guard)
             .map_err(|e| anyhow!("scenario file `{}`: guard rejected: {e}", s.origin))?;

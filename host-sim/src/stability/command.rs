@@ -1,0 +1,186 @@
+//! The `foaic-sim stability` command: eq. 43 and Matignon's criterion for a scenario's gains
+//! over a stiffness range (per sample and the worst case), the ki boundary at the worst
+//! stiffness, and optionally a two-gain stability map with the paper's four gain sets marked.
+
+use crate::scenario::Scenario;
+use crate::stability::boundary::critical_ki;
+use crate::stability::map::{parse_axes, MapAxis, StabilityMap};
+use crate::stability::plot::{draw_map, Marker};
+use crate::stability::range::{check_range, StiffnessRange};
+use crate::tune::gains::Gains;
+use crate::tune::simulated::scenario_gains;
+use anyhow::{anyhow, Result};
+use foaic::paper::PaperSurface;
+use foaic::stability::LoopParameters;
+use std::path::PathBuf;
+
+/// Options of the `stability` command.
+#[derive(Debug, Clone)]
+pub struct StabilityOptions {
+    /// Built-in scenario name or TOML path.
+    pub scenario: String,
+    /// Stiffness range; default: the scenario's own stiffness (all its steps).
+    pub ke_range: Option<StiffnessRange>,
+    /// Stiffness samples over the range.
+    pub samples: usize,
+    /// `X:Y` axes of a map to draw.
+    pub map: Option<String>,
+    /// Grid points per gain axis of the map.
+    pub grid: usize,
+    /// Where to write the map (.png or .svg); default `stability-X-Y.png`.
+    pub out: Option<PathBuf>,
+}
+
+/// The linear loop of Section 4.2 for `scenario` with `gains` (k_e left at the scenario's).
+pub fn loop_of(scenario: &Scenario, gains: &Gains) -> LoopParameters {
+    let c = &scenario.file.controller;
+    gains.loop_parameters((c.m, c.b, c.k), scenario.file.surface.stiffness)
+}
+
+/// The range of stiffness a scenario visits (its initial value and every step).
+pub fn scenario_range(scenario: &Scenario) -> Result<StiffnessRange> {
+    let s = &scenario.file.surface;
+    let all = std::iter::once(s.stiffness).chain(s.stiffness_steps.iter().map(|st| st.value));
+    let (lo, hi) = all.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+        (a.min(v), b.max(v))
+    });
+    StiffnessRange::new(lo, hi).map_err(|e| anyhow!("scenario `{}`: {e}", scenario.origin))
+}
+
+const SURFACES: [(&str, PaperSurface); 4] = [
+    ("plane", PaperSurface::Plane),
+    ("incline", PaperSurface::Incline),
+    ("sine", PaperSurface::Sine),
+    ("complex", PaperSurface::Complex),
+];
+
+fn verdict(stable: bool) -> &'static str {
+    if stable {
+        "stable"
+    } else {
+        "UNSTABLE"
+    }
+}
+
+/// Runs the command: prints the table, draws the map if asked.
+pub fn stability(o: &StabilityOptions) -> Result<()> {
+    let sc = Scenario::load(&o.scenario)?;
+    let gains = scenario_gains(&sc);
+    let range = match o.ke_range {
+        Some(r) => r,
+        None => scenario_range(&sc)?,
+    };
+    let p = loop_of(&sc, &gains);
+    let report = check_range(&p, range, o.samples)
+        .map_err(|e| anyhow!("scenario `{}`: stability check: {e}", sc.origin))?;
+    println!("scenario {} ({}): {gains}", sc.name(), sc.origin);
+    println!(
+        "impedance m = {} kg, b = {} N s/m, k = {} N/m; k_e over [{}, {}] N/m",
+        p.m, p.b, p.k, range.lo, range.hi
+    );
+    println!(
+        "eq. 43 = Routh-Hurwitz on eq. 42 (integer orders, lambda = mu = 1), relative margin \
+         1 - m ki k_e / ((b + kd k_e)(k + kp k_e));"
+    );
+    println!(
+        "Matignon = Lemma 1 on eq. 40 with lambda = {}, mu = {}, margin min|arg w| - q pi/2 (rad).",
+        gains.lambda, gains.mu
+    );
+    println!(
+        "{:>12}  {:>9} {:>12}  {:>9} {:>12}",
+        "k_e [N/m]", "eq. 43", "rel. margin", "Matignon", "margin [rad]"
+    );
+    for s in &report.samples {
+        println!(
+            "{:>12.1}  {:>9} {:>12.6}  {:>9} {:>12.6}",
+            s.k_e,
+            verdict(s.routh_hurwitz.stable),
+            s.routh_hurwitz_relative,
+            verdict(s.matignon.stable),
+            s.matignon.margin
+        );
+    }
+    let rw = &report.routh_hurwitz_worst;
+    let mw = &report.matignon_worst;
+    println!(
+        "worst case eq. 43 (exact over the interval): {} at k_e = {:.1} N/m, relative margin {:.6}",
+        verdict(rw.routh_hurwitz.stable),
+        rw.k_e,
+        rw.routh_hurwitz_relative
+    );
+    println!(
+        "worst case Matignon (over the samples): {} at k_e = {:.1} N/m, margin {:.6} rad",
+        verdict(mw.matignon.stable),
+        mw.k_e,
+        mw.matignon.margin
+    );
+    if let Some(c) = critical_ki(&LoopParameters { k_e: mw.k_e, ..p }) {
+        println!(
+            "boundary in ki at k_e = {:.1} N/m (D-decomposition of eq. 40): ki = {:.4} ({:.3e} x the scenario's), \
+             crossing at {:.1} rad/s",
+            mw.k_e,
+            c.ki,
+            c.ki / gains.ki,
+            c.omega
+        );
+    }
+    println!(
+        "overall: {} by Matignon, {} by eq. 43",
+        verdict(report.matignon_stable()),
+        verdict(report.routh_hurwitz_stable())
+    );
+    if let Some(spec) = &o.map {
+        let (xa, ya) = parse_axes(spec).map_err(|e| anyhow!("--map: {e}"))?;
+        let path = o
+            .out
+            .clone()
+            .unwrap_or_else(|| PathBuf::from(format!("stability-{}-{}.png", xa.name(), ya.name())));
+        crate::plot::check_extension(&path)?;
+        let stiffness = range.samples(o.samples.min(5));
+        let map = StabilityMap::compute(
+            &p,
+            (xa, xa.grid(xa.default_range(), o.grid)),
+            (ya, ya.grid(ya.default_range(), o.grid)),
+            &stiffness,
+        );
+        let markers: Vec<Marker> = SURFACES
+            .iter()
+            .map(|(name, s)| {
+                let g = Gains::paper(*s).loop_parameters((p.m, p.b, p.k), p.k_e);
+                Marker {
+                    label: (*name).to_owned(),
+                    x: xa.get(&g),
+                    y: ya.get(&g),
+                }
+            })
+            .collect();
+        let others: Vec<String> = [
+            MapAxis::Kp,
+            MapAxis::Ki,
+            MapAxis::Kd,
+            MapAxis::Lambda,
+            MapAxis::Mu,
+        ]
+        .iter()
+        .filter(|a| **a != xa && **a != ya)
+        .map(|a| format!("{} = {}", a.name(), a.get(&p)))
+        .collect();
+        let title = format!(
+            "Matignon, worst over k_e in [{:.0}, {:.0}] N/m; {}",
+            range.lo,
+            range.hi,
+            others.join(", ")
+        );
+        draw_map(&map, &markers, &title, &path)?;
+        println!(
+            "map {}:{} ({} x {} cells, {:.1} % stable) written to {}",
+            xa.name(),
+            ya.name(),
+            map.xs.len(),
+            map.ys.len(),
+            100.0 * map.stable_fraction(),
+            path.display()
+        );
+    }
+    Ok(())
+}

@@ -1,0 +1,199 @@
+//! The `foaic-sim tune` command: builds the cases (scenarios × stiffness samples on one plant),
+//! runs [`tune`] with a progress bar, prints the comparison against each case's hand-tuned gains
+//! (the paper's, for the built-in scenarios), and writes the tuned gains as a scenario TOML that
+//! every other command accepts.
+//!
+//! Robust mode: several scenarios and/or `--ke-range` make several cases; the cost is then the
+//! worst (default) or the mean of the per-case scores, each divided by that case's hand-tuned
+//! score, and Matignon's criterion is checked at 8 stiffnesses across the range as well.
+
+use crate::plant::PlantKind;
+use crate::scenario::Scenario;
+use crate::stability::StiffnessRange;
+use crate::tune::constraints::Constraints;
+use crate::tune::objective::{Aggregate, Objective};
+use crate::tune::search::{tune, Normalization, Settings, TuneReport};
+use crate::tune::simulated::{with_gains, SimulatedCases};
+use anyhow::{anyhow, Context, Result};
+use indicatif::{ProgressBar, ProgressStyle};
+use std::fmt::Write as _;
+use std::path::PathBuf;
+
+/// Options of the `tune` command.
+#[derive(Debug, Clone)]
+pub struct TuneOptions {
+    /// Scenario names or paths (several: robust mode).
+    pub scenarios: Vec<String>,
+    /// Objective.
+    pub objective: Objective,
+    /// Aggregate over cases.
+    pub aggregate: Aggregate,
+    /// What each case's score is divided by.
+    pub normalize: Normalization,
+    /// Overshoot bound, % (negative: none).
+    pub max_overshoot: f64,
+    /// Share of samples with a limit active, % (negative: none).
+    pub max_saturation: f64,
+    /// Stiffness range (robust mode), N/m.
+    pub ke_range: Option<StiffnessRange>,
+    /// Stiffness samples simulated over the range.
+    pub ke_samples: usize,
+    /// Plant.
+    pub plant: PlantKind,
+    /// Swarm size, generations, Nelder–Mead iterations, seed.
+    pub particles: usize,
+    /// Swarm generations after the first.
+    pub iterations: u64,
+    /// Nelder–Mead iterations.
+    pub polish: u64,
+    /// Random seed.
+    pub seed: u64,
+    /// Output scenario TOML.
+    pub out: Option<PathBuf>,
+    /// No progress bar.
+    pub quiet: bool,
+}
+
+/// The comparison table of `r` as Markdown.
+pub fn comparison_table(r: &TuneReport, objective: Objective) -> String {
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "| case | hand-tuned MSE | tuned MSE | MSE change | hand-tuned ITAE | tuned ITAE | hand-tuned overshoot | tuned overshoot | tuned limits active | tuned {objective} / normalizer | hand-tuned verdict | tuned verdict |"
+    );
+    let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for (c, norm) in r.cases.iter().zip(&r.normalizers) {
+        let ok = |v: &Option<crate::tune::Violation>| {
+            v.as_ref().map_or("ok".to_owned(), |v| v.to_string())
+        };
+        let _ = writeln!(
+            s,
+            "| {} | {:.4e} | {:.4e} | {:+.1} % | {:.4e} | {:.4e} | {:.3} % | {:.3} % | {:.2} % | {:.3} | {} | {} |",
+            c.name,
+            c.baseline.mse,
+            c.tuned.mse,
+            100.0 * (c.tuned.mse / c.baseline.mse - 1.0),
+            c.baseline.itae,
+            c.tuned.itae,
+            c.baseline.overshoot_pct,
+            c.tuned.overshoot_pct,
+            100.0 * c.tuned.saturated_fraction,
+            objective.of(&c.tuned) / norm,
+            ok(&c.baseline_violation),
+            ok(&c.tuned_violation),
+        );
+    }
+    let _ = writeln!(
+        s,
+        "\nobjective {objective}: cost {:.4} (aggregate of tuned / normalizer), found by {}; {} simulations, {} gain sets rejected as unstable before simulation, {:.1} s",
+        r.cost,
+        r.found_by,
+        r.simulations,
+        r.rejected_unstable,
+        r.wall_time.as_secs_f64()
+    );
+    s
+}
+
+/// Runs the command.
+pub fn tune_command(o: &TuneOptions) -> Result<()> {
+    if o.scenarios.is_empty() {
+        return Err(anyhow!("tune: give at least one --scenario"));
+    }
+    let scenarios = o
+        .scenarios
+        .iter()
+        .map(|s| Scenario::load(s).map_err(|e| anyhow!("{e}")))
+        .collect::<Result<Vec<_>>>()?;
+    let stiffness = o
+        .ke_range
+        .map(|r| r.samples(o.ke_samples))
+        .unwrap_or_default();
+    let cases = SimulatedCases::new(&scenarios, o.plant, &stiffness)?;
+    let bound = |v: f64| (v >= 0.0).then_some(v);
+    let mut constraints = Constraints {
+        max_overshoot_pct: bound(o.max_overshoot),
+        max_saturated_fraction: bound(o.max_saturation).map(|p| p / 100.0),
+        ..Constraints::default()
+    };
+    if let Some(r) = o.ke_range {
+        constraints = constraints.with_stability_range(r);
+    }
+    let settings = Settings {
+        objective: o.objective,
+        aggregate: o.aggregate,
+        normalization: o.normalize,
+        constraints,
+        particles: o.particles,
+        iterations: o.iterations,
+        polish_iterations: o.polish,
+        seed: o.seed,
+        ..Settings::default()
+    };
+    let n_cases = cases.cases.len();
+    println!(
+        "tuning kp, ki, kd, lambda, mu for {} case(s) on the {} plant: objective {}, {} over cases, \
+         overshoot <= {}, limits active <= {}; swarm {} x {} generations + {} Nelder-Mead iterations, \
+         {} threads",
+        n_cases,
+        o.plant.name(),
+        o.objective,
+        o.aggregate,
+        settings.constraints.max_overshoot_pct.map_or("any".into(), |v| format!("{v} %")),
+        settings.constraints.max_saturated_fraction.map_or("any".into(), |v| format!("{} %", 100.0 * v)),
+        o.particles,
+        o.iterations + 1,
+        o.polish,
+        rayon::current_num_threads()
+    );
+    let bar = if o.quiet {
+        None
+    } else {
+        let b = ProgressBar::new(0);
+        if let Ok(style) = ProgressStyle::with_template(
+            "{bar:40} {pos}/{len} simulations, {elapsed} elapsed, eta {eta}",
+        ) {
+            b.set_style(style);
+        }
+        Some(b)
+    };
+    let r = tune(&cases, &settings, bar)?;
+    println!("best: {}", r.best);
+    print!("{}", comparison_table(&r, o.objective));
+    if let Some(path) = &o.out {
+        let first = scenarios
+            .first()
+            .ok_or_else(|| anyhow!("tune: no scenario"))?;
+        let mut tuned = with_gains(first, &r.best).file;
+        tuned.name = format!("{}-tuned", first.name());
+        tuned.description = format!(
+            "{} -- FOPID gains tuned by `foaic-sim tune` ({}, {} over {} case(s), {} plant)",
+            first.file.description,
+            o.objective,
+            o.aggregate,
+            n_cases,
+            o.plant.name()
+        );
+        let mut text = String::new();
+        let _ = writeln!(
+            text,
+            "# Written by `foaic-sim tune --scenario {} --objective {} --plant {}{}`.",
+            o.scenarios.join(" "),
+            o.objective,
+            o.plant.name(),
+            o.ke_range
+                .map_or(String::new(), |r| format!(" --ke-range {r}"))
+        );
+        for line in comparison_table(&r, o.objective).lines() {
+            let _ = writeln!(text, "# {line}");
+        }
+        text.push_str(&toml::to_string(&tuned).context("serializing the tuned scenario")?);
+        // Check that what is written loads back as a scenario.
+        Scenario::from_toml(&text, &path.display().to_string())
+            .map_err(|e| anyhow!("the tuned scenario does not validate: {e}"))?;
+        std::fs::write(path, text)
+            .with_context(|| format!("cannot write the tuned scenario `{}`", path.display()))?;
+        println!("tuned scenario written to {}", path.display());
+    }
+    Ok(())
+}
