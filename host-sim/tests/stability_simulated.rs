@@ -1,0 +1,165 @@
+//! The stability verdicts against simulation: gain sets on both sides of the boundary, run
+//! through the simulator's closed loop (ideal plant) from contact at equilibrium with the
+//! environment estimator frozen, so that the simulated loop is the linear one the checks
+//! analyse (Section 4.2: R(s) = 1, K(s) = k_e, fixed reference); a 1 N step of the desired force
+//! excites it.
+//!
+//! Two boundaries: the integer-order loop (λ = μ = 1, eq. 43) and the paper's plane orders
+//! λ = 0.5, μ = 0.8 (Matignon: ki_c ≈ 4.6e4 at 4.4e3 rad/s, above the paper's Oustaloup band).
+//! Both run at T = 20 µs with ω_h = 3e4 rad/s, where the Oustaloup operators still follow s^±α
+//! at the crossing frequencies; the paper's band would hide the boundary (see the first test).
+
+#![allow(clippy::indexing_slicing)] // a failing test is meant to panic
+
+use foaic::stability::{matignon, routh_hurwitz, LoopParameters};
+use foaic_sim::plant::PlantKind;
+use foaic_sim::scenario::Scenario;
+use foaic_sim::stability::critical_ki;
+use foaic_sim::tune::simulated::run_foaic;
+use foaic_sim::tune::Gains;
+
+/// A plane at x_e = 0.3 m, k_e = 5000 N/m, with the estimates initialized at the truth so that
+/// x_r(0) = x_e + f_r/k_e puts the tool in contact at equilibrium (f_e = f_r = 12 N); f_r steps
+/// to 13 N at 0.05 s. Guard off (its force-jump test is a nonlinearity).
+fn scenario(sample_period: f64, omega_h: f64, duration: f64) -> Scenario {
+    let text = format!(
+        r#"
+name = "stability-probe"
+description = "in contact at equilibrium, estimator frozen by the test, 1 N force step"
+duration = {duration}
+sample_period = {sample_period}
+error_window = [0.0, {duration}]
+[surface]
+x0 = 0.3
+stiffness = 5000.0
+shape = {{ kind = "plane" }}
+[reference]
+f0 = 12.0
+shape = {{ kind = "constant" }}
+steps = [{{ t = 0.05, value = 13.0 }}]
+[controller]
+m = 0.15
+b = 300.0
+k = 80.0
+k_e_hat0 = 5000.0
+x_e_hat0 = 0.3
+eta1 = 75.0
+eta2 = 13.0
+omega_b = 1e-3
+omega_h = {omega_h}
+guard = false
+[controller.fopid]
+kp = 0.85
+ki = 0.1
+kd = 0.3
+lambda = 0.5
+mu = 0.8
+"#
+    );
+    Scenario::from_toml(&text, "stability-probe").unwrap()
+}
+
+/// Errors below this are settled, N: the controller commands x_d in f32, whose resolution at
+/// 0.3 m (2.98e-8 m) times k_e = 5000 N/m is 1.5e-4 N, so a converged run sits at that floor and
+/// the envelope test cannot see it shrink; 1e-3 N is 7 such steps, 0.1 % of the 1 N step.
+const QUANTIZATION_FLOOR: f64 = 1e-3;
+
+/// Simulated verdict: the error f_e − f_r after the step must die out. Unstable if any force is
+/// not finite, contact is lost or a controller limit is active after the first quarter of the
+/// run (a stable linear loop moving 1 N from 12 N does neither: a growing one ends in a
+/// saturated limit cycle), or the largest |error| over the last quarter of the run is not below
+/// the largest over the second quarter (the envelope grows; errors under [`QUANTIZATION_FLOOR`] count as settled). The first quarter is skipped: it
+/// holds the one-sample error pulse of the step, not the loop's modes.
+fn simulated_stable(s: &Scenario, g: &Gains) -> (bool, f64, f64) {
+    let tr = run_foaic(s, PlantKind::Ideal, g, true).unwrap();
+    let t_end = s.file.duration;
+    let t0 = 0.05;
+    let max_abs = |a: f64, b: f64| {
+        tr.rows
+            .iter()
+            .filter(|r| r.t >= a && r.t <= b)
+            .map(|r| (r.f_e - r.f_r).abs())
+            .fold(0.0, f64::max)
+    };
+    let early = max_abs(t0 + 0.25 * (t_end - t0), t0 + 0.5 * (t_end - t0));
+    let late = max_abs(t_end - 0.25 * (t_end - t0), t_end);
+    let lost = tr.rows.iter().any(|r| !r.f_e.is_finite() || r.f_e <= 0.0);
+    let saturated = tr
+        .rows
+        .iter()
+        .any(|r| r.t > t0 + 0.25 * (t_end - t0) && r.saturated);
+    (
+        !lost && !saturated && (late < early || late < QUANTIZATION_FLOOR),
+        early,
+        late,
+    )
+}
+
+fn loop_of(s: &Scenario, g: &Gains) -> LoopParameters {
+    let c = &s.file.controller;
+    g.loop_parameters((c.m, c.b, c.k), s.file.surface.stiffness)
+}
+
+/// Factor either side of the boundary: 2× keeps the verdicts clear of the boundary's shift by
+/// sampling (one period of transport delay plus ZOH: 1.5 ωT ≈ 0.05 rad at 170 rad/s, 0.13 rad at
+/// 4.4e3 rad/s with T = 20 µs) and by the Oustaloup approximation, both a few percent in ki.
+const FACTOR: f64 = 2.0;
+
+#[test]
+fn integer_order_loop_agrees_with_eq_43_on_both_sides() {
+    // Wide band (T = 20 µs, ω_h = 3e4 rad/s), as for the fractional loop: with the paper's band
+    // the Oustaloup derivative rolls off at 1e3 rad/s and the loop stays stable far beyond
+    // eq. 43's boundary (measured: still stable at 32×), so eq. 43 is conservative there.
+    // kp = 10, kd = 0.05 instead of the paper's 0.85, 0.3: with the paper's values the mode at
+    // the boundary decays at under 1 1/s even at half the critical ki, so sampling and the
+    // Oustaloup ripple shift the simulated boundary by tens of percent (measured: 1.3–1.5×);
+    // here the boundary is well damped on both sides (simulated boundary within 1.0–1.25×).
+    let s = scenario(2e-5, 3e4, 0.5);
+    let base = Gains {
+        kp: 10.0,
+        ki: 0.1,
+        kd: 0.05,
+        lambda: 1.0,
+        mu: 1.0,
+    };
+    let c = critical_ki(&loop_of(&s, &base)).unwrap();
+    for (ki, expect) in [(c.ki / FACTOR, true), (c.ki * FACTOR, false)] {
+        let g = Gains { ki, ..base };
+        let rh = routh_hurwitz(&loop_of(&s, &g)).unwrap();
+        let (sim, early, late) = simulated_stable(&s, &g);
+        println!("lambda = mu = 1, ki = {ki:.0}: eq. 43 {} (margin {:.3e}), simulated {sim} (|e| {early:.3} -> {late:.3e} N)", rh.stable, rh.margin);
+        assert_eq!(rh.stable, expect);
+        assert_eq!(sim, expect, "simulation disagrees with eq. 43 at ki = {ki}");
+    }
+}
+
+#[test]
+fn fractional_loop_agrees_with_matignon_on_both_sides() {
+    let s = scenario(2e-5, 3e4, 0.3);
+    let base = Gains {
+        kp: 0.85,
+        ki: 0.1,
+        kd: 0.3,
+        lambda: 0.5,
+        mu: 0.8,
+    };
+    let c = critical_ki(&loop_of(&s, &base)).unwrap();
+    println!(
+        "Matignon boundary: ki = {:.0} at {:.0} rad/s",
+        c.ki, c.omega
+    );
+    for (ki, expect) in [(c.ki / FACTOR, true), (c.ki * FACTOR, false)] {
+        let g = Gains { ki, ..base };
+        let m = matignon(&loop_of(&s, &g)).unwrap();
+        let (sim, early, late) = simulated_stable(&s, &g);
+        println!("lambda 0.5, mu 0.8, ki = {ki:.0}: Matignon {} (margin {:+.4} rad), simulated {sim} (|e| {early:.3} -> {late:.3e} N)", m.stable, m.margin);
+        assert_eq!(m.stable, expect);
+        assert_eq!(
+            sim, expect,
+            "simulation disagrees with Matignon at ki = {ki}"
+        );
+    }
+    // The paper's own plane gains: stable by Matignon and in simulation.
+    let (sim, ..) = simulated_stable(&s, &base);
+    assert!(sim && matignon(&loop_of(&s, &base)).unwrap().stable);
+}
