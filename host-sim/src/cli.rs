@@ -137,8 +137,9 @@ pub enum Command {
         /// How cases combine (each normalized by its hand-tuned score): worst or mean.
         #[arg(long, default_value = "worst")]
         aggregate: crate::tune::Aggregate,
-        /// Divide each case's score by its hand-tuned score (hand-tuned) or by its own optimum,
-        /// found first by tuning each case alone (optimum; robust runs).
+        /// Divide each case's score by its hand-tuned score (hand-tuned), by its own optimum found
+        /// first by tuning each case alone (optimum), or by what the best gains for its scenario
+        /// alone over the stiffness range achieve on it (group-optimum).
         #[arg(long, default_value = "hand-tuned")]
         normalize: crate::tune::Normalization,
         /// Overshoot bound, % (negative: none).

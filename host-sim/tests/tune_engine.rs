@@ -214,7 +214,7 @@ fn unstable_candidates_are_rejected_before_simulation() {
     let r = tune(&eval, &s, None).unwrap();
     // Only the baseline gains were simulated: once as the reference, once as a candidate, once
     // as the final re-run of the best gains.
-    assert_eq!(r.found_by, "baseline");
+    assert_eq!(r.found_by, "hand-tuned");
     assert_eq!(r.best, detuned());
     assert_eq!(eval.runs.load(Ordering::Relaxed), 3);
     assert_eq!(r.rejected_unstable, 4 * 3);
@@ -304,4 +304,40 @@ fn search_box_snaps_orders_and_clamps_gains() {
     .validate()
     .unwrap_err()
     .contains("kp"));
+}
+
+/// Two groups of one stiffness each: with per-group (here per-case) optima as normalizers, every
+/// tuned ratio is at least 1 up to the search's noise, and the cost is the worst ratio.
+#[test]
+fn per_case_optimum_normalization_measures_the_distance_to_each_optimum() {
+    let eval = Inline::new(&[3000.0, 20_000.0], detuned());
+    let mut s = Settings {
+        normalization: foaic_sim::tune::Normalization::PerCaseOptimum,
+        particles: 4,
+        iterations: 2,
+        polish_iterations: 4,
+        ..small_budget()
+    };
+    s.constraints.max_overshoot_pct = None;
+    let r = tune(&eval, &s, None).unwrap();
+    let ratios: Vec<f64> = r
+        .cases
+        .iter()
+        .zip(&r.normalizers)
+        .map(|(c, n)| c.tuned.mse / n)
+        .collect();
+    println!("per-case optimum ratios {ratios:?}, cost {}", r.cost);
+    // The robust set is one of the candidates, and each per-case optimum is itself a candidate:
+    // no case can do better than its own optimum by more than the polish finds on top of it
+    // (0.5: generous, the polish runs only 4 iterations).
+    assert!(ratios.iter().all(|q| *q > 0.5));
+    let worst = ratios.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    // 1e-12: the same runs repeated; only the division rounds.
+    assert!((r.cost - worst).abs() < 1e-12);
+    // The normalizers are the optima's scores, not the hand-tuned ones.
+    assert!(r
+        .cases
+        .iter()
+        .zip(&r.normalizers)
+        .all(|(c, n)| (n / c.baseline.mse - 1.0).abs() > 1e-6));
 }

@@ -38,6 +38,11 @@ pub trait Evaluate: Sync {
     fn stiffness(&self, case: usize) -> f64;
     /// The hand-tuned gains of case `case` (its scenario's), the reference of the normalization.
     fn baseline(&self, case: usize) -> Gains;
+    /// The group of case `case` (cases of one scenario at several stiffnesses share a group);
+    /// used by [`Normalization::PerGroupOptimum`]. Default: every case its own group.
+    fn group(&self, case: usize) -> usize {
+        case
+    }
     /// Simulates case `case` with `gains`. `Err` only for a case that cannot run at all (it
     /// aborts the tuning); a diverging run is an `Ok` outcome with non-finite scores.
     fn run(&self, case: usize, gains: &Gains) -> Result<Outcome>;
@@ -77,6 +82,10 @@ pub enum Normalization {
     /// same settings: a worst-case cost of 2 means "within 2× of every per-case optimum". The
     /// per-case optima also start the search. Costs about `cases + 1` tuning runs.
     PerCaseOptimum,
+    /// The score, on that case, of the best gain set for the case's group alone (e.g. one
+    /// surface over the whole stiffness range), found first with the same settings: a worst-case
+    /// cost of 2 means "within 2× of what a gain set tuned for this surface alone achieves".
+    PerGroupOptimum,
 }
 
 impl std::str::FromStr for Normalization {
@@ -92,30 +101,37 @@ impl std::str::FromStr for Normalization {
     }
 }
 
-/// One case of another evaluator, as an evaluator of its own (per-case optima).
-struct OneCase<'a> {
+/// Some cases of another evaluator, as an evaluator of their own (per-case and per-group optima).
+struct Subset<'a> {
     inner: &'a dyn Evaluate,
-    case: usize,
+    cases: Vec<usize>,
 }
 
-impl Evaluate for OneCase<'_> {
+impl Subset<'_> {
+    /// The inner case index (an out-of-range index maps past the end, which `inner` rejects).
+    fn at(&self, i: usize) -> usize {
+        self.cases.get(i).copied().unwrap_or(usize::MAX)
+    }
+}
+
+impl Evaluate for Subset<'_> {
     fn cases(&self) -> usize {
-        1
+        self.cases.len()
     }
-    fn case_name(&self, _: usize) -> String {
-        self.inner.case_name(self.case)
+    fn case_name(&self, i: usize) -> String {
+        self.inner.case_name(self.at(i))
     }
-    fn impedance(&self, _: usize) -> (f64, f64, f64) {
-        self.inner.impedance(self.case)
+    fn impedance(&self, i: usize) -> (f64, f64, f64) {
+        self.inner.impedance(self.at(i))
     }
-    fn stiffness(&self, _: usize) -> f64 {
-        self.inner.stiffness(self.case)
+    fn stiffness(&self, i: usize) -> f64 {
+        self.inner.stiffness(self.at(i))
     }
-    fn baseline(&self, _: usize) -> Gains {
-        self.inner.baseline(self.case)
+    fn baseline(&self, i: usize) -> Gains {
+        self.inner.baseline(self.at(i))
     }
-    fn run(&self, _: usize, gains: &Gains) -> Result<Outcome> {
-        self.inner.run(self.case, gains)
+    fn run(&self, i: usize, gains: &Gains) -> Result<Outcome> {
+        self.inner.run(self.at(i), gains)
     }
 }
 
@@ -367,32 +383,50 @@ fn tune_dyn(
         })
         .collect();
 
-    // Per-case optima (normalization by them): each case tuned alone with the same settings.
-    let mut per_case: Vec<Gains> = Vec::new();
+    // Per-case or per-group optima (normalization by them): each group tuned alone with the
+    // same settings; its tuned score on each of its cases becomes that case's normalizer.
+    let mut optima: Vec<Gains> = Vec::new();
     let mut sub_simulations = 0;
-    if settings.normalization == Normalization::PerCaseOptimum && n > 1 {
+    let groups: Vec<Vec<usize>> = match settings.normalization {
+        Normalization::HandTuned => Vec::new(),
+        Normalization::PerCaseOptimum => (0..n).map(|c| vec![c]).collect(),
+        Normalization::PerGroupOptimum => {
+            let mut g: Vec<(usize, Vec<usize>)> = Vec::new();
+            for c in 0..n {
+                let id = eval.group(c);
+                match g.iter_mut().find(|(k, _)| *k == id) {
+                    Some((_, v)) => v.push(c),
+                    None => g.push((id, vec![c])),
+                }
+            }
+            g.into_iter().map(|(_, v)| v).collect()
+        }
+    };
+    if groups.len() > 1 || groups.first().is_some_and(|g| g.len() < n) {
         let sub = Settings {
             normalization: Normalization::HandTuned,
             ..settings.clone()
         };
-        for c in 0..n {
-            let r = tune_dyn(
-                &OneCase {
-                    inner: eval,
-                    case: c,
-                },
-                &sub,
-                None,
-            )
-            .with_context(|| format!("per-case optimum of `{}`", eval.case_name(c)))?;
+        for cases in groups {
+            let subset = Subset {
+                inner: eval,
+                cases: cases.clone(),
+            };
+            let r = tune_dyn(&subset, &sub, None).with_context(|| {
+                format!(
+                    "optimum of `{}`",
+                    cases.first().map_or(String::new(), |c| eval.case_name(*c))
+                )
+            })?;
             sub_simulations += r.simulations;
-            let score = r.cases.first().map(|cr| settings.objective.of(&cr.tuned));
-            if let (true, Some(sc), Some(slot)) =
-                (r.cost < INFEASIBLE, score, problem.norm.get_mut(c))
-            {
-                if sc.is_finite() && sc > 0.0 {
+            if r.cost >= INFEASIBLE {
+                continue;
+            }
+            optima.push(r.best);
+            for (c, cr) in cases.iter().zip(&r.cases) {
+                let sc = settings.objective.of(&cr.tuned);
+                if let (true, Some(slot)) = (sc.is_finite() && sc > 0.0, problem.norm.get_mut(*c)) {
                     *slot = sc;
-                    per_case.push(r.best);
                 }
             }
         }
@@ -417,11 +451,11 @@ fn tune_dyn(
     let mut best_cost = state.get_best_cost();
     let mut found_by = "swarm".to_owned();
 
-    // Other starting points: the per-case optima and the cases' own hand-tuned gains (so the
+    // Other starting points: the per-case or per-group optima and the cases' own hand-tuned gains (so the
     // result is never worse than what the cases came with).
-    let mut candidates: Vec<(Gains, String)> = per_case
+    let mut candidates: Vec<(Gains, String)> = optima
         .iter()
-        .map(|g| (*g, "per-case optimum".to_owned()))
+        .map(|g| (*g, "a per-case or per-group optimum".to_owned()))
         .collect();
     for (g, _) in &baselines {
         if !candidates.iter().any(|(c, _)| c == g) {

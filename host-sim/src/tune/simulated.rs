@@ -105,6 +105,8 @@ pub fn outcome(trace: &Trace) -> Outcome {
 /// One case: a scenario on a plant (at the stiffness the scenario holds).
 #[derive(Debug, Clone)]
 pub struct Case {
+    /// Index of the scenario among those given (the case's group).
+    pub group: usize,
     /// The scenario (stiffness already applied).
     pub scenario: Scenario,
     /// The plant.
@@ -123,15 +125,17 @@ impl SimulatedCases {
     /// if `stiffness` is empty).
     pub fn new(scenarios: &[Scenario], plant: PlantKind, stiffness: &[f64]) -> Result<Self> {
         let mut cases = Vec::new();
-        for s in scenarios {
+        for (group, s) in scenarios.iter().enumerate() {
             if stiffness.is_empty() {
                 cases.push(Case {
+                    group,
                     scenario: s.clone(),
                     plant,
                 });
             }
             for &k in stiffness {
                 cases.push(Case {
+                    group,
                     scenario: with_stiffness(s, k)?,
                     plant,
                 });
@@ -189,6 +193,10 @@ impl Evaluate for SimulatedCases {
             },
             |c| scenario_gains(&c.scenario),
         )
+    }
+
+    fn group(&self, case: usize) -> usize {
+        self.case(case).map_or(case, |c| c.group)
     }
 
     fn run(&self, case: usize, gains: &Gains) -> Result<Outcome> {

@@ -1,0 +1,126 @@
+//! The `stability` and `tune` subcommands end to end on the built binary: output, files
+//! written, errors that name the problem and a non-zero exit.
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
+use std::ffi::OsStr;
+use std::process::{Command, Output};
+
+fn sim<I: IntoIterator<Item = S>, S: AsRef<OsStr>>(args: I) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
+        .args(args)
+        .output()
+        .expect("the binary runs")
+}
+
+fn stdout(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stdout).into_owned()
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+#[test]
+fn stability_prints_per_stiffness_verdicts_and_draws_a_map() {
+    let dir = tempfile::tempdir().unwrap();
+    let png = dir.path().join("map.png");
+    let o = sim([
+        OsStr::new("stability"),
+        "--scenario".as_ref(),
+        "sine-constant".as_ref(),
+        "--ke-range".as_ref(),
+        "2000:50000".as_ref(),
+        "--samples".as_ref(),
+        "3".as_ref(),
+        "--map".as_ref(),
+        "lambda:mu".as_ref(),
+        "--out".as_ref(),
+        png.as_os_str(),
+    ]);
+    let text = stdout(&o);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert!(text.contains("50000.0"), "{text}");
+    assert!(
+        text.contains("overall: stable by Matignon, stable by eq. 43"),
+        "{text}"
+    );
+    assert!(text.contains("boundary in ki"), "{text}");
+    let bytes = std::fs::read(&png).unwrap();
+    assert_eq!(&bytes[..4], b"\x89PNG");
+}
+
+#[test]
+fn stability_rejects_bad_ranges_and_axes() {
+    let o = sim([
+        "stability",
+        "--scenario",
+        "plane-constant",
+        "--ke-range",
+        "5:1",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("0 < LO <= HI"), "{}", stderr(&o));
+    let o = sim([
+        "stability",
+        "--scenario",
+        "plane-constant",
+        "--map",
+        "kp:zeta",
+    ]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("zeta"), "{}", stderr(&o));
+}
+
+#[test]
+fn tune_writes_a_scenario_that_run_accepts() {
+    let dir = tempfile::tempdir().unwrap();
+    let toml = dir.path().join("tuned.toml");
+    // A minimal budget (3 particles × 2 generations, no polish): this checks the plumbing, not
+    // the optimum; a few seconds in a debug build.
+    let mut args: Vec<&OsStr> = [
+        "tune",
+        "--scenario",
+        "plane-constant",
+        "--plant",
+        "ideal",
+        "--particles",
+        "3",
+        "--iterations",
+        "1",
+        "--polish",
+        "0",
+        "--quiet",
+        "--out",
+    ]
+    .iter()
+    .map(OsStr::new)
+    .collect();
+    args.push(toml.as_os_str());
+    let o = sim(args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = stdout(&o);
+    assert!(text.contains("| plane-constant ideal 5000 |"), "{text}");
+    let written = std::fs::read_to_string(&toml).unwrap();
+    assert!(
+        written.contains("name = \"plane-constant-tuned\""),
+        "{written}"
+    );
+    let o = sim([
+        OsStr::new("run"),
+        "--strategy".as_ref(),
+        "foaic".as_ref(),
+        "--plant".as_ref(),
+        "ideal".as_ref(),
+        "--scenario".as_ref(),
+        toml.as_os_str(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
+
+#[test]
+fn tune_names_a_missing_scenario() {
+    let o = sim(["tune", "--scenario", "no-such-scenario", "--quiet"]);
+    assert!(!o.status.success());
+    assert!(stderr(&o).contains("no-such-scenario"), "{}", stderr(&o));
+}
