@@ -9,7 +9,7 @@
 //! Both run at T = 20 µs with ω_h = 3e4 rad/s, where the Oustaloup operators still follow s^±α
 //! at the crossing frequencies; the paper's band would hide the boundary (see the first test).
 
-#![allow(clippy::indexing_slicing)] // a failing test is meant to panic
+#![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
 use foaic::stability::{matignon, routh_hurwitz, LoopParameters};
 use foaic_sim::plant::PlantKind;

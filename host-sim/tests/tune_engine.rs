@@ -2,7 +2,7 @@
 //! paper's FOAIC from the core, a sinusoidal surface), standing in for the simulator so that the
 //! search, the constraints and the bookkeeping are tested in isolation and in a few seconds.
 
-#![allow(clippy::indexing_slicing)] // a failing test is meant to panic
+#![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
 use anyhow::Result;
 use foaic::paper::{self, PaperSurface};

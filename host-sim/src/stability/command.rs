@@ -166,7 +166,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         .map(|a| format!("{} = {}", a.name(), a.get(&p)))
         .collect();
         let title = format!(
-            "Matignon, worst over k_e in [{:.0}, {:.0}] N/m; {}",
+            "green stable, red unstable (Matignon, worst over k_e in [{:.0}, {:.0}] N/m); {}",
             range.lo,
             range.hi,
             others.join(", ")

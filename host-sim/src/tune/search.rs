@@ -94,8 +94,9 @@ impl std::str::FromStr for Normalization {
         match s {
             "hand-tuned" => Ok(Self::HandTuned),
             "optimum" => Ok(Self::PerCaseOptimum),
+            "group-optimum" => Ok(Self::PerGroupOptimum),
             _ => Err(format!(
-                "unknown normalization `{s}`: expected hand-tuned or optimum"
+                "unknown normalization `{s}`: expected hand-tuned, optimum or group-optimum"
             )),
         }
     }
