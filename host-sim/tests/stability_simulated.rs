@@ -20,7 +20,8 @@ use foaic_sim::tune::Gains;
 
 /// A plane at x_e = 0.3 m, k_e = 5000 N/m, with the estimates initialized at the truth so that
 /// x_r(0) = x_e + f_r/k_e puts the tool in contact at equilibrium (f_e = f_r = 12 N); f_r steps
-/// to 13 N at 0.05 s. Guard off (its force-jump test is a nonlinearity).
+/// to 13 N at 0.05 s. Guard off (its force-jump test is a nonlinearity); no derivative roll-off
+/// (the simulator's default FOAIC rolls kd s^μ off at 100 rad/s, which eq. 40 does not model).
 fn scenario(sample_period: f64, omega_h: f64, duration: f64) -> Scenario {
     let text = format!(
         r#"
@@ -47,6 +48,7 @@ eta1 = 75.0
 eta2 = 13.0
 omega_b = 1e-3
 omega_h = {omega_h}
+derivative_rolloff = "none"
 guard = false
 [controller.fopid]
 kp = 0.85

@@ -129,6 +129,16 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         verdict(report.matignon_stable()),
         verdict(report.routh_hurwitz_stable())
     );
+    if let Some(w) = crate::controllers::configs(&sc)
+        .foaic
+        .fopid
+        .derivative_rolloff
+    {
+        println!(
+            "note: this scenario's FOAIC rolls the derivative off at {w} rad/s (kd s^mu * w/(s + w)); \
+             eq. 40 and 43 model the bare kd s^mu, as the paper does"
+        );
+    }
     if let Some(spec) = &o.map {
         let (xa, ya) = parse_axes(spec).map_err(|e| anyhow!("--map: {e}"))?;
         let path = o

@@ -138,7 +138,8 @@ impl Evaluate for Subset<'_> {
 
 impl Default for Settings {
     /// MSE, worst case, the default constraints and box, 12 particles × 10 generations and a
-    /// 20-iteration polish: 150–200 gain sets, about 10 s per case on the ideal plant on 2 cores.
+    /// 20-iteration polish: about 175 gain sets; measured 2 s for one case on the ideal plant and
+    /// 25 s on the two-link arm (release build, 2 cores).
     fn default() -> Self {
         Self {
             objective: Objective::Mse,
