@@ -12,7 +12,7 @@ use plotters::prelude::*;
 use std::path::Path;
 
 /// Figure size, px (PNG) or user units (SVG).
-const SIZE: (u32, u32) = (900, 800);
+const SIZE: (u32, u32) = (1200, 850);
 
 /// A labelled point drawn over the map (e.g. a paper gain set), in parameter values.
 #[derive(Debug, Clone, PartialEq)]
@@ -104,7 +104,7 @@ pub fn draw_map(map: &StabilityMap, markers: &[Marker], title: &str, path: &Path
         let err = |e: DrawingAreaErrorKind<DB::ErrorType>| anyhow!("drawing `{title}`: {e:?}");
         root.fill(&WHITE).map_err(err)?;
         let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 20))
+            .caption(title, ("sans-serif", 17))
             .margin(15)
             .x_label_area_size(45)
             .y_label_area_size(60)
