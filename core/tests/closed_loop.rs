@@ -42,51 +42,6 @@ fn run<S: Strategy>(
     out
 }
 
-fn errors(tr: &[(f64, f64, f64, foaic::Command)]) -> (f64, f64, f64, f64) {
-    let w: Vec<f64> = tr
-        .iter()
-        .filter(|r| r.0 >= 1.0)
-        .map(|r| r.1 - r.2)
-        .collect();
-    let n = w.len() as f64;
-    let mae = w.iter().map(|e| e.abs()).sum::<f64>() / n;
-    let mse = w.iter().map(|e| e * e).sum::<f64>() / n;
-    let peak = tr.iter().map(|r| r.1).fold(0.0, f64::max);
-    (mae, mse.sqrt(), mse, peak)
-}
-
-fn sine(t: f64) -> f64 {
-    0.3 + 0.01 * (2.0 * std::f64::consts::PI * t / 7.0).sin()
-}
-fn complex(t: f64) -> f64 {
-    0.3 + 0.015 * t * (std::f64::consts::PI * t / 2.0).sin() * (-t / 2.0).exp()
-}
-
-#[test]
-#[ignore = "prints the table metrics; used to compare with the paper"]
-fn print_table_metrics() {
-    for (name, xe, surf) in [
-        ("sine", sine as fn(f64) -> f64, PaperSurface::Sine),
-        ("complex", complex, PaperSurface::Complex),
-    ] {
-        let aic = Aic::new(&paper::aic()).unwrap();
-        let vic = Vic::new(&paper::vic()).unwrap();
-        let fo = Foaic::<5>::new(&paper::foaic(surf)).unwrap();
-        println!(
-            "{name} AIC   {:?}",
-            errors(&run(&aic, 5.0, xe, 5000.0, |_| 12.0))
-        );
-        println!(
-            "{name} VIC   {:?}",
-            errors(&run(&vic, 5.0, xe, 5000.0, |_| 12.0))
-        );
-        println!(
-            "{name} FOAIC {:?}",
-            errors(&run(&fo, 5.0, xe, 5000.0, |_| 12.0))
-        );
-    }
-}
-
 #[test]
 fn every_strategy_converges_to_the_desired_force_on_the_plane() {
     let plane = |_| 0.3;
