@@ -6,8 +6,10 @@
 //! [`contact`] (environment), [`reference`] (desired force), [`sensor`] (noise, bias, delay,
 //! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
 //! [`metrics`], [`controllers`] (the four strategies from a scenario), [`plot`], [`compare`],
-//! [`operator`] (fractional operators and Bode sweeps), [`cli`], [`f64ref`] (the f64 references
-//! independent of the core: continuous-time strategies, exact fractional operators, fixtures).
+//! [`operator`] (fractional operators and Bode sweeps), [`stability`] (Section 4.2 checks over
+//! stiffness ranges, boundaries, maps), [`tune`] (automatic FOPID tuning), [`cli`], [`f64ref`]
+//! (the f64 references independent of the core: continuous-time strategies, exact fractional
+//! operators, fixtures).
 
 pub mod arm;
 pub mod cli;
@@ -25,4 +27,6 @@ pub mod scenario;
 pub mod sensor;
 pub mod servo;
 pub mod sim;
+pub mod stability;
 pub mod surface;
+pub mod tune;
