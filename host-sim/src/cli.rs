@@ -1,5 +1,5 @@
 //! The `foaic-sim` command line (clap derive): `list`, `run`, `compare`, `operator`, `bode`,
-//! `scenario show`. Errors name the file, the key and the problem and exit non-zero.
+//! `scenario show`, `report`. Errors name the file, the key and the problem and exit non-zero.
 
 use crate::compare::{self, CompareOptions};
 use crate::controllers::{self, StrategyKind};
@@ -53,6 +53,13 @@ pub enum Command {
         /// Output directory.
         #[arg(long, default_value = "out")]
         out_dir: PathBuf,
+    },
+    /// Generate REPRODUCTION.md (the paper's Section 5 against our runs) and its figures.
+    Report {
+        /// Directory of REPRODUCTION.md; figures go to docs/reproduction/ under it
+        /// (default: the repository root).
+        #[arg(long)]
+        out_dir: Option<PathBuf>,
     },
     /// Apply the core's f32 Oustaloup operator s^A to a test input; CSV t,u,y.
     Operator {
@@ -190,6 +197,9 @@ pub fn execute(cli: Cli) -> Result<()> {
             };
             compare::compare(&CompareOptions { plants, out_dir })
         }
+        Command::Report { out_dir } => crate::report::report(&crate::report::ReportOptions {
+            out_dir: out_dir.unwrap_or_else(crate::report::default_out_dir),
+        }),
         Command::Operator {
             order,
             input,

@@ -6,7 +6,7 @@
 //! [`contact`] (environment), [`reference`] (desired force), [`sensor`] (noise, bias, delay,
 //! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
 //! [`metrics`], [`controllers`] (the four strategies from a scenario), [`plot`], [`compare`],
-//! [`operator`] (fractional operators and Bode sweeps), [`cli`].
+//! [`operator`] (fractional operators and Bode sweeps), [`report`] (`REPRODUCTION.md`), [`cli`].
 
 pub mod arm;
 pub mod cli;
@@ -19,6 +19,7 @@ pub mod operator;
 pub mod plant;
 pub mod plot;
 pub mod reference;
+pub mod report;
 pub mod scenario;
 pub mod sensor;
 pub mod servo;

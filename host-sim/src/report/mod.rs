@@ -1,0 +1,261 @@
+//! `report`: generates `REPRODUCTION.md` (the paper's Section 5 side by side with our runs,
+//! every unstated choice, the sensitivity to them, the causes of the deviations, the eq. 25
+//! sign) and its SVG figures, from runs it performs through the simulator's library.
+//!
+//! The base runs are `compare::run_all` over the scenarios of Figs. 8–12 on both plants (so the
+//! tables are `compare`'s numbers); [`sections::plan`] lists the other runs (scenario variants
+//! made with [`runs::variant`], FOAIC with N = 9, AIC with eq. 25's printed sign), performed in
+//! parallel by [`runs::Runs::perform`].
+
+pub mod figures;
+pub mod runs;
+pub mod sections;
+
+use crate::compare::{self, RunResult};
+use crate::plant::PlantKind;
+use crate::scenario::Scenario;
+use anyhow::{Context, Result};
+use figures::Quantity;
+use indicatif::ProgressBar;
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+/// The command that generates the report (quoted in its header).
+pub const COMMAND: &str = "cargo run --release -p foaic-sim -- report";
+
+/// File name of the report.
+pub const REPORT_FILE: &str = "REPRODUCTION.md";
+
+/// Folder of the figures, relative to the report.
+pub const FIGURE_DIR: &str = "docs/reproduction";
+
+/// The built-in scenarios of Figs. 8–12 (Table 1's three and the four surfaces × constant and
+/// variable force), the base runs of the report.
+pub const FIGURE_SCENARIOS: [&str; 11] = [
+    "stiffness-step",
+    "force-step",
+    "position-step",
+    "plane-constant",
+    "plane-variable",
+    "incline-constant",
+    "incline-variable",
+    "sine-constant",
+    "sine-variable",
+    "complex-constant",
+    "complex-variable",
+];
+
+/// Where the report goes.
+#[derive(Debug, Clone)]
+pub struct ReportOptions {
+    /// Directory of `REPRODUCTION.md`; the figures go to `FIGURE_DIR` under it.
+    pub out_dir: PathBuf,
+}
+
+/// The repository root (parent of the `host-sim` crate), the default output directory.
+pub fn default_out_dir() -> PathBuf {
+    let manifest = Path::new(env!("CARGO_MANIFEST_DIR"));
+    manifest
+        .parent()
+        .map_or_else(|| PathBuf::from("."), Path::to_path_buf)
+}
+
+/// File name of the figure `stem` for `plant`.
+pub fn figure_name(stem: &str, plant: PlantKind) -> String {
+    format!("{stem}-{}.svg", plant.name())
+}
+
+/// What `generate` produced.
+#[derive(Debug)]
+pub struct Report {
+    /// The markdown written to `REPRODUCTION.md`.
+    pub markdown: String,
+    /// Path of `REPRODUCTION.md`.
+    pub path: PathBuf,
+    /// The figure files written.
+    pub figures: Vec<PathBuf>,
+    /// Runs performed.
+    pub runs: usize,
+    /// Wall time, s.
+    pub wall_s: f64,
+}
+
+fn load(names: &[&str]) -> Result<Vec<Scenario>> {
+    names
+        .iter()
+        .map(|n| {
+            Scenario::builtin(n)
+                .with_context(|| format!("no built-in scenario `{n}`"))?
+                .map_err(anyhow::Error::from)
+        })
+        .collect()
+}
+
+fn traces(
+    base: &[RunResult],
+    scenarios: &[Scenario],
+    name: &str,
+    plant: PlantKind,
+) -> Vec<crate::sim::Trace> {
+    base.iter()
+        .filter(|r| {
+            r.plant == plant
+                && scenarios
+                    .get(r.scenario)
+                    .is_some_and(|s| s.name() == name)
+        })
+        .map(|r| r.plot.clone())
+        .collect()
+}
+
+/// One figure to draw: file, title, panels (caption, scenario, quantity).
+type FigureJob = (PathBuf, String, Vec<(&'static str, &'static str, Quantity)>);
+
+fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
+    let layouts: [(&str, [(&str, &str, Quantity); 3]); 5] = [
+        (
+            "fig08-robustness",
+            [
+                ("(a) stiffness shift: contact force", "stiffness-step", Quantity::Force),
+                ("(b) desired-force shift: contact force", "force-step", Quantity::Force),
+                ("(c) surface-position shift: contact force", "position-step", Quantity::Force),
+            ],
+        ),
+        (
+            "fig09-plane",
+            [
+                ("(a) constant force", "plane-constant", Quantity::Force),
+                ("(b) variable force", "plane-variable", Quantity::Force),
+                ("(c) position, constant force", "plane-constant", Quantity::Position),
+            ],
+        ),
+        (
+            "fig10-incline",
+            [
+                ("(a) constant force", "incline-constant", Quantity::Force),
+                ("(b) variable force", "incline-variable", Quantity::Force),
+                ("(c) position, constant force", "incline-constant", Quantity::Position),
+            ],
+        ),
+        (
+            "fig11-sine",
+            [
+                ("(a) constant force", "sine-constant", Quantity::Force),
+                ("(b) variable force", "sine-variable", Quantity::Force),
+                ("(c) position, constant force", "sine-constant", Quantity::Position),
+            ],
+        ),
+        (
+            "fig12-complex",
+            [
+                ("(a) constant force", "complex-constant", Quantity::Force),
+                ("(b) variable force", "complex-variable", Quantity::Force),
+                ("(c) position, constant force", "complex-constant", Quantity::Position),
+            ],
+        ),
+    ];
+    let mut jobs = Vec::new();
+    for plant in sections::PLANTS {
+        for (stem, panels) in &layouts {
+            let fig = sections::FIGURES
+                .iter()
+                .find(|f| f.0 == *stem)
+                .map_or("", |f| f.1);
+            jobs.push((
+                fig_dir.join(figure_name(stem, plant)),
+                format!("{fig} (ours) — {} plant", plant.name()),
+                panels.to_vec(),
+            ));
+        }
+    }
+    jobs
+}
+
+/// Runs everything, draws the figures and writes `REPRODUCTION.md` into `opts.out_dir`.
+pub fn generate(opts: &ReportOptions) -> Result<Report> {
+    let start = Instant::now();
+    let scenarios = load(&FIGURE_SCENARIOS)?;
+    let base = compare::run_all(&scenarios, &sections::PLANTS, &ProgressBar::hidden())?;
+    let jobs = sections::plan()?;
+    let runs = runs::Runs::perform(&jobs)?;
+
+    let fig_dir = opts.out_dir.join(FIGURE_DIR);
+    std::fs::create_dir_all(&fig_dir)
+        .with_context(|| format!("cannot create figure directory `{}`", fig_dir.display()))?;
+    let mut figure_files: Vec<PathBuf> = figure_jobs(&fig_dir)
+        .par_iter()
+        .map(|(path, title, panels)| {
+            let plant = if path.to_string_lossy().contains("two-link") {
+                PlantKind::TwoLink
+            } else {
+                PlantKind::Ideal
+            };
+            let loaded: Vec<(&str, Vec<crate::sim::Trace>, Quantity)> = panels
+                .iter()
+                .map(|&(caption, sc, q)| (caption, traces(&base, &scenarios, sc, plant), q))
+                .collect();
+            let refs: Vec<(&str, &[crate::sim::Trace], Quantity)> = loaded
+                .iter()
+                .map(|(c, t, q)| (*c, t.as_slice(), *q))
+                .collect();
+            figures::paper_figure(path, title, &refs)?;
+            Ok(path.clone())
+        })
+        .collect::<Result<_>>()?;
+    for sc in sections::EQ25_SCENARIOS {
+        for plant in sections::PLANTS {
+            let get = |c| -> Result<&crate::sim::Trace> {
+                let k = runs::key("eq25", sc, c, plant);
+                runs.get(&k)?
+                    .trace
+                    .as_ref()
+                    .with_context(|| format!("report: run `{k}` kept no trace"))
+            };
+            let path = fig_dir.join(figure_name(&format!("eq25-{sc}"), plant));
+            figures::eq25_figure(
+                &path,
+                get(runs::Controller::Strategy(
+                    crate::controllers::StrategyKind::Aic,
+                ))?,
+                get(runs::Controller::AicEq25Printed)?,
+                plant,
+            )?;
+            figure_files.push(path);
+        }
+    }
+
+    let run_count = base.len() + runs.len();
+    let markdown = sections::document(&sections::Inputs {
+        scenarios: &scenarios,
+        base: &base,
+        runs: &runs,
+        run_count,
+    })?;
+    std::fs::create_dir_all(&opts.out_dir)
+        .with_context(|| format!("cannot create `{}`", opts.out_dir.display()))?;
+    let path = opts.out_dir.join(REPORT_FILE);
+    std::fs::write(&path, &markdown)
+        .with_context(|| format!("cannot write `{}`", path.display()))?;
+    Ok(Report {
+        markdown,
+        path,
+        figures: figure_files,
+        runs: run_count,
+        wall_s: start.elapsed().as_secs_f64(),
+    })
+}
+
+/// The `report` command: [`generate`] and a one-line summary on stdout.
+pub fn report(opts: &ReportOptions) -> Result<()> {
+    let r = generate(opts)?;
+    println!(
+        "{} runs, {} figures in {:.1} s; wrote {} and {}",
+        r.runs,
+        r.figures.len(),
+        r.wall_s,
+        r.path.display(),
+        opts.out_dir.join(FIGURE_DIR).display()
+    );
+    Ok(())
+}

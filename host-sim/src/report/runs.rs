@@ -1,0 +1,216 @@
+//! The runs behind the reproduction report: which controller (the simulator's four strategies,
+//! FOAIC with N = 9 Oustaloup sections, or AIC with eq. 25's printed sign), scenario variants
+//! made by editing a built-in scenario's keys, and the parallel runner that keeps every run's
+//! metrics (and, when asked, its trace) under a key.
+//!
+//! Every run goes through the simulator's closed loop (`foaic_sim::sim::simulate`, via
+//! `controllers::run` for the four strategies) and its metrics (`Trace::metrics`): no second
+//! loop, no second metric.
+
+use crate::controllers::{self, StrategyKind};
+use crate::metrics::Metrics;
+use crate::plant::PlantKind;
+use crate::scenario::{Scenario, ScenarioFile};
+use crate::sim::{simulate, Trace};
+use anyhow::{anyhow, Context, Result};
+use foaic::estimator::EstimatorLaw;
+use foaic::guard::Guarded;
+use foaic::strategy::{Aic, Foaic};
+use foaic::Strategy;
+use rayon::prelude::*;
+use std::collections::HashMap;
+
+/// Oustaloup sections of the "N = 9" sensitivity runs (Xue's FOTF default).
+pub const SECTIONS_N9: usize = 9;
+
+/// What drives the plant in one run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Controller {
+    /// One of the simulator's four strategies (`controllers::run`; FOAIC with N = 5).
+    Strategy(StrategyKind),
+    /// FOAIC with [`SECTIONS_N9`] sections per fractional operator, from the same configuration
+    /// (`controllers::configs`) as the N = 5 runs.
+    FoaicN9,
+    /// AIC with the estimator law of eq. 25 exactly as printed (`EstimatorLaw::Eq25Printed`),
+    /// otherwise the configuration of `controllers::configs`.
+    AicEq25Printed,
+}
+
+impl Controller {
+    /// Short name used in keys and traces.
+    pub fn name(self) -> &'static str {
+        match self {
+            Self::Strategy(k) => k.name(),
+            Self::FoaicN9 => "foaic-n9",
+            Self::AicEq25Printed => "aic-eq25-printed",
+        }
+    }
+}
+
+fn guarded_run<S: Strategy>(
+    strategy: S,
+    name: &str,
+    scenario: &Scenario,
+    plant: PlantKind,
+) -> Result<Trace> {
+    let cfg = controllers::configs(scenario);
+    let trace = if scenario.file.controller.guard {
+        let g = Guarded::new(strategy, &cfg.guard)
+            .map_err(|e| anyhow!("guard of {name}: field `{}`: {e}", e.field()))?;
+        simulate(&g, name, scenario, plant)
+    } else {
+        simulate(&strategy, name, scenario, plant)
+    };
+    trace.map_err(|e| anyhow!("scenario `{}` ({name}): {e}", scenario.name()))
+}
+
+/// Runs `controller` through `scenario` on `plant` (behind the guard when the scenario asks
+/// for it, as `controllers::run` does).
+pub fn run_controller(
+    controller: Controller,
+    scenario: &Scenario,
+    plant: PlantKind,
+) -> Result<Trace> {
+    let name = controller.name();
+    let rejected =
+        |e: foaic::ConfigError| anyhow!("{name} configuration: field `{}`: {e}", e.field());
+    match controller {
+        Controller::Strategy(kind) => controllers::run(kind, scenario, plant),
+        Controller::FoaicN9 => {
+            let cfg = controllers::configs(scenario);
+            let s = Foaic::<SECTIONS_N9>::new(&cfg.foaic).map_err(rejected)?;
+            guarded_run(s, name, scenario, plant)
+        }
+        Controller::AicEq25Printed => {
+            let mut cfg = controllers::configs(scenario).aic;
+            cfg.estimator.law = EstimatorLaw::Eq25Printed;
+            let s = Aic::new(&cfg).map_err(rejected)?;
+            guarded_run(s, name, scenario, plant)
+        }
+    }
+}
+
+/// A copy of `base` with `edit` applied to its keys, re-serialized to TOML and loaded again
+/// through `Scenario::from_toml`, so every variant passes the same validation as a user's file.
+/// Its origin reads `report:BASE:LABEL`.
+pub fn variant(
+    base: &Scenario,
+    label: &str,
+    edit: impl FnOnce(&mut ScenarioFile),
+) -> Result<Scenario> {
+    let mut file = base.file.clone();
+    edit(&mut file);
+    let text = toml::to_string(&file)
+        .with_context(|| format!("serializing variant `{label}` of `{}`", base.name()))?;
+    Scenario::from_toml(&text, &format!("report:{}:{label}", base.name()))
+        .with_context(|| format!("variant `{label}` of `{}`", base.name()))
+}
+
+/// One run to perform.
+#[derive(Debug, Clone)]
+pub struct Job {
+    /// Key under which the outcome is stored (see [`key`]).
+    pub key: String,
+    /// The scenario (built-in or a [`variant`]).
+    pub scenario: Scenario,
+    /// What drives the plant.
+    pub controller: Controller,
+    /// The plant.
+    pub plant: PlantKind,
+    /// Keep the full trace (for figures and time samples), not only the metrics.
+    pub keep_trace: bool,
+}
+
+/// The key of a run: `variant|scenario|controller|plant`.
+pub fn key(variant: &str, scenario: &str, controller: Controller, plant: PlantKind) -> String {
+    format!(
+        "{variant}|{scenario}|{}|{}",
+        controller.name(),
+        plant.name()
+    )
+}
+
+impl Job {
+    /// A job keyed by `variant` and the scenario's, controller's and plant's names.
+    pub fn new(
+        variant: &str,
+        scenario: &Scenario,
+        controller: Controller,
+        plant: PlantKind,
+    ) -> Self {
+        Self {
+            key: key(variant, scenario.name(), controller, plant),
+            scenario: scenario.clone(),
+            controller,
+            plant,
+            keep_trace: false,
+        }
+    }
+
+    /// The same job, keeping its trace.
+    pub fn with_trace(mut self) -> Self {
+        self.keep_trace = true;
+        self
+    }
+}
+
+/// The outcome of one run.
+#[derive(Debug, Clone)]
+pub struct Outcome {
+    /// `Trace::metrics()` of the run.
+    pub metrics: Metrics,
+    /// The full trace, if the job asked for it.
+    pub trace: Option<Trace>,
+}
+
+/// Every outcome, by key.
+#[derive(Debug, Default)]
+pub struct Runs {
+    map: HashMap<String, Outcome>,
+}
+
+impl Runs {
+    /// Runs `jobs` in parallel (rayon). Fails on the first run that fails, naming it.
+    pub fn perform(jobs: &[Job]) -> Result<Self> {
+        let done: Vec<(String, Outcome)> = jobs
+            .par_iter()
+            .map(|j| {
+                let trace = run_controller(j.controller, &j.scenario, j.plant)
+                    .with_context(|| format!("report run `{}`", j.key))?;
+                let metrics = trace.metrics();
+                Ok((
+                    j.key.clone(),
+                    Outcome {
+                        metrics,
+                        trace: j.keep_trace.then_some(trace),
+                    },
+                ))
+            })
+            .collect::<Result<_>>()?;
+        Ok(Self {
+            map: done.into_iter().collect(),
+        })
+    }
+
+    /// Number of runs held.
+    pub fn len(&self) -> usize {
+        self.map.len()
+    }
+
+    /// True when no run is held.
+    pub fn is_empty(&self) -> bool {
+        self.map.is_empty()
+    }
+
+    /// The outcome stored under `key`; `Err` naming the key if that run was not planned.
+    pub fn get(&self, key: &str) -> Result<&Outcome> {
+        self.map
+            .get(key)
+            .with_context(|| format!("report: no run `{key}` was planned"))
+    }
+
+    /// The metrics stored under `key`.
+    pub fn metrics(&self, key: &str) -> Result<Metrics> {
+        self.get(key).map(|o| o.metrics)
+    }
+}
