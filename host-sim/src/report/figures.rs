@@ -75,11 +75,7 @@ pub fn strategies_panel(title: &str, traces: &[Trace], quantity: Quantity) -> Pa
 }
 
 /// Draws a paper-layout figure: `panels` = (caption, the four strategies' traces, quantity).
-pub fn paper_figure(
-    path: &Path,
-    title: &str,
-    panels: &[(&str, &[Trace], Quantity)],
-) -> Result<()> {
+pub fn paper_figure(path: &Path, title: &str, panels: &[(&str, &[Trace], Quantity)]) -> Result<()> {
     let panels: Vec<Panel> = panels
         .iter()
         .map(|(caption, traces, q)| strategies_panel(caption, traces, *q))
@@ -145,10 +141,6 @@ pub fn eq25_figure(path: &Path, eq23: &Trace, eq25: &Trace, plant: PlantKind) ->
             },
         ],
     };
-    let title = format!(
-        "eq. 25 sign — {} — {} plant",
-        eq23.scenario,
-        plant.name()
-    );
+    let title = format!("eq. 25 sign — {} — {} plant", eq23.scenario, plant.name());
     plot::draw_figure(path, &title, &[force, estimate])
 }

@@ -99,27 +99,37 @@ fn traces(
     plant: PlantKind,
 ) -> Vec<crate::sim::Trace> {
     base.iter()
-        .filter(|r| {
-            r.plant == plant
-                && scenarios
-                    .get(r.scenario)
-                    .is_some_and(|s| s.name() == name)
-        })
+        .filter(|r| r.plant == plant && scenarios.get(r.scenario).is_some_and(|s| s.name() == name))
         .map(|r| r.plot.clone())
         .collect()
 }
 
-/// One figure to draw: file, title, panels (caption, scenario, quantity).
-type FigureJob = (PathBuf, String, Vec<(&'static str, &'static str, Quantity)>);
+/// One panel of a paper-layout figure: caption, scenario, quantity.
+type PanelSpec = (&'static str, &'static str, Quantity);
+
+/// One figure to draw: file, title, panels.
+type FigureJob = (PathBuf, String, Vec<PanelSpec>);
 
 fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
-    let layouts: [(&str, [(&str, &str, Quantity); 3]); 5] = [
+    let layouts: [(&str, [PanelSpec; 3]); 5] = [
         (
             "fig08-robustness",
             [
-                ("(a) stiffness shift: contact force", "stiffness-step", Quantity::Force),
-                ("(b) desired-force shift: contact force", "force-step", Quantity::Force),
-                ("(c) surface-position shift: contact force", "position-step", Quantity::Force),
+                (
+                    "(a) stiffness shift: contact force",
+                    "stiffness-step",
+                    Quantity::Force,
+                ),
+                (
+                    "(b) desired-force shift: contact force",
+                    "force-step",
+                    Quantity::Force,
+                ),
+                (
+                    "(c) surface-position shift: contact force",
+                    "position-step",
+                    Quantity::Force,
+                ),
             ],
         ),
         (
@@ -127,7 +137,11 @@ fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
             [
                 ("(a) constant force", "plane-constant", Quantity::Force),
                 ("(b) variable force", "plane-variable", Quantity::Force),
-                ("(c) position, constant force", "plane-constant", Quantity::Position),
+                (
+                    "(c) position, constant force",
+                    "plane-constant",
+                    Quantity::Position,
+                ),
             ],
         ),
         (
@@ -135,7 +149,11 @@ fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
             [
                 ("(a) constant force", "incline-constant", Quantity::Force),
                 ("(b) variable force", "incline-variable", Quantity::Force),
-                ("(c) position, constant force", "incline-constant", Quantity::Position),
+                (
+                    "(c) position, constant force",
+                    "incline-constant",
+                    Quantity::Position,
+                ),
             ],
         ),
         (
@@ -143,7 +161,11 @@ fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
             [
                 ("(a) constant force", "sine-constant", Quantity::Force),
                 ("(b) variable force", "sine-variable", Quantity::Force),
-                ("(c) position, constant force", "sine-constant", Quantity::Position),
+                (
+                    "(c) position, constant force",
+                    "sine-constant",
+                    Quantity::Position,
+                ),
             ],
         ),
         (
@@ -151,7 +173,11 @@ fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
             [
                 ("(a) constant force", "complex-constant", Quantity::Force),
                 ("(b) variable force", "complex-variable", Quantity::Force),
-                ("(c) position, constant force", "complex-constant", Quantity::Position),
+                (
+                    "(c) position, constant force",
+                    "complex-constant",
+                    Quantity::Position,
+                ),
             ],
         ),
     ];

@@ -9,7 +9,7 @@ use crate::compare::{RunResult, PAPER_TABLES};
 use crate::controllers::{self, StrategyKind};
 use crate::metrics::Metrics;
 use crate::plant::PlantKind;
-use crate::scenario::{IntegralChoice, Scenario};
+use crate::scenario::{IntegralChoice, Rolloff, Scenario};
 use crate::servo::ServoGains;
 use anyhow::{Context, Result};
 use foaic::paper;
@@ -22,7 +22,8 @@ pub const PLANTS: [PlantKind; 2] = [PlantKind::Ideal, PlantKind::TwoLink];
 pub const TABLE_SCENARIOS: [&str; 2] = ["sine-constant", "complex-constant"];
 
 /// The constant-force scenarios whose overshoots the paper quotes.
-pub const OVERSHOOT_SCENARIOS: [&str; 3] = ["incline-constant", "sine-constant", "complex-constant"];
+pub const OVERSHOOT_SCENARIOS: [&str; 3] =
+    ["incline-constant", "sine-constant", "complex-constant"];
 
 /// The three adaptive strategies of the tables.
 pub const ADAPTIVE: [StrategyKind; 3] = [StrategyKind::Aic, StrategyKind::Vic, StrategyKind::Foaic];
@@ -37,8 +38,10 @@ pub const PAPER_OVERSHOOTS: [(&str, f64, f64); 3] = [
 
 /// MSE improvements of FOAIC the paper's text claims (Section 5.2.2, after Tables 2 and 3):
 /// (scenario, over AIC %, over VIC %). The Conclusions quote 29 % (not 26 %) for the sine/AIC pair.
-pub const PAPER_IMPROVEMENTS: [(&str, f64, f64); 2] =
-    [("sine-constant", 26.0, 45.0), ("complex-constant", 40.3, 58.6)];
+pub const PAPER_IMPROVEMENTS: [(&str, f64, f64); 2] = [
+    ("sine-constant", 26.0, 45.0),
+    ("complex-constant", 40.3, 58.6),
+];
 
 /// Start distances short of x_r(0) of the overshoot and sensitivity tables, m (key
 /// `approach_distance`; 0 is the built-in scenarios').
@@ -52,6 +55,10 @@ pub const APPROACH_SCAN: [f64; 6] = [0.0025, 0.005, 0.0075, 0.01, 0.015, 0.02];
 pub const SIGMA_SCAN: [f64; 11] = [
     0.0, 1e-5, 3e-5, 1e-4, 3e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1, 3e-1,
 ];
+
+/// Largest σ of the scan whose run settles (the next one, 0.3, oscillates near the sampled
+/// loop's stability limit): the "largest error over σ" is taken up to here.
+pub const SIGMA_SETTLED_MAX: f64 = 0.1;
 
 /// FOPID derivative roll-off corners of the scan, rad/s (None: no roll-off, the paper's law).
 pub const ROLLOFF_SCAN: [Option<f64>; 7] = [
@@ -67,6 +74,9 @@ pub const ROLLOFF_SCAN: [Option<f64>; 7] = [
 /// CIC impedance damping values of the incline experiment, N·s/m (key `controller.b`).
 pub const CIC_DAMPING_SCAN: [f64; 5] = [300.0, 240.0, 200.0, 100.0, 40.0];
 
+/// The impedance damping the paper states for all four strategies (Section 5.2.2), N·s/m.
+pub const PAPER_DAMPING: f64 = 300.0;
+
 /// The paper's CIC force error on the incline (Section 5.2.2, after Fig. 10: "about 2N"), N.
 pub const PAPER_CIC_INCLINE_ERROR: f64 = 2.0;
 
@@ -81,7 +91,14 @@ pub const EQ25_SCENARIOS: [&str; 2] = ["plane-constant", "sine-constant"];
 
 /// Variants of the AIC probe (ideal plant, AIC and FOAIC on both table scenarios): label and
 /// the edit, each a parameter the two strategies share.
-const AIC_PROBES: [&str; 6] = ["eta2-11", "eta2-14", "k-0", "T-1e-4", "T-5e-4", "window-0-5"];
+const AIC_PROBES: [&str; 6] = [
+    "eta2-11",
+    "eta2-14",
+    "k-0",
+    "T-1e-4",
+    "T-5e-4",
+    "window-0-5",
+];
 
 /// Label of the built-in scenario itself.
 pub const BASE: &str = "base";
@@ -120,7 +137,10 @@ fn sensitivity_rows() -> Vec<(String, Controller, String)> {
         rows.push((
             approach_label(d),
             f5,
-            format!("start {} mm short of x_r(0) (`approach_distance = {d}`)", mm(d)),
+            format!(
+                "start {} mm short of x_r(0) (`approach_distance = {d}`)",
+                mm(d)
+            ),
         ));
     }
     rows.push((
@@ -128,7 +148,11 @@ fn sensitivity_rows() -> Vec<(String, Controller, String)> {
         f5,
         "band [1e-4, 1e4] rad/s (`controller.omega_b = 1e-4`, `omega_h = 1e4`)".into(),
     ));
-    rows.push((BASE.into(), Controller::FoaicN9, "N = 9 sections (`Foaic::<9>`), band [1e-3, 1e3]".into()));
+    rows.push((
+        BASE.into(),
+        Controller::FoaicN9,
+        "N = 9 sections (`Foaic::<9>`), band [1e-3, 1e3]".into(),
+    ));
     rows.push((
         "band-1e-4-1e4".into(),
         Controller::FoaicN9,
@@ -142,7 +166,8 @@ fn sensitivity_rows() -> Vec<(String, Controller, String)> {
     rows.push((
         rolloff_label(None),
         f5,
-        "no derivative roll-off (key `controller.derivative_rolloff` removed), the paper's eq. 36".into(),
+        "no derivative roll-off (`controller.derivative_rolloff = \"none\"`), the paper's eq. 36"
+            .into(),
     ));
     rows
 }
@@ -172,7 +197,12 @@ pub fn plan() -> Result<Vec<Job>> {
             };
             for &plant in plants {
                 for kind in ADAPTIVE {
-                    jobs.push(Job::new(&approach_label(d), &sc, Controller::Strategy(kind), plant));
+                    jobs.push(Job::new(
+                        &approach_label(d),
+                        &sc,
+                        Controller::Strategy(kind),
+                        plant,
+                    ));
                 }
             }
         }
@@ -193,14 +223,17 @@ pub fn plan() -> Result<Vec<Job>> {
             jobs.push(Job::new("literal", &literal, foaic, plant));
         }
         for w in ROLLOFF_SCAN {
-            let sc = variant(&base, &rolloff_label(w), |f| f.controller.derivative_rolloff = w)?;
+            let sc = variant(&base, &rolloff_label(w), |f| {
+                f.controller.derivative_rolloff =
+                    Some(w.map_or_else(|| Rolloff::Off("none".into()), Rolloff::Corner));
+            })?;
             for plant in PLANTS {
                 jobs.push(Job::new(&rolloff_label(w), &sc, foaic, plant));
             }
         }
         let wh = variant(&base, "omega-h-100-no-rolloff", |f| {
             f.controller.omega_h = 100.0;
-            f.controller.derivative_rolloff = None;
+            f.controller.derivative_rolloff = Some(Rolloff::Off("none".into()));
         })?;
         for plant in PLANTS {
             jobs.push(Job::new("omega-h-100-no-rolloff", &wh, foaic, plant));
@@ -208,7 +241,12 @@ pub fn plan() -> Result<Vec<Job>> {
         for s in SIGMA_SCAN {
             let sc = variant(&base, &sigma_label(s), |f| f.controller.vic_sigma = Some(s))?;
             for plant in PLANTS {
-                jobs.push(Job::new(&sigma_label(s), &sc, Controller::Strategy(StrategyKind::Vic), plant));
+                jobs.push(Job::new(
+                    &sigma_label(s),
+                    &sc,
+                    Controller::Strategy(StrategyKind::Vic),
+                    plant,
+                ));
             }
         }
         for probe in AIC_PROBES {
@@ -230,8 +268,13 @@ pub fn plan() -> Result<Vec<Job>> {
         let sc = variant(&incline, &damping_label(b), |f| f.controller.b = b)?;
         for plant in PLANTS {
             jobs.push(
-                Job::new(&damping_label(b), &sc, Controller::Strategy(StrategyKind::Cic), plant)
-                    .with_trace(),
+                Job::new(
+                    &damping_label(b),
+                    &sc,
+                    Controller::Strategy(StrategyKind::Cic),
+                    plant,
+                )
+                .with_trace(),
             );
         }
     }
@@ -260,15 +303,29 @@ pub struct Inputs<'a> {
 
 impl Inputs<'_> {
     /// The base run of `kind` on `scenario` and `plant`.
-    pub fn base_run(&self, scenario: &str, kind: StrategyKind, plant: PlantKind) -> Result<&RunResult> {
+    pub fn base_run(
+        &self,
+        scenario: &str,
+        kind: StrategyKind,
+        plant: PlantKind,
+    ) -> Result<&RunResult> {
         self.base
             .iter()
             .find(|r| {
                 r.plant == plant
                     && r.strategy == kind
-                    && self.scenarios.get(r.scenario).is_some_and(|s| s.name() == scenario)
+                    && self
+                        .scenarios
+                        .get(r.scenario)
+                        .is_some_and(|s| s.name() == scenario)
             })
-            .with_context(|| format!("report: no base run {scenario}/{}/{}", kind.name(), plant.name()))
+            .with_context(|| {
+                format!(
+                    "report: no base run {scenario}/{}/{}",
+                    kind.name(),
+                    plant.name()
+                )
+            })
     }
 
     /// The metrics of a run: the base runs for `variant == "base"` with one of the four
@@ -284,7 +341,9 @@ impl Inputs<'_> {
             Controller::Strategy(kind) if variant == BASE => {
                 self.base_run(scenario, kind, plant).map(|r| r.metrics)
             }
-            _ => self.runs.metrics(&key(variant, scenario, controller, plant)),
+            _ => self
+                .runs
+                .metrics(&key(variant, scenario, controller, plant)),
         }
     }
 }
@@ -346,7 +405,12 @@ pub fn document(inp: &Inputs) -> Result<String> {
 }
 
 /// Number of (table cell, plant) pairs within `tol` % of the paper, and in all.
-fn table_agreement(inp: &Inputs, plant: PlantKind, strategies: &[StrategyKind], tol: f64) -> Result<(usize, usize)> {
+fn table_agreement(
+    inp: &Inputs,
+    plant: PlantKind,
+    strategies: &[StrategyKind],
+    tol: f64,
+) -> Result<(usize, usize)> {
     let (mut ok, mut all) = (0, 0);
     for (sc, kind, mae, rmse, mse) in PAPER_TABLES {
         if !strategies.contains(&kind) {
@@ -450,7 +514,11 @@ fn overshoots(md: &mut String, inp: &Inputs) -> Result<()> {
          inner loop drives the tool onto the surface.\n\n",
     );
     let starts: Vec<(String, String)> = std::iter::once((BASE.to_owned(), "x_r(0)".to_owned()))
-        .chain(APPROACHES.iter().map(|&d| (approach_label(d), format!("{} mm short", mm(d)))))
+        .chain(
+            APPROACHES
+                .iter()
+                .map(|&d| (approach_label(d), format!("{} mm short", mm(d)))),
+        )
         .collect();
     md.push_str("| surface | strategy | paper |");
     for (_, s) in &starts {
@@ -505,7 +573,10 @@ fn overshoots(md: &mut String, inp: &Inputs) -> Result<()> {
                 md,
                 "| {sc} | {} | {text} | {} |",
                 other.name().to_uppercase(),
-                num(improvement(paper_mse(other), paper_mse(StrategyKind::Foaic)), 1)
+                num(
+                    improvement(paper_mse(other), paper_mse(StrategyKind::Foaic)),
+                    1
+                )
             );
             for (v, _) in &starts {
                 for plant in PLANTS {
@@ -540,7 +611,11 @@ fn figures(md: &mut String) {
         let _ = writeln!(md, "### {fig} — {caption}\n");
         for plant in PLANTS {
             let file = figure_name(stem, plant);
-            let _ = writeln!(md, "![{fig}, {} plant]({FIGURE_DIR}/{file})\n", plant.name());
+            let _ = writeln!(
+                md,
+                "![{fig}, {} plant]({FIGURE_DIR}/{file})\n",
+                plant.name()
+            );
         }
     }
 }
@@ -687,8 +762,17 @@ fn sensitivity(md: &mut String, inp: &Inputs) -> Result<()> {
             .iter()
             .find(|r| r.0 == sc && r.1 == StrategyKind::Foaic)
             .map_or([f64::NAN; 3], |r| [r.2, r.3, r.4]);
-        let _ = writeln!(md, "### FOAIC on `{sc}` ({}: {} / {} / {})\n", table_name(sc), paper[0], paper[1], paper[2]);
-        md.push_str("| variant | plant | MAE | RMSE | MSE | overshoot % |\n|---|---|---|---|---|---|\n");
+        let _ = writeln!(
+            md,
+            "### FOAIC on `{sc}` ({}: {} / {} / {})\n",
+            table_name(sc),
+            paper[0],
+            paper[1],
+            paper[2]
+        );
+        md.push_str(
+            "| variant | plant | MAE | RMSE | MSE | overshoot % |\n|---|---|---|---|---|---|\n",
+        );
         for (variant, controller, what) in sensitivity_rows() {
             for plant in PLANTS {
                 let m = inp.metrics(&variant, sc, controller, plant)?;
@@ -718,7 +802,11 @@ fn deviations(md: &mut String, inp: &Inputs) -> Result<()> {
     for (sc, kind, mae, rmse, mse) in PAPER_TABLES {
         for plant in PLANTS {
             let m = inp.metrics(BASE, sc, Controller::Strategy(kind), plant)?;
-            for ((name, paper), ours) in METRIC_NAMES.into_iter().zip([mae, rmse, mse]).zip(metric_values(&m)) {
+            for ((name, paper), ours) in METRIC_NAMES
+                .into_iter()
+                .zip([mae, rmse, mse])
+                .zip(metric_values(&m))
+            {
                 let d = rel(ours, paper);
                 if d.abs() > 10.0 || !d.is_finite() {
                     let cause = match kind {
@@ -739,10 +827,37 @@ fn deviations(md: &mut String, inp: &Inputs) -> Result<()> {
             }
         }
     }
+    for (sc, p_aic, p_vic) in PAPER_OVERSHOOTS {
+        for (kind, paper) in [(StrategyKind::Aic, p_aic), (StrategyKind::Vic, p_vic)] {
+            for plant in PLANTS {
+                let m = inp.metrics(BASE, sc, Controller::Strategy(kind), plant)?;
+                let d = rel(m.overshoot_pct, paper);
+                if d.abs() > 10.0 {
+                    let _ = writeln!(
+                        md,
+                        "| text, `{sc}` | {} | {} | overshoot % | {paper} | {} | {} | [start position](#overshoot-and-the-start-position) |",
+                        kind.name().to_uppercase(),
+                        plant.name(),
+                        num(m.overshoot_pct, 1),
+                        signed_pct(d)
+                    );
+                }
+            }
+        }
+    }
+    for plant in PLANTS {
+        let (lost, err) = contact_fraction(inp, &damping_label(PAPER_DAMPING), plant)?;
+        let _ = writeln!(
+            md,
+            "| text, `incline-constant` | CIC | {} | f_e − f_r N (4–5 s) | ≈ −{PAPER_CIC_INCLINE_ERROR} | {} (out of contact {} % of 1–5 s) | — | [CIC on the incline](#cic-on-the-incline) |",
+            plant.name(),
+            num(err, 2),
+            num(lost, 0)
+        );
+    }
     md.push_str(
-        "\nAnd the figures quoted in the text: the AIC/VIC overshoots (cause: [start \
-         position](#overshoot-and-the-start-position)) and CIC's ≈ 2 N error on the incline \
-         ([CIC on the incline](#cic-on-the-incline)).\n\n",
+        "\nThe VIC rows of the MSE improvements (above) are negative for the same reason as the \
+         VIC table rows: our VIC tracks better than our FOAIC.\n\n",
     );
     rolloff(md, inp)?;
     sigma(md, inp)?;
@@ -766,15 +881,25 @@ fn rolloff(md: &mut String, inp: &Inputs) -> Result<()> {
         .map(|&w| {
             (
                 rolloff_label(w),
-                w.map_or_else(|| "no roll-off (paper)".to_owned(), |w| format!("roll-off {w} rad/s")),
+                w.map_or_else(
+                    || "no roll-off (paper)".to_owned(),
+                    |w| format!("roll-off {w} rad/s"),
+                ),
             )
         })
         .collect();
-    variants.push(("omega-h-100-no-rolloff".into(), "ω_h = 100 rad/s, no roll-off".into()));
-    let mut best: Option<(f64, String)> = None;
+    variants.push((
+        "omega-h-100-no-rolloff".into(),
+        "ω_h = 100 rad/s, no roll-off".into(),
+    ));
+    // Worst |Δ MAE| on the sine surface, ideal plant: with any bandwidth limit, and without.
+    let (mut limited, mut bare) = (0.0_f64, f64::NAN);
+    let sine_paper = PAPER_TABLES
+        .iter()
+        .find(|r| r.0 == "sine-constant" && r.1 == StrategyKind::Foaic)
+        .map_or(f64::NAN, |r| r.2);
     for (v, label) in &variants {
         let _ = write!(md, "| {label} |");
-        let mut worst = 0.0_f64;
         for sc in TABLE_SCENARIOS {
             let paper = PAPER_TABLES
                 .iter()
@@ -782,28 +907,38 @@ fn rolloff(md: &mut String, inp: &Inputs) -> Result<()> {
                 .map_or(f64::NAN, |r| r.2);
             for plant in PLANTS {
                 let m = inp.metrics(v, sc, Controller::Strategy(StrategyKind::Foaic), plant)?;
-                let d = rel(m.mae, paper);
-                if plant == PlantKind::Ideal {
-                    worst = worst.max(d.abs());
-                }
-                let _ = write!(md, " {} ({}) |", num(m.mae, 4), signed_pct(d));
+                let _ = write!(
+                    md,
+                    " {} ({}) |",
+                    num(m.mae, 4),
+                    signed_pct(rel(m.mae, paper))
+                );
             }
         }
         md.push('\n');
-        if best.as_ref().is_none_or(|b| worst < b.0) {
-            best = Some((worst, label.clone()));
+        let m = inp.metrics(
+            v,
+            "sine-constant",
+            Controller::Strategy(StrategyKind::Foaic),
+            PlantKind::Ideal,
+        )?;
+        let d = rel(m.mae, sine_paper).abs();
+        if *v == rolloff_label(None) {
+            bare = d;
+        } else {
+            limited = limited.max(d);
         }
     }
-    if let Some((w, label)) = best {
-        let _ = writeln!(
-            md,
-            "\nClosest to the paper on both surfaces (ideal plant, worst |Δ MAE|): {label}, {}. \
-             The sine row moves with the derivative's high-frequency gain, the complex row hardly: \
-             the paper's FOPID must have had a bandwidth limit on D^μ that it does not state \
-             (a lower ω_h does the same as a roll-off).\n",
-            num(w, 1) + " %"
-        );
-    }
+    let _ = writeln!(
+        md,
+        "\nWithout a bandwidth limit on D^μ the sine FOAIC MAE is {} % off (ideal plant); every \
+         roll-off corner of the scan, and ω_h = 100 rad/s without a roll-off, puts it within {} %, \
+         while the complex row stays within about 1 % in every case. The runs are consistent with \
+         the paper's FOPID having had a bandwidth limit on its derivative that it does not state; \
+         which one cannot be told from the tables (50–1000 rad/s all fit).\n",
+        num(bare, 1),
+        num(limited, 1)
+    );
     Ok(())
 }
 
@@ -820,8 +955,13 @@ fn sigma(md: &mut String, inp: &Inputs) -> Result<()> {
         let _ = write!(md, "| {s:e} |");
         for (i, sc) in TABLE_SCENARIOS.into_iter().enumerate() {
             for plant in PLANTS {
-                let m = inp.metrics(&sigma_label(s), sc, Controller::Strategy(StrategyKind::Vic), plant)?;
-                if plant == PlantKind::Ideal {
+                let m = inp.metrics(
+                    &sigma_label(s),
+                    sc,
+                    Controller::Strategy(StrategyKind::Vic),
+                    plant,
+                )?;
+                if plant == PlantKind::Ideal && s <= SIGMA_SETTLED_MAX {
                     if let Some(w) = worst_mae.get_mut(i) {
                         if m.mae > w.0 {
                             *w = (m.mae, s);
@@ -835,23 +975,40 @@ fn sigma(md: &mut String, inp: &Inputs) -> Result<()> {
     }
     md.push('\n');
     for (sc, (mae, s)) in TABLE_SCENARIOS.into_iter().zip(worst_mae) {
-        let paper = PAPER_TABLES
-            .iter()
-            .find(|r| r.0 == sc && r.1 == StrategyKind::Vic)
-            .map_or(f64::NAN, |r| r.2);
-        let aic = inp.metrics(BASE, sc, Controller::Strategy(StrategyKind::Aic), PlantKind::Ideal)?;
+        let paper = |k: StrategyKind| {
+            PAPER_TABLES
+                .iter()
+                .find(|r| r.0 == sc && r.1 == k)
+                .map_or(f64::NAN, |r| r.2)
+        };
+        let aic = inp.metrics(
+            BASE,
+            sc,
+            Controller::Strategy(StrategyKind::Aic),
+            PlantKind::Ideal,
+        )?;
         let _ = writeln!(
             md,
-            "- `{sc}`: the largest VIC MAE over the scan is {} at σ = {s:e}, against the paper's \
-             {paper} (ours AIC: {}). The paper's VIC is worse than its AIC; ours is never worse \
-             than AIC with k = 0 (σ = 0), and every σ > 0 improves tracking.",
+            "- `{sc}`: over σ ≤ {SIGMA_SETTLED_MAX:e} the largest VIC MAE is {} (σ = {s:e}), \
+             {} from the paper's VIC {} and {} from our AIC {}; the paper's VIC is {} from its \
+             AIC {}.",
             num(mae, 4),
-            num(aic.mae, 4)
+            signed_pct(rel(mae, paper(StrategyKind::Vic))),
+            paper(StrategyKind::Vic),
+            signed_pct(rel(mae, aic.mae)),
+            num(aic.mae, 4),
+            signed_pct(rel(paper(StrategyKind::Vic), paper(StrategyKind::Aic))),
+            paper(StrategyKind::Aic),
         );
     }
-    md.push_str(
-        "\nCause: the paper's VIC law (ref. [22]) is not the one we could reconstruct; the \
-         overshoot, which σ does control, is matched instead (`foaic::paper::VIC_SIGMA`).\n\n",
+    let _ = writeln!(
+        md,
+        "\nAt σ = 0 our VIC is AIC with k = 0; small σ leaves it there, larger σ (integral action) \
+         only lowers the error, and at σ = {:e} the sampled loop oscillates (last row). No σ ≥ 0 \
+         makes our VIC worse than our AIC by the paper's margin: the paper's VIC law (ref. [22]) is \
+         not the one we could reconstruct. Its overshoot, which σ does control, is matched instead \
+         — by construction, since `foaic::paper::VIC_SIGMA` was chosen for it.\n",
+        SIGMA_SCAN.last().copied().unwrap_or(f64::NAN)
     );
     Ok(())
 }
@@ -881,20 +1038,53 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
     for (v, what) in labels {
         let _ = write!(md, "| {what} |");
         for sc in TABLE_SCENARIOS {
-            let a = inp.metrics(v, sc, Controller::Strategy(StrategyKind::Aic), PlantKind::Ideal)?;
-            let f = inp.metrics(v, sc, Controller::Strategy(StrategyKind::Foaic), PlantKind::Ideal)?;
-            let _ = write!(md, " {} | {} | {} |", num(a.mae, 4), num(f.mae, 4), num(a.mae / f.mae, 2));
+            let a = inp.metrics(
+                v,
+                sc,
+                Controller::Strategy(StrategyKind::Aic),
+                PlantKind::Ideal,
+            )?;
+            let f = inp.metrics(
+                v,
+                sc,
+                Controller::Strategy(StrategyKind::Foaic),
+                PlantKind::Ideal,
+            )?;
+            let _ = write!(
+                md,
+                " {} | {} | {} |",
+                num(a.mae, 4),
+                num(f.mae, 4),
+                num(a.mae / f.mae, 2)
+            );
         }
         md.push('\n');
     }
-    md.push_str(
-        "\nThe shared parameters (η2, T, the window) scale both strategies' errors together and \
-         leave the ratio; the start position does not move the ideal-plant rows ([start \
-         position](#overshoot-and-the-start-position)). Not found: what makes the paper's AIC 20 % \
-         worse than its FOAIC on the sine but 29 % on the complex surface while ours is 3 % and \
-         30 %. Since our complex rows match for both strategies, the likeliest place is the sine \
-         scenario's FOPID (λ = 0.8) rather than AIC: see the roll-off table above, where the sine \
-         FOAIC row is the one that moves.\n\n",
+    let base_sine = inp.metrics(
+        BASE,
+        "sine-constant",
+        Controller::Strategy(StrategyKind::Aic),
+        PlantKind::Ideal,
+    )?;
+    let base_cx = inp.metrics(
+        BASE,
+        "complex-constant",
+        Controller::Strategy(StrategyKind::Aic),
+        PlantKind::Ideal,
+    )?;
+    let _ = writeln!(
+        md,
+        "\nη2, k and T move AIC and FOAIC together and leave the sine ratio near 1.03; the error \
+         scales about as 1/η2 (both strategies share the estimator's lag behind the moving \
+         surface). Counting the first second (window 0–5 s) adds the contact transient, which \
+         raises the sine ratio but the complex one as much, away from the paper's 1.29. The start \
+         position does not move the rows ([Sensitivity](#sensitivity-to-the-unstated-choices), \
+         [start position](#overshoot-and-the-start-position)). **Not found**: no shared choice \
+         tried reproduces the paper's sine AIC row (ours {} against 0.0891) while keeping its \
+         complex row (ours {} against 0.2527). Our AIC is a reconstruction of ref. [20] (the paper \
+         gives no law); its sine row stays unexplained.\n",
+        num(base_sine.mae, 4),
+        num(base_cx.mae, 4)
     );
     Ok(())
 }
@@ -931,7 +1121,11 @@ fn approach_scan(md: &mut String, inp: &Inputs) -> Result<()> {
             );
             let mut closest: Option<(f64, f64, f64)> = None;
             for &d in &dists {
-                let v = if d == 0.0 { BASE.to_owned() } else { approach_label(d) };
+                let v = if d == 0.0 {
+                    BASE.to_owned()
+                } else {
+                    approach_label(d)
+                };
                 let m = inp.metrics(&v, sc, Controller::Strategy(kind), PlantKind::TwoLink)?;
                 let _ = write!(md, " {} |", num(m.overshoot_pct, 1));
                 if let Some(p) = paper {
@@ -954,23 +1148,105 @@ fn approach_scan(md: &mut String, inp: &Inputs) -> Result<()> {
     }
     md.push_str("\nClosest start per row: ");
     md.push_str(&notes.join("; "));
-    md.push_str(
-        ".\n\nThe overshoot is set by the unstated start: no single start reproduces all six \
-         quoted figures, and the start that raises AIC's and VIC's overshoot raises FOAIC's far \
-         more (its derivative and integral act on the full force error during the free \
-         approach), so the paper's \"almost no overshoot\" for FOAIC and its AIC/VIC figures \
-         cannot both come from one of these starts. At x_r(0) FOAIC's overshoot is small, as the \
-         paper says.\n\n",
+    let mut small = 0.0_f64;
+    let mut strike = Vec::new();
+    for kind in ADAPTIVE {
+        let mut first: Option<f64> = None;
+        for (sc, _, _) in PAPER_OVERSHOOTS {
+            let a = inp.metrics(BASE, sc, Controller::Strategy(kind), PlantKind::TwoLink)?;
+            let b = inp.metrics(
+                &approach_label(0.01),
+                sc,
+                Controller::Strategy(kind),
+                PlantKind::TwoLink,
+            )?;
+            small = small.max(b.overshoot_pct - a.overshoot_pct);
+            for d in APPROACH_SCAN {
+                let m = inp.metrics(
+                    &approach_label(d),
+                    sc,
+                    Controller::Strategy(kind),
+                    PlantKind::TwoLink,
+                )?;
+                if m.overshoot_pct >= 100.0 && first.is_none_or(|f| d < f) {
+                    first = Some(d);
+                }
+            }
+        }
+        strike.push(format!(
+            "{} {}",
+            kind.name().to_uppercase(),
+            first.map_or_else(
+                || "never in the scan".to_owned(),
+                |d| format!("from {} mm", mm(d))
+            )
+        ));
+    }
+    let _ = writeln!(
+        md,
+        ".\n\nUp to 1 cm short of x_r(0) the start adds at most {} points of overshoot to any \
+         row; further out the tool strikes the surface and the overshoot reaches 100 % or more \
+         ({}). So the start does not explain the \
+         paper's AIC overshoots (34.5 / 38.3 / 43.6 %): ours are {} / {} / {} % at x_r(0). VIC's \
+         agree at x_r(0), by the choice of σ (above). FOAIC's stay at a few per cent, as the \
+         paper says, for any start up to 1 cm. The paper's AIC overshoots more than its VIC; our \
+         AIC overshoots less. **Not found**: the one choice not varied here is the AIC law \
+         itself (ref. [20]), which the paper does not give.\n",
+        num(small, 1),
+        strike.join(", "),
+        num(
+            inp.metrics(
+                BASE,
+                "incline-constant",
+                Controller::Strategy(StrategyKind::Aic),
+                PlantKind::TwoLink
+            )?
+            .overshoot_pct,
+            1
+        ),
+        num(
+            inp.metrics(
+                BASE,
+                "sine-constant",
+                Controller::Strategy(StrategyKind::Aic),
+                PlantKind::TwoLink
+            )?
+            .overshoot_pct,
+            1
+        ),
+        num(
+            inp.metrics(
+                BASE,
+                "complex-constant",
+                Controller::Strategy(StrategyKind::Aic),
+                PlantKind::TwoLink
+            )?
+            .overshoot_pct,
+            1
+        ),
     );
     Ok(())
 }
 
 fn contact_fraction(inp: &Inputs, variant: &str, plant: PlantKind) -> Result<(f64, f64)> {
-    let k = key(variant, "incline-constant", Controller::Strategy(StrategyKind::Cic), plant);
+    let k = key(
+        variant,
+        "incline-constant",
+        Controller::Strategy(StrategyKind::Cic),
+        plant,
+    );
     let o = inp.runs.get(&k)?;
-    let tr = o.trace.as_ref().with_context(|| format!("report: run `{k}` kept no trace"))?;
+    let tr = o
+        .trace
+        .as_ref()
+        .with_context(|| format!("report: run `{k}` kept no trace"))?;
     let [w0, w1] = tr.error_window;
-    let win: Vec<f64> = tr.rows.iter().filter(|r| r.t >= w0 && r.t <= w1).map(|r| r.f_e).collect();
+    let win: Vec<f64> = tr
+        .rows
+        .iter()
+        .filter(|r| r.t >= w0 && r.t <= w1)
+        .map(|r| r.f_e)
+        .collect();
     let lost = win.iter().filter(|&&f| f <= 0.0).count() as f64 / win.len().max(1) as f64;
     let late: Vec<f64> = tr
         .rows
@@ -1019,7 +1295,9 @@ fn cic_incline(md: &mut String, inp: &Inputs) -> Result<()> {
 }
 
 fn sample_at(tr: &crate::sim::Trace, t: f64) -> Option<&crate::sim::Row> {
-    tr.rows.iter().min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
+    tr.rows
+        .iter()
+        .min_by(|a, b| (a.t - t).abs().total_cmp(&(b.t - t).abs()))
 }
 
 fn eq25(md: &mut String, inp: &Inputs) -> Result<()> {
@@ -1034,11 +1312,21 @@ fn eq25(md: &mut String, inp: &Inputs) -> Result<()> {
     md.push_str("| scenario | plant | law | t s | f_e N | x̂_e mm | x_e mm | k̂_e N/m |\n|---|---|---|---|---|---|---|---|\n");
     for sc in EQ25_SCENARIOS {
         for plant in PLANTS {
-            for c in [Controller::Strategy(StrategyKind::Aic), Controller::AicEq25Printed] {
+            for c in [
+                Controller::Strategy(StrategyKind::Aic),
+                Controller::AicEq25Printed,
+            ] {
                 let k = key("eq25", sc, c, plant);
                 let o = inp.runs.get(&k)?;
-                let tr = o.trace.as_ref().with_context(|| format!("report: run `{k}` kept no trace"))?;
-                let law = if c == Controller::AicEq25Printed { "eq. 25 as printed" } else { "eq. 23" };
+                let tr = o
+                    .trace
+                    .as_ref()
+                    .with_context(|| format!("report: run `{k}` kept no trace"))?;
+                let law = if c == Controller::AicEq25Printed {
+                    "eq. 25 as printed"
+                } else {
+                    "eq. 23"
+                };
                 for t in EQ25_TIMES {
                     if let Some(r) = sample_at(tr, t) {
                         let _ = writeln!(
@@ -1059,10 +1347,17 @@ fn eq25(md: &mut String, inp: &Inputs) -> Result<()> {
     for sc in EQ25_SCENARIOS {
         for plant in PLANTS {
             let mut cells = Vec::new();
-            for c in [Controller::Strategy(StrategyKind::Aic), Controller::AicEq25Printed] {
+            for c in [
+                Controller::Strategy(StrategyKind::Aic),
+                Controller::AicEq25Printed,
+            ] {
                 let k = key("eq25", sc, c, plant);
                 let o = inp.runs.get(&k)?;
-                let last = o.trace.as_ref().and_then(|t| t.rows.last()).map_or(f64::NAN, |r| r.f_e);
+                let last = o
+                    .trace
+                    .as_ref()
+                    .and_then(|t| t.rows.last())
+                    .map_or(f64::NAN, |r| r.f_e);
                 cells.push(format!("{} N / {} N", num(o.metrics.mae, 4), num(last, 3)));
             }
             let _ = writeln!(md, "| {sc} | {} | {} |", plant.name(), cells.join(" | "));
@@ -1072,14 +1367,72 @@ fn eq25(md: &mut String, inp: &Inputs) -> Result<()> {
     for sc in EQ25_SCENARIOS {
         for plant in PLANTS {
             let file = figure_name(&format!("eq25-{sc}"), plant);
-            let _ = writeln!(md, "![eq. 25 sign, {sc}, {} plant]({FIGURE_DIR}/{file})\n", plant.name());
+            let _ = writeln!(
+                md,
+                "![eq. 25 sign, {sc}, {} plant]({FIGURE_DIR}/{file})\n",
+                plant.name()
+            );
         }
     }
-    md.push_str(
-        "With the printed sign the estimate x̂_e moves the wrong way whenever f̂_e ≠ f_e: it runs to \
-         its projection bound and the reference x_r = x̂_e + f_r/k̂_e with it, so the force is lost \
-         or driven far from f_r (table). Eq. 23's sign converges. Eq. 25 is a typo; the core uses \
-         eq. 23.\n",
+    let trace_of = |sc: &str, c: Controller| -> Result<&crate::sim::Trace> {
+        let k = key("eq25", sc, c, PlantKind::Ideal);
+        inp.runs
+            .get(&k)?
+            .trace
+            .as_ref()
+            .with_context(|| format!("report: run `{k}` kept no trace"))
+    };
+    for sc in EQ25_SCENARIOS {
+        let tr = trace_of(sc, Controller::AicEq25Printed)?;
+        let m = inp.runs.metrics(&key(
+            "eq25",
+            sc,
+            Controller::AicEq25Printed,
+            PlantKind::Ideal,
+        ))?;
+        let bound = paper::estimator().x_e_bounds.0;
+        let at_bound = tr
+            .rows
+            .iter()
+            .find(|r| r.x_e_hat <= f64::from(bound) + 1e-6)
+            .map_or(f64::NAN, |r| r.t);
+        let touch = if m.time_to_first_contact_s.is_finite() {
+            format!(
+                "first contact at t = {} s, peak force {} N",
+                num(m.time_to_first_contact_s, 4),
+                num(m.peak_force, 2)
+            )
+        } else {
+            "the tool never touches the surface (peak force 0 N)".to_owned()
+        };
+        let _ = writeln!(
+            md,
+            "- `{sc}`, eq. 25 as printed (ideal plant): {touch}; x̂_e reaches its projection \
+             bound {bound} m at t = {} s; k̂_e is {} N/m at the end.",
+            num(at_bound, 3),
+            num(tr.rows.last().map_or(f64::NAN, |r| r.k_e_hat), 0)
+        );
+    }
+    let plane = trace_of("plane-constant", Controller::Strategy(StrategyKind::Aic))?;
+    let (x_r0, x_e0) = plane
+        .rows
+        .first()
+        .map_or((f64::NAN, f64::NAN), |r| (r.x_r, r.x_e));
+    let k_end = plane.rows.last().map_or(f64::NAN, |r| r.k_e_hat);
+    let k_true = plane.rows.last().map_or(f64::NAN, |r| r.k_e);
+    let _ = writeln!(
+        md,
+        "\nThe tool starts at x_r(0) = x̂_e(0) + f_r/k̂_e(0) = {} mm, short of the surface at {} mm, \
+         so f̂_e = k̂_e (x − x̂_e) = f_r > f_e = 0. Eq. 23's sign raises x̂_e and the tool moves onto \
+         the surface; the printed sign lowers x̂_e, the reference x_r = x̂_e + f_r/k̂_e retracts \
+         with it, the tool never arrives, and since f_e stays 0 the error keeps its sign and x̂_e \
+         runs on to its bound. Eq. 23's sign converges (f_e → f_r; on the plane k̂_e settles at \
+         {} N/m, not {}: with the single regressor [x, −1] k_e and x_e are not separately \
+         identifiable). Eq. 25's sign is a typo; the core uses eq. 23's.",
+        num(1e3 * x_r0, 2),
+        num(1e3 * x_e0, 2),
+        num(k_end, 0),
+        num(k_true, 0)
     );
     Ok(())
 }
