@@ -152,3 +152,19 @@ fn variants_are_validated_like_user_files() {
     assert!(msg.contains("approach_distance"), "{msg}");
     assert!(msg.contains("report:sine-constant:bad"), "{msg}");
 }
+
+#[test]
+fn cli_report_with_an_unusable_out_dir_fails_cleanly() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let file = dir.path().join("not-a-dir");
+    std::fs::write(&file, "x").expect("write");
+    let out = std::process::Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
+        .args(["report", "--out-dir"])
+        .arg(&file)
+        .output()
+        .expect("run foaic-sim");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success(), "must exit non-zero");
+    assert!(stderr.contains("not-a-dir"), "names the path: {stderr}");
+    assert!(!stderr.contains("panicked"), "{stderr}");
+}

@@ -201,14 +201,15 @@ fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
 /// Runs everything, draws the figures and writes `REPRODUCTION.md` into `opts.out_dir`.
 pub fn generate(opts: &ReportOptions) -> Result<Report> {
     let start = Instant::now();
+    // Output directories first: a bad --out-dir fails before any run.
+    let fig_dir = opts.out_dir.join(FIGURE_DIR);
+    std::fs::create_dir_all(&fig_dir)
+        .with_context(|| format!("cannot create figure directory `{}`", fig_dir.display()))?;
     let scenarios = load(&FIGURE_SCENARIOS)?;
     let base = compare::run_all(&scenarios, &sections::PLANTS, &ProgressBar::hidden())?;
     let jobs = sections::plan()?;
     let runs = runs::Runs::perform(&jobs)?;
 
-    let fig_dir = opts.out_dir.join(FIGURE_DIR);
-    std::fs::create_dir_all(&fig_dir)
-        .with_context(|| format!("cannot create figure directory `{}`", fig_dir.display()))?;
     let mut figure_files: Vec<PathBuf> = figure_jobs(&fig_dir)
         .par_iter()
         .map(|(path, title, panels)| {
@@ -258,8 +259,6 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
         runs: &runs,
         run_count,
     })?;
-    std::fs::create_dir_all(&opts.out_dir)
-        .with_context(|| format!("cannot create `{}`", opts.out_dir.display()))?;
     let path = opts.out_dir.join(REPORT_FILE);
     std::fs::write(&path, &markdown)
         .with_context(|| format!("cannot write `{}`", path.display()))?;

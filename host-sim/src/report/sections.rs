@@ -457,6 +457,42 @@ fn header(md: &mut String, inp: &Inputs) -> Result<()> {
             plant.name()
         );
     }
+    let foaic_worst = PAPER_TABLES
+        .iter()
+        .filter(|r| r.1 == StrategyKind::Foaic)
+        .map(|&(sc, kind, mae, rmse, mse)| -> Result<f64> {
+            let mut w = 0.0_f64;
+            for plant in PLANTS {
+                let m = inp.metrics(BASE, sc, Controller::Strategy(kind), plant)?;
+                for (o, p) in metric_values(&m).into_iter().zip([mae, rmse, mse]) {
+                    w = w.max(rel(o, p).abs());
+                }
+            }
+            Ok(w)
+        })
+        .collect::<Result<Vec<f64>>>()?
+        .into_iter()
+        .fold(0.0, f64::max);
+    let mut foaic_os = 0.0_f64;
+    for (sc, _, _) in PAPER_OVERSHOOTS {
+        for plant in PLANTS {
+            let m = inp.metrics(BASE, sc, Controller::Strategy(StrategyKind::Foaic), plant)?;
+            foaic_os = foaic_os.max(m.overshoot_pct);
+        }
+    }
+    let _ = writeln!(
+        md,
+        "- FOAIC, the paper's subject: every Table 2–3 cell within {} % on both plants (with the \
+         derivative roll-off; without it the sine row is off by more than 10 %); contact \
+         overshoot at most {} % on the incline, sine and complex surfaces (paper: \"almost \
+         none\").\n\
+         - AIC: Table 3 reproduced, Table 2 (sine) and the quoted overshoots not: cause not found \
+         (experiments shown). VIC: a reconstruction that tracks far better than the paper's VIC; \
+         no σ reproduces its rows. CIC on the incline loses contact with the stated b = 300 \
+         N·s/m (the paper: a 2 N error). Eq. 25's printed sign never makes contact.",
+        num(foaic_worst, 1),
+        num(foaic_os, 1)
+    );
     md.push_str(
         "- The deviations over 10 % and the experiments that locate them: \
          [Deviations](#deviations-over-10--and-their-causes). The unstated choices and their values: \
