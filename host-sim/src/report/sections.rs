@@ -473,6 +473,16 @@ fn header(md: &mut String, inp: &Inputs) -> Result<()> {
         .collect::<Result<Vec<f64>>>()?
         .into_iter()
         .fold(0.0, f64::max);
+    let bare_sine = inp.metrics(
+        &rolloff_label(None),
+        "sine-constant",
+        Controller::Strategy(StrategyKind::Foaic),
+        PlantKind::Ideal,
+    )?;
+    let sine_paper_mae = PAPER_TABLES
+        .iter()
+        .find(|r| r.0 == "sine-constant" && r.1 == StrategyKind::Foaic)
+        .map_or(f64::NAN, |r| r.2);
     let mut foaic_os = 0.0_f64;
     for (sc, _, _) in PAPER_OVERSHOOTS {
         for plant in PLANTS {
@@ -483,14 +493,15 @@ fn header(md: &mut String, inp: &Inputs) -> Result<()> {
     let _ = writeln!(
         md,
         "- FOAIC, the paper's subject: every Table 2–3 cell within {} % on both plants (with the \
-         derivative roll-off; without it the sine row is off by more than 10 %); contact \
+         derivative roll-off; without it the sine MAE is {} off, ideal plant); contact \
          overshoot at most {} % on the incline, sine and complex surfaces (paper: \"almost \
          none\").\n\
          - AIC: Table 3 reproduced, Table 2 (sine) and the quoted overshoots not: cause not found \
          (experiments shown). VIC: a reconstruction that tracks far better than the paper's VIC; \
-         no σ reproduces its rows. CIC on the incline loses contact with the stated b = 300 \
-         N·s/m (the paper: a 2 N error). Eq. 25's printed sign never makes contact.",
+         no σ reproduces its rows. CIC on the incline loses contact with the stated b = {PAPER_DAMPING} \
+         N·s/m (the paper: a {PAPER_CIC_INCLINE_ERROR} N error). Eq. 25's printed sign never makes contact.",
         num(foaic_worst, 1),
+        signed_pct(rel(bare_sine.mae, sine_paper_mae)),
         num(foaic_os, 1)
     );
     md.push_str(
@@ -1054,9 +1065,16 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
     md.push_str(
         "Our AIC matches Table 3 (complex) but is better than Table 2 (sine). AIC and FOAIC share \
          the estimator and the reference, so a shared parameter moves both; the ratio AIC/FOAIC \
-         of the MAE isolates what differs between them. Paper: sine 0.0891/0.0742 = 1.20, complex \
-         0.2527/0.1963 = 1.29. Ideal plant, one change at a time:\n\n",
+         of the MAE isolates what differs between them. Ideal plant, one change at a time:\n\n",
     );
+    let paper_mae = |sc: &str, k: StrategyKind| {
+        PAPER_TABLES
+            .iter()
+            .find(|r| r.0 == sc && r.1 == k)
+            .map_or(f64::NAN, |r| r.2)
+    };
+    let paper_ratio =
+        |sc: &str| paper_mae(sc, StrategyKind::Aic) / paper_mae(sc, StrategyKind::Foaic);
     md.push_str("| change | sine AIC MAE | sine FOAIC MAE | sine ratio | complex AIC MAE | complex FOAIC MAE | complex ratio |\n|---|---|---|---|---|---|---|\n");
     let labels: Vec<(&str, &str)> = std::iter::once((BASE, "none (built-in)"))
         .chain(AIC_PROBES.iter().map(|&p| {
@@ -1071,6 +1089,17 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
             (p, what)
         }))
         .collect();
+    let _ = write!(md, "| the paper's Tables 2–3 |");
+    for sc in TABLE_SCENARIOS {
+        let _ = write!(
+            md,
+            " {} | {} | {} |",
+            paper_mae(sc, StrategyKind::Aic),
+            paper_mae(sc, StrategyKind::Foaic),
+            num(paper_ratio(sc), 2)
+        );
+    }
+    md.push('\n');
     for (v, what) in labels {
         let _ = write!(md, "| {what} |");
         for sc in TABLE_SCENARIOS {
@@ -1110,17 +1139,19 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
     )?;
     let _ = writeln!(
         md,
-        "\nη2, k and T move AIC and FOAIC together and leave the sine ratio near 1.03; the error \
+        "\nη2, k and T move AIC and FOAIC together and leave the ratios where they are; the error \
          scales about as 1/η2 (both strategies share the estimator's lag behind the moving \
          surface). Counting the first second (window 0–5 s) adds the contact transient, which \
-         raises the sine ratio but the complex one as much, away from the paper's 1.29. The start \
+         raises the sine ratio but the complex one as much, away from the paper's complex ratio. The start \
          position does not move the rows ([Sensitivity](#sensitivity-to-the-unstated-choices), \
          [start position](#overshoot-and-the-start-position)). **Not found**: no shared choice \
-         tried reproduces the paper's sine AIC row (ours {} against 0.0891) while keeping its \
-         complex row (ours {} against 0.2527). Our AIC is a reconstruction of ref. [20] (the paper \
+         tried reproduces the paper's sine AIC row (ours {} against {}) while keeping its \
+         complex row (ours {} against {}). Our AIC is a reconstruction of ref. [20] (the paper \
          gives no law); its sine row stays unexplained.\n",
         num(base_sine.mae, 4),
-        num(base_cx.mae, 4)
+        paper_mae("sine-constant", StrategyKind::Aic),
+        num(base_cx.mae, 4),
+        paper_mae("complex-constant", StrategyKind::Aic)
     );
     Ok(())
 }
@@ -1300,9 +1331,10 @@ fn cic_incline(md: &mut String, inp: &Inputs) -> Result<()> {
         md,
         "The paper reports a CIC force error of about {PAPER_CIC_INCLINE_ERROR} N on the incline \
          (x_e = 0.3 + {INCLINE_SPEED} t). CIC has a fixed reference and k = 0, so in steady \
-         contact m Δẍ + b Δẋ = Δf with Δẋ = ẋ_e gives f_r − f_e = b·{INCLINE_SPEED}: with b = 300 \
-         N·s/m that is 15 N, more than f_r = 12 N, and the tool must lose contact. Scan of b (key \
-         `controller.b`, CIC only), incline, constant force:\n"
+         contact m Δẍ + b Δẋ = Δf with Δẋ = ẋ_e gives f_r − f_e = b·{INCLINE_SPEED}: with b = {PAPER_DAMPING} \
+         N·s/m that is {} N, more than f_r = 12 N, and the tool must lose contact. Scan of b (key \
+         `controller.b`, CIC only), incline, constant force:\n",
+        PAPER_DAMPING * INCLINE_SPEED
     );
     md.push_str("| b N·s/m | predicted f_e − f_r N | ideal: mean f_e − f_r over 4–5 s N | ideal: time out of contact in 1–5 s % | two-link: mean f_e − f_r N | two-link: out of contact % |\n|---|---|---|---|---|---|\n");
     for b in CIC_DAMPING_SCAN {
@@ -1323,8 +1355,8 @@ fn cic_incline(md: &mut String, inp: &Inputs) -> Result<()> {
     let _ = writeln!(
         md,
         "\n(predicted: −b·{INCLINE_SPEED} N, floored at −f_r = −12 N when contact is lost.) The \
-         paper's 2 N corresponds to b ≈ {} N·s/m, not the b = 300 it states for all four \
-         strategies; its CIC must have used another impedance (or another surface speed).\n",
+         paper's 2 N corresponds to b ≈ {} N·s/m, not the b = {PAPER_DAMPING} it states for all \
+         four strategies; its CIC must have used another impedance (or another surface speed).\n",
         PAPER_CIC_INCLINE_ERROR / INCLINE_SPEED
     );
     Ok(())
