@@ -91,9 +91,11 @@ pub const EQ25_SCENARIOS: [&str; 2] = ["plane-constant", "sine-constant"];
 
 /// Variants of the AIC probe (ideal plant, AIC and FOAIC on both table scenarios): label and
 /// the edit, each a parameter the two strategies share.
-const AIC_PROBES: [&str; 6] = [
+const AIC_PROBES: [&str; 8] = [
     "eta2-11",
     "eta2-14",
+    "eta1-50",
+    "eta1-100",
     "k-0",
     "T-1e-4",
     "T-5e-4",
@@ -253,6 +255,8 @@ pub fn plan() -> Result<Vec<Job>> {
             let sc = variant(&base, probe, |f| match probe {
                 "eta2-11" => f.controller.eta2 = 11.0,
                 "eta2-14" => f.controller.eta2 = 14.0,
+                "eta1-50" => f.controller.eta1 = 50.0,
+                "eta1-100" => f.controller.eta1 = 100.0,
                 "k-0" => f.controller.k = 0.0,
                 "T-1e-4" => f.sample_period = 1e-4,
                 "T-5e-4" => f.sample_period = 5e-4,
@@ -1075,12 +1079,14 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
     };
     let paper_ratio =
         |sc: &str| paper_mae(sc, StrategyKind::Aic) / paper_mae(sc, StrategyKind::Foaic);
-    md.push_str("| change | sine AIC MAE | sine FOAIC MAE | sine ratio | complex AIC MAE | complex FOAIC MAE | complex ratio |\n|---|---|---|---|---|---|---|\n");
+    md.push_str("| change | sine AIC MAE | sine FOAIC MAE | sine ratio | sine AIC overshoot % | complex AIC MAE | complex FOAIC MAE | complex ratio | complex AIC overshoot % |\n|---|---|---|---|---|---|---|---|---|\n");
     let labels: Vec<(&str, &str)> = std::iter::once((BASE, "none (built-in)"))
         .chain(AIC_PROBES.iter().map(|&p| {
             let what = match p {
                 "eta2-11" => "η2 = 11 (paper 13)",
                 "eta2-14" => "η2 = 14",
+                "eta1-50" => "η1 = 50 (paper 75)",
+                "eta1-100" => "η1 = 100",
                 "k-0" => "impedance k = 0 (paper 80)",
                 "T-1e-4" => "T = 0.1 ms (paper 0.2 ms)",
                 "T-5e-4" => "T = 0.5 ms",
@@ -1091,9 +1097,13 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
         .collect();
     let _ = write!(md, "| the paper's Tables 2–3 |");
     for sc in TABLE_SCENARIOS {
+        let os = PAPER_OVERSHOOTS
+            .iter()
+            .find(|r| r.0 == sc)
+            .map_or(f64::NAN, |r| r.1);
         let _ = write!(
             md,
-            " {} | {} | {} |",
+            " {} | {} | {} | {os} |",
             paper_mae(sc, StrategyKind::Aic),
             paper_mae(sc, StrategyKind::Foaic),
             num(paper_ratio(sc), 2)
@@ -1117,10 +1127,11 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
             )?;
             let _ = write!(
                 md,
-                " {} | {} | {} |",
+                " {} | {} | {} | {} |",
                 num(a.mae, 4),
                 num(f.mae, 4),
-                num(a.mae / f.mae, 2)
+                num(a.mae / f.mae, 2),
+                num(a.overshoot_pct, 1)
             );
         }
         md.push('\n');
@@ -1139,9 +1150,10 @@ fn aic_probe(md: &mut String, inp: &Inputs) -> Result<()> {
     )?;
     let _ = writeln!(
         md,
-        "\nη2, k and T move AIC and FOAIC together and leave the ratios where they are; the error \
-         scales about as 1/η2 (both strategies share the estimator's lag behind the moving \
-         surface). Counting the first second (window 0–5 s) adds the contact transient, which \
+        "\nη1, η2, k and T move AIC and FOAIC together and leave the ratios where they are (the \
+         errors fall as either estimator gain rises: both strategies share the estimator's lag \
+         behind the moving surface), and none moves AIC's overshoot towards the paper's. η1 = 50 \
+         brings the sine AIC MAE to the paper's but raises every other row of both tables. Counting the first second (window 0–5 s) adds the contact transient, which \
          raises the sine ratio but the complex one as much, away from the paper's complex ratio. The start \
          position does not move the rows ([Sensitivity](#sensitivity-to-the-unstated-choices), \
          [start position](#overshoot-and-the-start-position)). **Not found**: no shared choice \
