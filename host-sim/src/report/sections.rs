@@ -732,6 +732,7 @@ fn figures(md: &mut String, inp: &Inputs) -> Result<()> {
         }
     }
     let mut not_fastest = Vec::new();
+    let mut smallest_os = true;
     for (sc, _) in PAPER_FIGURE_CLAIMS {
         let f = inp.metrics(
             BASE,
@@ -741,6 +742,7 @@ fn figures(md: &mut String, inp: &Inputs) -> Result<()> {
         )?;
         for kind in [StrategyKind::Aic, StrategyKind::Vic] {
             let o = inp.metrics(BASE, sc, Controller::Strategy(kind), PlantKind::Ideal)?;
+            smallest_os &= f.overshoot_pct <= o.overshoot_pct;
             if o.settling_time_s < f.settling_time_s {
                 not_fastest.push(format!(
                     "`{sc}` ({} settles first)",
@@ -752,14 +754,18 @@ fn figures(md: &mut String, inp: &Inputs) -> Result<()> {
     let _ = writeln!(
         md,
         "\nWhere our runs contradict the text (ideal plant): on the plane, overshoot above 10 % for \
-         {}; FOAIC does not settle first among the adaptive strategies on {}. FOAIC's overshoot is \
-         the smallest of the adaptive strategies everywhere, as claimed. The AIC and VIC \
+         {}; FOAIC does not settle first among the adaptive strategies on {}. {} The AIC and VIC \
          overshoots share the open point of the [AIC](#aic-on-the-sine-surface) and \
          [VIC](#vic-no-σ-reproduces-the-paper) rows: their laws are reconstructions. Our \
          settling time on the moving surfaces is the last entry into a ±2 % band around a \
          tracking error that is itself near 2 % (complex surface), so it is a weak measure there.\n",
         if high.is_empty() { "none".to_owned() } else { high.join(", ") },
-        if not_fastest.is_empty() { "none".to_owned() } else { not_fastest.join(", ") }
+        if not_fastest.is_empty() { "none".to_owned() } else { not_fastest.join(", ") },
+        if smallest_os {
+            "FOAIC's overshoot is the smallest of the adaptive strategies on all four surfaces, as claimed."
+        } else {
+            "FOAIC's overshoot is not the smallest on every surface (table)."
+        }
     );
     Ok(())
 }
