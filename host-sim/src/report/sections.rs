@@ -562,7 +562,30 @@ fn overshoots(md: &mut String, inp: &Inputs) -> Result<()> {
          \"negligible\" overshoot. It does not say where the tool starts; we show three starts: at \
          rest at x_r(0) (the built-ins), 5 mm short and 1 cm short of it (`approach_distance`). \
          On the ideal plant x = x_d, so the start only lasts one sample; on the two-link arm the \
-         inner loop drives the tool onto the surface.\n\n",
+         inner loop drives the tool onto the surface.",
+    );
+    let k = key(
+        "eq25",
+        "plane-constant",
+        Controller::Strategy(StrategyKind::Aic),
+        PlantKind::Ideal,
+    );
+    let first = inp
+        .runs
+        .get(&k)?
+        .trace
+        .as_ref()
+        .and_then(|t| t.rows.first())
+        .with_context(|| format!("report: run `{k}` kept no trace"))?;
+    let _ = writeln!(
+        md,
+        " x_r(0) = x̂_e(0) + f_r/k̂_e(0) = {} mm lies {} mm short of the surface at t = 0 (x_e(0) = \
+         {} mm on the plane, sine and complex surfaces and the incline), so every start begins in \
+         free space; \"5 mm short\" is then {} mm from the surface.\n",
+        num(1e3 * first.x_r, 2),
+        num(1e3 * (first.x_e - first.x_r), 2),
+        num(1e3 * first.x_e, 1),
+        num(1e3 * (first.x_e - first.x_r) + 5.0, 2)
     );
     let starts: Vec<(String, String)> = std::iter::once((BASE.to_owned(), "x_r(0)".to_owned()))
         .chain(
