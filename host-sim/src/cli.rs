@@ -1,5 +1,6 @@
 //! The `foaic-sim` command line (clap derive): `list`, `run`, `compare`, `operator`, `bode`,
-//! `scenario show`, `stability`, `tune`. Errors name the file, the key and the problem and exit non-zero.
+//! `scenario show`, `stability`, `tune`, `report`. Errors name the file, the key and the problem
+//! and exit non-zero.
 
 use crate::compare::{self, CompareOptions};
 use crate::controllers::{self, StrategyKind};
@@ -59,6 +60,13 @@ pub enum Command {
         /// Override a key in every scenario, e.g. `--set controller.omega_h=100` (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+    },
+    /// Generate REPRODUCTION.md (the paper's Section 5 against our runs) and its figures.
+    Report {
+        /// Directory of REPRODUCTION.md; figures go to docs/reproduction/ under it
+        /// (default: the repository root).
+        #[arg(long)]
+        out_dir: Option<PathBuf>,
     },
     /// Apply the core's f32 Oustaloup operator s^A to a test input; CSV t,u,y.
     Operator {
@@ -276,6 +284,9 @@ pub fn execute(cli: Cli) -> Result<()> {
                 overrides: set,
             })
         }
+        Command::Report { out_dir } => crate::report::report(&crate::report::ReportOptions {
+            out_dir: out_dir.unwrap_or_else(crate::report::default_out_dir),
+        }),
         Command::Operator {
             order,
             input,

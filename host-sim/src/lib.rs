@@ -7,9 +7,9 @@
 //! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
 //! [`metrics`], [`controllers`] (the four strategies from a scenario), [`plot`], [`compare`],
 //! [`operator`] (fractional operators and Bode sweeps), [`stability`] (Section 4.2 checks over
-//! stiffness ranges, boundaries, maps), [`tune`] (automatic FOPID tuning), [`cli`], [`f64ref`]
-//! (the f64 references independent of the core: continuous-time strategies, exact fractional
-//! operators, fixtures).
+//! stiffness ranges, boundaries, maps), [`tune`] (automatic FOPID tuning), [`report`]
+//! (`REPRODUCTION.md`), [`cli`], [`f64ref`] (the f64 references independent of the core:
+//! continuous-time strategies, exact fractional operators, fixtures).
 
 pub mod arm;
 pub mod cli;
@@ -23,6 +23,7 @@ pub mod operator;
 pub mod plant;
 pub mod plot;
 pub mod reference;
+pub mod report;
 pub mod scenario;
 pub mod sensor;
 pub mod servo;
