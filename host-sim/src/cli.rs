@@ -221,7 +221,7 @@ pub fn print_metrics(m: &Metrics) {
         ("time to first contact", m.time_to_first_contact_s, "s"),
     ];
     for (name, v, unit) in rows {
-        println!("  {name:<24} {v:>12.5} {unit}");
+        outln!("  {name:<24} {v:>12.5} {unit}");
     }
 }
 
@@ -229,10 +229,10 @@ pub fn print_metrics(m: &Metrics) {
 pub fn execute(cli: Cli) -> Result<()> {
     match cli.command {
         Command::List => {
-            println!("{:<22} description", "scenario");
+            outln!("{:<22} description", "scenario");
             for (name, _) in BUILTIN {
                 let s = Scenario::load(name)?;
-                println!("{name:<22} {}", s.file.description);
+                outln!("{name:<22} {}", s.file.description);
             }
             Ok(())
         }
@@ -249,7 +249,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             }
             let sc = Scenario::load(&scenario)?.with_overrides(&set)?;
             let trace = controllers::run(strategy, &sc, plant)?;
-            println!(
+            outln!(
                 "scenario {} ({}), strategy {}, plant {}: {} steps of {} s",
                 sc.name(),
                 sc.origin,
@@ -261,11 +261,11 @@ pub fn execute(cli: Cli) -> Result<()> {
             print_metrics(&trace.metrics());
             if let Some(p) = out {
                 trace.write_csv(&p)?;
-                println!("trace written to {}", p.display());
+                outln!("trace written to {}", p.display());
             }
             if let Some(p) = plot_path {
                 plot::run_figure(&trace.decimated(plot::MAX_POINTS), &p)?;
-                println!("figure written to {}", p.display());
+                outln!("figure written to {}", p.display());
             }
             Ok(())
         }
@@ -382,7 +382,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             let s = Scenario::load(&name)?;
             print!("{}", s.text);
             if !s.text.ends_with('\n') {
-                println!();
+                outln!();
             }
             Ok(())
         }
@@ -398,5 +398,20 @@ pub fn main() -> std::process::ExitCode {
             eprintln!("error: {e:#}");
             std::process::ExitCode::FAILURE
         }
+    }
+}
+
+/// Writes one line to stdout (the body of `outln!`). A closed pipe ends the process with status
+/// 141 (128 + SIGPIPE) and no message, like a Unix tool killed by SIGPIPE; any other error is
+/// reported on stderr and ends it with status 1. Never panics, unlike `println!`.
+pub fn write_stdout(args: std::fmt::Arguments<'_>) {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    if let Err(e) = out.write_fmt(args).and_then(|()| out.write_all(b"\n")) {
+        if e.kind() == std::io::ErrorKind::BrokenPipe {
+            std::process::exit(141);
+        }
+        eprintln!("foaic-sim: cannot write to stdout: {e}");
+        std::process::exit(1);
     }
 }

@@ -338,7 +338,7 @@ pub fn compare(opts: &CompareOptions) -> Result<()> {
     std::fs::write(&md_path, &md)
         .with_context(|| format!("cannot write `{}`", md_path.display()))?;
 
-    println!(
+    outln!(
         "{} runs in {sim_s:.2} s, figures and tables done at {wall:.2} s; wrote {}, {} and {} figures (PNG + SVG) to {}",
         results.len(),
         csv_path.display(),
@@ -347,11 +347,11 @@ pub fn compare(opts: &CompareOptions) -> Result<()> {
         opts.out_dir.display()
     );
     if opts.plants.contains(&PlantKind::Ideal) {
-        println!("\nideal plant against the paper's Tables 2-3 (MAE / RMSE / MSE):");
+        outln!("\nideal plant against the paper's Tables 2-3 (MAE / RMSE / MSE):");
         for (sc, kind, mae, rmse, mse) in PAPER_TABLES {
             if let Some(r) = find(&results, &scenarios, PlantKind::Ideal, sc, kind) {
                 let m = &r.metrics;
-                println!(
+                outln!(
                     "  {sc:<17} {:<6} {:.4} / {:.4} / {:.4}   paper {mae} / {rmse} / {mse}",
                     kind.name(),
                     m.mae,

@@ -11,6 +11,18 @@
 //! (`REPRODUCTION.md`), [`cli`], [`f64ref`] (the f64 references independent of the core:
 //! continuous-time strategies, exact fractional operators, fixtures).
 
+/// `println!` that never panics: when stdout is a closed pipe (`foaic-sim list | head`) the
+/// process ends quietly with status 141 (128 + SIGPIPE), as Unix tools do; any other write
+/// error is reported on stderr with status 1. See [`cli::write_stdout`].
+macro_rules! outln {
+    () => {
+        $crate::cli::write_stdout(format_args!(""))
+    };
+    ($($arg:tt)*) => {
+        $crate::cli::write_stdout(format_args!($($arg)*))
+    };
+}
+
 pub mod arm;
 pub mod cli;
 pub mod compare;

@@ -305,3 +305,21 @@ fn set_overrides_keys_and_rejects_unknown_ones() {
     ]);
     assert_clean_failure(&o, &["surface.stiffness", "> 0"]);
 }
+
+#[test]
+fn a_closed_stdout_ends_quietly_instead_of_panicking() {
+    // `foaic-sim list | head -0`: stdout is a pipe whose reader is already gone. `println!` would
+    // panic ("failed printing to stdout"); the CLI must exit 141 (128 + SIGPIPE) with no message.
+    use std::process::Stdio;
+    let (reader, writer) = std::io::pipe().expect("a pipe");
+    drop(reader); // the reader is gone before the child starts: every write gets EPIPE
+    let out = Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
+        .arg("list")
+        .stdout(writer)
+        .stderr(Stdio::piped())
+        .output()
+        .expect("the binary runs");
+    let err = stderr(&out);
+    assert!(!err.contains("panicked"), "{err}");
+    assert_eq!(out.status.code(), Some(141), "stderr: {err}");
+}

@@ -274,7 +274,7 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
 /// The `report` command: [`generate`] and a one-line summary on stdout.
 pub fn report(opts: &ReportOptions) -> Result<()> {
     let r = generate(opts)?;
-    println!(
+    outln!(
         "{} runs, {} figures in {:.1} s; wrote {} and {}",
         r.runs,
         r.figures.len(),

@@ -73,25 +73,34 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
     let p = loop_of(&sc, &gains);
     let report = check_range(&p, range, o.samples)
         .map_err(|e| anyhow!("scenario `{}`: stability check: {e}", sc.origin))?;
-    println!("scenario {} ({}): {gains}", sc.name(), sc.origin);
-    println!(
+    outln!("scenario {} ({}): {gains}", sc.name(), sc.origin);
+    outln!(
         "impedance m = {} kg, b = {} N s/m, k = {} N/m; k_e over [{}, {}] N/m",
-        p.m, p.b, p.k, range.lo, range.hi
+        p.m,
+        p.b,
+        p.k,
+        range.lo,
+        range.hi
     );
-    println!(
+    outln!(
         "eq. 43 = Routh-Hurwitz on eq. 42 (integer orders, lambda = mu = 1), relative margin \
          1 - m ki k_e / ((b + kd k_e)(k + kp k_e));"
     );
-    println!(
+    outln!(
         "Matignon = Lemma 1 on eq. 40 with lambda = {}, mu = {}, margin min|arg w| - q pi/2 (rad).",
-        gains.lambda, gains.mu
+        gains.lambda,
+        gains.mu
     );
-    println!(
+    outln!(
         "{:>12}  {:>9} {:>12}  {:>9} {:>12}",
-        "k_e [N/m]", "eq. 43", "rel. margin", "Matignon", "margin [rad]"
+        "k_e [N/m]",
+        "eq. 43",
+        "rel. margin",
+        "Matignon",
+        "margin [rad]"
     );
     for s in &report.samples {
-        println!(
+        outln!(
             "{:>12.1}  {:>9} {:>12.6}  {:>9} {:>12.6}",
             s.k_e,
             verdict(s.routh_hurwitz.stable),
@@ -102,20 +111,20 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
     }
     let rw = &report.routh_hurwitz_worst;
     let mw = &report.matignon_worst;
-    println!(
+    outln!(
         "worst case eq. 43 (exact over the interval): {} at k_e = {:.1} N/m, relative margin {:.6}",
         verdict(rw.routh_hurwitz.stable),
         rw.k_e,
         rw.routh_hurwitz_relative
     );
-    println!(
+    outln!(
         "worst case Matignon (over the samples): {} at k_e = {:.1} N/m, margin {:.6} rad",
         verdict(mw.matignon.stable),
         mw.k_e,
         mw.matignon.margin
     );
     if let Some(c) = critical_ki(&LoopParameters { k_e: mw.k_e, ..p }) {
-        println!(
+        outln!(
             "boundary in ki at k_e = {:.1} N/m (D-decomposition of eq. 40): ki = {:.4} ({:.3e} x the scenario's), \
              crossing at {:.1} rad/s",
             mw.k_e,
@@ -124,7 +133,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
             c.omega
         );
     }
-    println!(
+    outln!(
         "overall: {} by Matignon, {} by eq. 43",
         verdict(report.matignon_stable()),
         verdict(report.routh_hurwitz_stable())
@@ -134,7 +143,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         .fopid
         .derivative_rolloff
     {
-        println!(
+        outln!(
             "note: this scenario's FOAIC rolls the derivative off at {w} rad/s (kd s^mu * w/(s + w)); \
              eq. 40 and 43 model the bare kd s^mu, as the paper does"
         );
@@ -182,7 +191,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
             others.join(", ")
         );
         draw_map(&map, &markers, &title, &path)?;
-        println!(
+        outln!(
             "map {}:{} ({} x {} cells, {:.1} % stable) written to {}",
             xa.name(),
             ya.name(),

@@ -131,7 +131,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         ..Settings::default()
     };
     let n_cases = cases.cases.len();
-    println!(
+    outln!(
         "tuning kp, ki, kd, lambda, mu for {} case(s) on the {} plant: objective {}, {} over cases, \
          overshoot <= {}, limits active <= {}; swarm {} x {} generations + {} Nelder-Mead iterations, \
          {} threads",
@@ -158,7 +158,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         Some(b)
     };
     let r = tune(&cases, &settings, bar)?;
-    println!("best: {}", r.best);
+    outln!("best: {}", r.best);
     print!("{}", comparison_table(&r, o.objective));
     if let Some(path) = &o.out {
         let first = scenarios
@@ -193,7 +193,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
             .map_err(|e| anyhow!("the tuned scenario does not validate: {e}"))?;
         std::fs::write(path, text)
             .with_context(|| format!("cannot write the tuned scenario `{}`", path.display()))?;
-        println!("tuned scenario written to {}", path.display());
+        outln!("tuned scenario written to {}", path.display());
     }
     Ok(())
 }
