@@ -32,7 +32,7 @@ pub enum StrategyKind {
     Cic,
     /// Adaptive impedance control: estimated reference, plain impedance (Section 3.2).
     Aic,
-    /// Adaptive variable impedance control (the core's reconstruction of ref. [22]).
+    /// Adaptive variable impedance control (the core's reconstruction of the paper's reference 22).
     Vic,
     /// Fractional-order PID adaptive impedance control (Section 4, eq. 37).
     Foaic,

@@ -3,7 +3,7 @@
 //!
 //! One concept per module: [`arm`] (dynamics and kinematics of eq. 44), [`integrator`] (RK4),
 //! [`servo`] (inner computed-torque loop), [`plant`] (ideal or two-link), [`surface`] and
-//! [`contact`] (environment), [`reference`] (desired force), [`sensor`] (noise, bias, delay,
+//! [`contact`] (environment), [`reference`](mod@reference) (desired force), [`sensor`] (noise, bias, delay,
 //! dropouts, faults), [`scenario`] (TOML files, built-ins), [`sim`] (closed loop → [`sim::Trace`]),
 //! [`metrics`], [`controllers`] (the four strategies from a scenario), [`plot`], [`compare`],
 //! [`operator`] (fractional operators and Bode sweeps), [`cli`].
