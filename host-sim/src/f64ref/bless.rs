@@ -17,7 +17,7 @@ use super::two_link;
 use crate::scenario::Scenario;
 
 /// The strategy variants that get a fixture, with their file-name suffix. `foaic` uses the
-/// split integral `(1/s)·s^(1−λ)` (FOMCON's, and the core's default). [`reference`] also
+/// split integral `(1/s)·s^(1−λ)` (FOMCON's, and the core's default). [`reference()`] also
 /// knows `foaic-literal` (the Oustaloup of `s^−λ` itself), which gets no fixture file to keep
 /// the folder small.
 pub const VARIANTS: [(&str, StrategyKind, IntegralRealization); 4] = [

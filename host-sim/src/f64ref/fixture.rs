@@ -96,7 +96,7 @@ pub fn write(path: &Path, rows: &[Row]) -> Result<()> {
         .with_context(|| format!("writing {}", path.display()))
 }
 
-/// Reads a fixture written by [`write`].
+/// Reads a fixture written by [`write()`].
 ///
 /// # Errors
 /// A missing or unreadable file, a wrong header, or a row that does not hold four numbers;
