@@ -23,6 +23,7 @@ use crate::estimator::{EstimatorConfig, EstimatorLaw};
 use crate::fopid::FopidConfig;
 use crate::guard::GuardConfig;
 use crate::impedance::ImpedanceConfig;
+use crate::stability::LoopParameters;
 use crate::strategy::{AicConfig, CicConfig, FoaicConfig, VicConfig};
 
 /// Control period of every simulation in the paper, s.
@@ -171,5 +172,23 @@ pub fn guard() -> GuardConfig {
         retract_speed: 0.02,
         retract_distance: 0.01,
         sample_period: SAMPLE_PERIOD,
+    }
+}
+
+/// The FOAIC loop of `surface` against a surface of stiffness `k_e` (N/m), as the stability
+/// checks of eqs. 40–43 take it: the paper's impedance (m, b, k) and that surface's FOPID gains.
+pub fn loop_parameters(surface: PaperSurface, k_e: f64) -> LoopParameters {
+    let imp = impedance();
+    let (kp, ki, kd, lambda, mu) = fopid_gains(surface);
+    LoopParameters {
+        m: imp.m.into(),
+        b: imp.b.into(),
+        k: imp.k.into(),
+        k_e,
+        kp: kp.into(),
+        ki: ki.into(),
+        kd: kd.into(),
+        lambda: lambda.into(),
+        mu: mu.into(),
     }
 }

@@ -86,11 +86,14 @@ pub const MAX_COMMENSURATE_DENOMINATOR: u32 = 20;
 /// Highest degree of the polynomial in `w`: `(λ + 2) L ≤ 3 · 20`.
 const MAX_DEGREE: usize = 3 * MAX_COMMENSURATE_DENOMINATOR as usize;
 
-/// Smallest `L` with `λ L` and `μ L` integers (within 1e-9).
+/// Smallest `L` with `λ L` and `μ L` integers, to within 1e-6 of the order: the orders usually
+/// come from an f32 configuration (0.8f32 is 0.800000011920929 in f64, 1.5e-8 off 4/5), and an
+/// order in (0, 1] carries at most 6e-8 of f32 rounding. The test then runs on the rounded
+/// orders `a/L`, `c/L`.
 fn commensurate_denominator(lambda: f64, mu: f64) -> Option<u32> {
     (1..=MAX_COMMENSURATE_DENOMINATOR).find(|&l| {
         let l = f64::from(l);
-        let near = |v: f64| libm::fabs(v * l - libm::round(v * l)) < 1e-9 * l;
+        let near = |v: f64| libm::fabs(v * l - libm::round(v * l)) < 1e-6 * l;
         near(lambda) && near(mu)
     })
 }
@@ -233,17 +236,7 @@ mod tests {
     use super::*;
 
     fn plane() -> LoopParameters {
-        LoopParameters {
-            m: 0.15,
-            b: 300.0,
-            k: 80.0,
-            k_e: 5000.0,
-            kp: 0.85,
-            ki: 0.1,
-            kd: 0.3,
-            lambda: 0.5,
-            mu: 0.8,
-        }
+        crate::paper::loop_parameters(crate::paper::PaperSurface::Plane, 5000.0)
     }
 
     #[test]
@@ -293,6 +286,15 @@ mod tests {
             let v = matignon(&p).unwrap();
             assert!(v.stable && v.margin > 0.0, "{p:?}: {v:?}");
         }
+    }
+
+    #[test]
+    fn orders_from_an_f32_configuration_are_accepted() {
+        // The paper's presets are f32: μ = 0.8f32 is 1.5e-8 off 4/5 in f64. It must be read as
+        // 4/5, not rejected as incommensurate.
+        let p = crate::paper::loop_parameters(crate::paper::PaperSurface::Sine, 5000.0);
+        assert_ne!(p.mu, 0.8);
+        assert!(matignon(&p).unwrap().stable);
     }
 
     #[test]

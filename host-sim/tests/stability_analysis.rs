@@ -8,17 +8,7 @@ use foaic_sim::stability::{check_range, critical_ki, MapAxis, StabilityMap, Stif
 
 /// The paper's plane loop (Section 5.2.2) at k_e = 5000 N/m.
 fn plane() -> LoopParameters {
-    LoopParameters {
-        m: 0.15,
-        b: 300.0,
-        k: 80.0,
-        k_e: 5000.0,
-        kp: 0.85,
-        ki: 0.1,
-        kd: 0.3,
-        lambda: 0.5,
-        mu: 0.8,
-    }
+    foaic::paper::loop_parameters(foaic::paper::PaperSurface::Plane, 5000.0)
 }
 
 #[test]
