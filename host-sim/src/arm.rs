@@ -75,6 +75,7 @@ pub type Mat2 = [[f64; 2]; 2];
 
 /// Solves `a · x = b` for a 2×2 matrix by Cramer's rule; `None` if `a` is singular
 /// (|det| below 1e-12 of the squared matrix norm).
+#[inline(always)]
 pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
     let [[a11, a12], [a21, a22]] = *a;
     let det = a11 * a22 - a12 * a21;
@@ -127,18 +128,64 @@ impl Trig {
     pub fn new(q: Vec2) -> Self {
         let (s1, c1) = q[0].sin_cos();
         let (s2, c2) = q[1].sin_cos();
-        // Angle-sum identities: one sincos fewer (the simulator's hottest call).
-        let s12 = s1 * c2 + c1 * s2;
-        let c12 = c1 * c2 - s1 * s2;
+        Self::from_joints(s1, c1, s2, c2)
+    }
+
+    /// The sines and cosines of configuration `q` from those of a nearby configuration `base`
+    /// (this `Trig` is `Trig::new(base)`): each joint is rotated by δ = q − base with sin δ and
+    /// cos δ from their Taylor series, exact to rounding for |δ| ≤ [`SMALL_ANGLE`]; farther away
+    /// it falls back to [`Trig::new`]. The RK4 stages of one servo sub-step move the joints by
+    /// h·q̇ ≈ 1e-4 rad, so they need no `sincos` of their own (the simulator's hottest call).
+    /// Agrees with `Trig::new(q)` within a few ulps (test `rotated_trig_matches_sincos`).
+    pub fn near(&self, base: Vec2, q: Vec2) -> Self {
+        let (d1, d2) = (q[0] - base[0], q[1] - base[1]);
+        if !(d1.abs() <= SMALL_ANGLE && d2.abs() <= SMALL_ANGLE) {
+            return Self::new(q);
+        }
+        let rotate = |s: f64, c: f64, d: f64| {
+            let (sd, cd) = small_sin_cos(d);
+            (s * cd + c * sd, c * cd - s * sd)
+        };
+        let (s1, c1) = rotate(self.s1, self.c1, d1);
+        let (s2, c2) = rotate(self.s2, self.c2, d2);
+        Self::from_joints(s1, c1, s2, c2)
+    }
+
+    /// Completes the joint sines and cosines with those of q1 + q2 (angle-sum identities: one
+    /// `sincos` fewer).
+    fn from_joints(s1: f64, c1: f64, s2: f64, c2: f64) -> Self {
         Self {
             s1,
             c1,
             s2,
             c2,
-            s12,
-            c12,
+            s12: s1 * c2 + c1 * s2,
+            c12: c1 * c2 - s1 * s2,
         }
     }
+}
+
+/// Largest joint increment, rad, that [`Trig::near`] rotates by series instead of calling
+/// `sincos`: at 1e-2 the first omitted terms, δ⁹/9! and δ⁸/8!, are 3e-24 and 2.5e-21, below
+/// half an ulp of sin δ and cos δ.
+pub const SMALL_ANGLE: f64 = 1e-2;
+
+/// sin δ and cos δ for |δ| ≤ [`SMALL_ANGLE`] by their Taylor series through δ⁷ and δ⁶, in
+/// Horner form with multiplications by the rounded reciprocals (a division's latency is about
+/// three multiplications', and these terms sit on the integrator's dependency chain; the
+/// rounding of 1/6 etc. changes the result by less than an ulp, as the correction terms are
+/// below δ²/2 ≤ 5e-5).
+fn small_sin_cos(d: f64) -> (f64, f64) {
+    const S3: f64 = 1.0 / 6.0;
+    const S5: f64 = 1.0 / 20.0;
+    const S7: f64 = 1.0 / 42.0;
+    const C2: f64 = 0.5;
+    const C4: f64 = 1.0 / 12.0;
+    const C6: f64 = 1.0 / 30.0;
+    let d2 = d * d;
+    let s = d * (1.0 - d2 * S3 * (1.0 - d2 * S5 * (1.0 - d2 * S7)));
+    let c = 1.0 - d2 * C2 * (1.0 - d2 * C4 * (1.0 - d2 * C6));
+    (s, c)
 }
 
 /// The two-link arm: its dynamics (eq. 44) and kinematics.
@@ -280,6 +327,7 @@ impl TwoLinkArm {
     }
 
     /// [`Self::forward_dynamics`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn forward_dynamics_t(&self, tr: &Trig, qd: Vec2, tau: Vec2) -> Option<Vec2> {
         let c = self.coriolis_t(tr, qd);
         let g = self.gravity_t(tr);

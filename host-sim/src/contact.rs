@@ -36,13 +36,52 @@ impl Environment {
         self.stiffness.at(t)
     }
 
+    /// The schedules evaluated at `t`, for any number of [`Self::force_at`] calls at that time.
+    pub fn at(&self, t: f64) -> SurfaceSample {
+        SurfaceSample {
+            t,
+            x_e: self.x_e(t),
+            k_e: self.k_e(t),
+            x_e_rate: if self.damping == 0.0 {
+                0.0
+            } else {
+                self.x_e_rate(t)
+            },
+        }
+    }
+
     /// True contact force f_e for the tool at `x` moving at `xd`, N (≥ 0).
     pub fn force(&self, t: f64, x: f64, xd: f64) -> f64 {
-        let pen = x - self.x_e(t);
+        self.force_at(&self.at(t), x, xd)
+    }
+
+    /// [`Self::force`] at the instant of `sample` (from [`Self::at`]).
+    pub fn force_at(&self, sample: &SurfaceSample, x: f64, xd: f64) -> f64 {
+        let pen = x - sample.x_e;
         if pen <= 0.0 {
             return 0.0;
         }
-        let f = self.k_e(t) * pen + self.damping * (xd - self.x_e_rate(t));
+        let spring = sample.k_e * pen;
+        let f = if self.damping == 0.0 {
+            spring
+        } else {
+            spring + self.damping * (xd - sample.x_e_rate)
+        };
         f.max(0.0)
     }
+}
+
+/// The environment's schedules at one instant (the integrator evaluates the force several times
+/// at the same stage time; the trig and exp of the surface shapes are then done once).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SurfaceSample {
+    /// Time, s.
+    pub t: f64,
+    /// Surface position x_e(t), m.
+    pub x_e: f64,
+    /// Stiffness k_e(t), N/m.
+    pub k_e: f64,
+    /// Surface velocity ẋ_e(t), m/s; evaluated only when the contact has damping (f_e depends
+    /// on it only then), 0 otherwise.
+    pub x_e_rate: f64,
 }

@@ -44,62 +44,42 @@ pub const STEADY_STATE_FRACTION: f64 = 0.1;
 /// Computes the metrics from equally long slices of time (s, increasing), true contact force
 /// f_e (N) and desired force f_r (N), with the eq. 45 window `[t0, t1]` (s).
 pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics {
-    // (t, f_e, f_r) triples; the shortest slice sets the length.
-    let samples: Vec<(f64, f64, f64)> = t
-        .iter()
-        .zip(f_e)
-        .zip(f_r)
-        .map(|((&t, &e), &r)| (t, e, r))
-        .collect();
-    if samples.is_empty() || samples.iter().any(|s| !s.1.is_finite()) {
-        return Metrics {
-            overshoot_pct: f64::NAN,
-            settling_time_s: f64::NAN,
-            steady_state_error: f64::NAN,
-            mae: f64::NAN,
-            rmse: f64::NAN,
-            mse: f64::NAN,
-            peak_force: f64::NAN,
-            time_to_first_contact_s: f64::NAN,
-        };
+    // (t, f_e, f_r) triples; the shortest slice sets the length. Every pass below re-walks the
+    // slices: no copies of a 25 000-sample run are made.
+    let samples = || t.iter().zip(f_e).zip(f_r).map(|((&t, &e), &r)| (t, e, r));
+    let (Some(first), Some(last)) = (samples().next(), samples().last()) else {
+        return Metrics::diverged();
+    };
+    if samples().any(|s| !s.1.is_finite()) {
+        return Metrics::diverged();
     }
 
-    let overshoot_pct = samples
-        .iter()
+    let overshoot_pct = samples()
         .filter(|s| s.2 != 0.0)
-        .map(|&(_, e, r)| 100.0 * (e - r) / r.abs())
+        .map(|(_, e, r)| 100.0 * (e - r) / r.abs())
         .fold(0.0_f64, f64::max);
 
+    // The last sample outside the band, then the time of the sample after it.
     let outside = |&(_, e, r): &(f64, f64, f64)| (e - r).abs() > SETTLING_BAND * r.abs();
-    let settling_time_s = match samples.iter().rposition(outside) {
-        None => samples.first().map_or(f64::NAN, |s| s.0),
-        Some(i) => samples.get(i + 1).map_or(f64::NAN, |s| s.0),
+    let settling_time_s = match samples().enumerate().filter(|(_, s)| outside(s)).last() {
+        None => first.0,
+        Some((i, _)) => samples().nth(i + 1).map_or(f64::NAN, |s| s.0),
     };
 
-    let t_start = samples.first().map_or(0.0, |s| s.0);
-    let t_end = samples.last().map_or(0.0, |s| s.0);
-    let ss_from = t_end - STEADY_STATE_FRACTION * (t_end - t_start);
-    let ss: Vec<f64> = samples
-        .iter()
-        .filter(|s| s.0 >= ss_from)
-        .map(|s| s.1 - s.2)
-        .collect();
-    let steady_state_error = mean(&ss);
+    let ss_from = last.0 - STEADY_STATE_FRACTION * (last.0 - first.0);
+    let steady_state_error = mean(samples().filter(|s| s.0 >= ss_from).map(|s| s.1 - s.2));
 
-    let win: Vec<f64> = samples
-        .iter()
-        .filter(|s| s.0 >= window[0] && s.0 <= window[1])
-        .map(|s| s.1 - s.2)
-        .collect();
-    let mae = mean(&win.iter().map(|e| e.abs()).collect::<Vec<_>>());
-    let mse = mean(&win.iter().map(|e| e * e).collect::<Vec<_>>());
+    let in_window = || {
+        samples()
+            .filter(|s| s.0 >= window[0] && s.0 <= window[1])
+            .map(|s| s.1 - s.2)
+    };
+    let mae = mean(in_window().map(f64::abs));
+    let mse = mean(in_window().map(|e| e * e));
     let rmse = mse.sqrt();
 
-    let peak_force = samples
-        .iter()
-        .map(|s| s.1)
-        .fold(f64::NEG_INFINITY, f64::max);
-    let time_to_first_contact_s = samples.iter().find(|s| s.1 > 0.0).map_or(f64::NAN, |s| s.0);
+    let peak_force = samples().map(|s| s.1).fold(f64::NEG_INFINITY, f64::max);
+    let time_to_first_contact_s = samples().find(|s| s.1 > 0.0).map_or(f64::NAN, |s| s.0);
 
     Metrics {
         overshoot_pct,
@@ -113,11 +93,28 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
     }
 }
 
-/// Arithmetic mean; NaN for an empty slice.
-fn mean(v: &[f64]) -> f64 {
-    if v.is_empty() {
+impl Metrics {
+    /// Every metric NaN: the run diverged (or was empty).
+    const fn diverged() -> Self {
+        Self {
+            overshoot_pct: f64::NAN,
+            settling_time_s: f64::NAN,
+            steady_state_error: f64::NAN,
+            mae: f64::NAN,
+            rmse: f64::NAN,
+            mse: f64::NAN,
+            peak_force: f64::NAN,
+            time_to_first_contact_s: f64::NAN,
+        }
+    }
+}
+
+/// Arithmetic mean (summed in order); NaN when there are no values.
+fn mean(values: impl Iterator<Item = f64>) -> f64 {
+    let (sum, n) = values.fold((0.0, 0usize), |(s, n), v| (s + v, n + 1));
+    if n == 0 {
         f64::NAN
     } else {
-        v.iter().sum::<f64>() / v.len() as f64
+        sum / n as f64
     }
 }

@@ -49,6 +49,9 @@ pub struct TwoLinkPlant {
     /// True when a torque limit clipped the command during the last period.
     pub torque_saturated: bool,
     last_x_d: f64,
+    /// `Trig::new` of the joint angles of `state`, kept with it by `advance` (read by the
+    /// position and velocity queries and by the servo's next update).
+    trig: Trig,
 }
 
 /// The ideal plant: x follows the held x_d exactly.
@@ -91,6 +94,7 @@ impl Plant {
                     tau: arm.gravity(q),
                     torque_saturated: false,
                     last_x_d: x0,
+                    trig: Trig::new(q),
                 })))
             }
         }
@@ -100,7 +104,7 @@ impl Plant {
     pub fn x(&self) -> f64 {
         match self {
             Self::Ideal(p) => p.x,
-            Self::TwoLink(p) => p.arm.forward([p.state[0], p.state[1]])[0],
+            Self::TwoLink(p) => p.arm.forward_t(&p.trig)[0],
         }
     }
 
@@ -108,10 +112,7 @@ impl Plant {
     pub fn x_rate(&self) -> f64 {
         match self {
             Self::Ideal(p) => p.xd,
-            Self::TwoLink(p) => {
-                let q = [p.state[0], p.state[1]];
-                mul2(&p.arm.jacobian(q), [p.state[2], p.state[3]])[0]
-            }
+            Self::TwoLink(p) => mul2(&p.arm.jacobian_t(&p.trig), [p.state[2], p.state[3]])[0],
         }
     }
 
@@ -119,7 +120,7 @@ impl Plant {
     pub fn y(&self) -> f64 {
         match self {
             Self::Ideal(_) => 0.0,
-            Self::TwoLink(p) => p.arm.forward([p.state[0], p.state[1]])[1],
+            Self::TwoLink(p) => p.arm.forward_t(&p.trig)[1],
         }
     }
 
@@ -161,20 +162,27 @@ impl TwoLinkPlant {
         let h = dt / n as f64;
         let arm = self.arm;
         self.torque_saturated = false;
+        // The surface at the last stage time: RK4's two midpoint stages share a time, and a
+        // sub-step's last stage is the next one's first.
+        let mut surface = env.at(t);
         for i in 0..n {
             let ts = t + i as f64 * h;
-            let q = [self.state[0], self.state[1]];
+            let base = self.trig;
+            let q0 = [self.state[0], self.state[1]];
             let qd = [self.state[2], self.state[3]];
-            let (tau, clipped) = self.servo.torque(q, qd, x_d, v_d, 0.0);
+            let (tau, clipped) = self.servo.torque_t(&base, qd, x_d, v_d, 0.0);
             self.tau = tau;
             self.torque_saturated |= clipped;
             let mut f = |tt: f64, s: &[f64; 4]| -> [f64; 4] {
-                let tr = Trig::new([s[0], s[1]]);
+                let tr = base.near(q0, [s[0], s[1]]);
                 let qd = [s[2], s[3]];
                 let j = arm.jacobian_t(&tr);
                 let p = arm.forward_t(&tr);
                 let pd = mul2(&j, qd);
-                let fe = env.force(tt, p[0], pd[0]);
+                if surface.t != tt {
+                    surface = env.at(tt);
+                }
+                let fe = env.force_at(&surface, p[0], pd[0]);
                 let ext = mul2_t(&j, [-fe, 0.0]);
                 let qdd = arm
                     .forward_dynamics_t(&tr, qd, [tau[0] + ext[0], tau[1] + ext[1]])
@@ -182,6 +190,7 @@ impl TwoLinkPlant {
                 [s[2], s[3], qdd[0], qdd[1]]
             };
             self.state = rk4_step(&mut f, ts, &self.state, h);
+            self.trig = Trig::new([self.state[0], self.state[1]]);
         }
     }
 }

@@ -68,10 +68,15 @@ impl TaskSpaceServo {
     /// Joint torques for state (q, q̇) and the set-point x_d (m) moving at v_d (m/s) with
     /// acceleration a_d (m/s²); the flag is true when a torque limit clipped the command.
     pub fn torque(&self, q: Vec2, qd: Vec2, x_d: f64, v_d: f64, a_d: f64) -> (Vec2, bool) {
+        self.torque_t(&Trig::new(q), qd, x_d, v_d, a_d)
+    }
+
+    /// [`Self::torque`] from the precomputed trigonometry of q.
+    pub fn torque_t(&self, tr: &Trig, qd: Vec2, x_d: f64, v_d: f64, a_d: f64) -> (Vec2, bool) {
         let arm = &self.arm;
         let kp = self.gains.omega_n * self.gains.omega_n;
         let kd = 2.0 * self.gains.zeta * self.gains.omega_n;
-        let tr = Trig::new(q);
+        let tr = *tr;
         let p = arm.forward_t(&tr);
         let j = arm.jacobian_t(&tr);
         let pd = mul2(&j, qd);

@@ -180,7 +180,8 @@ pub fn simulate<S: Strategy>(
     for k in 0..=steps {
         let t = k as f64 * dt;
         let x = plant_state.x();
-        let f_e = env.force(t, x, plant_state.x_rate());
+        let surface = env.at(t);
+        let f_e = env.force_at(&surface, x, plant_state.x_rate());
         let f_meas = sensor.read(t, f_e);
         let f_r = scenario.reference.at(t);
         let cmd = strategy.step(
@@ -201,8 +202,8 @@ pub fn simulate<S: Strategy>(
             x,
             x_d: f64::from(cmd.x_d),
             x_r: f64::from(cmd.x_r),
-            x_e: env.x_e(t),
-            k_e: env.k_e(t),
+            x_e: surface.x_e,
+            k_e: surface.k_e,
             k_e_hat: f64::from(cmd.k_e_hat),
             x_e_hat: f64::from(cmd.x_e_hat),
             u: f64::from(cmd.u),

@@ -1,10 +1,10 @@
 //! Tests of the two-link arm model: energy conservation under RK4 (which fails if C0 is not
 //! consistent with M0), Jacobian and J̇q̇ against finite differences, inverse kinematics, and the
-//! workspace covering the contact axis.
+//! workspace covering the contact axis, and the rotated trigonometry of the integrator stages.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
-use foaic_sim::arm::{mul2, ArmParams, TwoLinkArm};
+use foaic_sim::arm::{mul2, ArmParams, Trig, TwoLinkArm, SMALL_ANGLE};
 use foaic_sim::integrator::rk4_step;
 
 fn simulate_free(
@@ -147,4 +147,52 @@ fn inverse_kinematics_round_trips_over_the_contact_axis() {
         // Away from both singularities (sin q2 = 0), so the Jacobian stays well conditioned.
         assert!(q[1].sin().abs() > 0.8, "elbow at {} rad for x = {x}", q[1]);
     }
+}
+
+#[test]
+fn rotated_trig_matches_sincos() {
+    // Trig::near rotates by series instead of calling sincos. Its error is rounding only: the
+    // series are exact to half an ulp for |δ| ≤ SMALL_ANGLE and each rotation adds two
+    // multiply-adds, so 4 ulps of 1 (≈ 9e-16) bound every entry; beyond SMALL_ANGLE it must be
+    // Trig::new exactly (the fallback).
+    let tol = 4.0 * f64::EPSILON;
+    let bases = [[-1.9, 1.8], [-0.6, 2.1], [0.3, -1.2], [2.9, 3.1]];
+    let deltas = [
+        0.0,
+        1e-9,
+        -3e-6,
+        1e-4,
+        -2e-3,
+        0.5 * SMALL_ANGLE,
+        SMALL_ANGLE,
+    ];
+    for base in bases {
+        let tb = Trig::new(base);
+        for &d1 in &deltas {
+            for &d2 in &deltas {
+                for (s1, s2) in [(1.0, 1.0), (-1.0, 1.0), (1.0, -1.0)] {
+                    let q = [base[0] + s1 * d1, base[1] + s2 * d2];
+                    let (near, exact) = (tb.near(base, q), Trig::new(q));
+                    let pairs = [
+                        (near.s1, exact.s1),
+                        (near.c1, exact.c1),
+                        (near.s2, exact.s2),
+                        (near.c2, exact.c2),
+                        (near.s12, exact.s12),
+                        (near.c12, exact.c12),
+                    ];
+                    for (a, b) in pairs {
+                        assert!((a - b).abs() <= tol, "q {q:?} from {base:?}: {a} vs {b}");
+                    }
+                }
+            }
+        }
+        let far = [base[0] + 2.0 * SMALL_ANGLE, base[1]];
+        assert_eq!(tb.near(base, far), Trig::new(far));
+    }
+    // At δ = 0 the stage-1 trigonometry is bit for bit the sub-step's own.
+    assert_eq!(
+        Trig::new([0.4, 1.9]).near([0.4, 1.9], [0.4, 1.9]),
+        Trig::new([0.4, 1.9])
+    );
 }
