@@ -47,7 +47,7 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
     // (t, f_e, f_r) triples; the shortest slice sets the length. Every pass below re-walks the
     // slices: no copies of a 25 000-sample run are made.
     let samples = || t.iter().zip(f_e).zip(f_r).map(|((&t, &e), &r)| (t, e, r));
-    let (Some(first), Some(last)) = (samples().next(), samples().last()) else {
+    let (Some(first), Some(last)) = (samples().next(), samples().next_back()) else {
         return Metrics::diverged();
     };
     if samples().any(|s| !s.1.is_finite()) {
@@ -61,9 +61,9 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
 
     // The last sample outside the band, then the time of the sample after it.
     let outside = |&(_, e, r): &(f64, f64, f64)| (e - r).abs() > SETTLING_BAND * r.abs();
-    let settling_time_s = match samples().enumerate().filter(|(_, s)| outside(s)).last() {
+    let settling_time_s = match samples().rposition(|s| outside(&s)) {
         None => first.0,
-        Some((i, _)) => samples().nth(i + 1).map_or(f64::NAN, |s| s.0),
+        Some(i) => samples().nth(i + 1).map_or(f64::NAN, |s| s.0),
     };
 
     let ss_from = last.0 - STEADY_STATE_FRACTION * (last.0 - first.0);
