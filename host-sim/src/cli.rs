@@ -159,6 +159,10 @@ pub enum Command {
         /// Overshoot bound, % (negative: none).
         #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
         max_overshoot: f64,
+        /// Which overshoot --max-overshoot bounds: the contact transient before the error window
+        /// (contact, the paper's meaning) or the peak excess anywhere in the run (run).
+        #[arg(long, value_enum, default_value = "contact")]
+        overshoot_scope: crate::tune::OvershootScope,
         /// Bound on the share of samples with a controller or actuator limit active, %.
         #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
         max_saturation: f64,
@@ -212,6 +216,7 @@ pub enum ScenarioAction {
 pub fn print_metrics(m: &Metrics) {
     let rows = [
         ("overshoot", m.overshoot_pct, "%"),
+        ("contact overshoot", m.contact_overshoot_pct, "%"),
         ("settling time (2 %)", m.settling_time_s, "s"),
         ("steady-state error", m.steady_state_error, "N"),
         ("MAE (eq. 45)", m.mae, "N"),
@@ -349,6 +354,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             aggregate,
             normalize,
             max_overshoot,
+            overshoot_scope,
             max_saturation,
             ke_range,
             ke_samples,
@@ -365,6 +371,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             aggregate,
             normalize,
             max_overshoot,
+            overshoot_scope,
             max_saturation,
             ke_range,
             ke_samples,

@@ -4,6 +4,12 @@
 //! - **overshoot %** = max over the run of 100·e(t)/|f_r(t)|, floored at 0 (samples with
 //!   f_r = 0 skipped): the peak excess over the desired force, relative to it. With stepped or
 //!   varying f_r it is the worst relative excess anywhere, including after each step.
+//! - **contact overshoot %** = the same maximum over the samples before the error window opens
+//!   (t < t0 of eq. 45's window, 1 s in the paper's scenarios): the overshoot of the contact
+//!   transient, which is what the paper calls overshoot ("AIC and VIC exhibit approximately 30 %
+//!   to 45 % overshoot during interactions with the environment"; FOAIC "virtually eliminates
+//!   overshoot" while its complex-surface MAE is 1.6 % of f_r). Tracking errors inside the
+//!   window are what MAE/RMSE/MSE measure. NaN-free: 0 when the window opens at t = 0.
 //! - **settling time** = the time after which |e(t)| ≤ 2 % of |f_r(t)| holds to the end of the run
 //!   (the last entry into the ±2 % band, python-control's `step_info` convention), measured from
 //!   t = 0; NaN if the last sample is outside the band.
@@ -18,8 +24,10 @@
 /// The metrics of one run (see the module documentation for the definitions).
 #[derive(Debug, Clone, Copy, PartialEq, Default, serde::Serialize)]
 pub struct Metrics {
-    /// Peak relative excess of f_e over f_r, %.
+    /// Peak relative excess of f_e over f_r anywhere in the run, %.
     pub overshoot_pct: f64,
+    /// Peak relative excess of f_e over f_r before the error window (the contact transient), %.
+    pub contact_overshoot_pct: f64,
     /// Last entry into the ±2 % band, s (NaN: not settled).
     pub settling_time_s: f64,
     /// Mean f_e − f_r over the last 10 % of the run, N.
@@ -54,9 +62,15 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
         return Metrics::diverged();
     }
 
+    let excess = |(_, e, r): (f64, f64, f64)| 100.0 * (e - r) / r.abs();
     let overshoot_pct = samples()
         .filter(|s| s.2 != 0.0)
-        .map(|(_, e, r)| 100.0 * (e - r) / r.abs())
+        .map(excess)
+        .fold(0.0_f64, f64::max);
+    let contact_overshoot_pct = samples()
+        .take_while(|s| s.0 < window[0])
+        .filter(|s| s.2 != 0.0)
+        .map(excess)
         .fold(0.0_f64, f64::max);
 
     // The last sample outside the band, then the time of the sample after it.
@@ -83,6 +97,7 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
 
     Metrics {
         overshoot_pct,
+        contact_overshoot_pct,
         settling_time_s,
         steady_state_error,
         mae,
@@ -98,6 +113,7 @@ impl Metrics {
     const fn diverged() -> Self {
         Self {
             overshoot_pct: f64::NAN,
+            contact_overshoot_pct: f64::NAN,
             settling_time_s: f64::NAN,
             steady_state_error: f64::NAN,
             mae: f64::NAN,

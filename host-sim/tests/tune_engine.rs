@@ -10,8 +10,8 @@ use foaic::strategy::Foaic;
 use foaic::{Sample, Strategy};
 use foaic_sim::tune::objective::itae;
 use foaic_sim::tune::{
-    tune, Aggregate, Constraints, Evaluate, Gains, Objective, Outcome, SearchBox, Settings,
-    Violation,
+    tune, Aggregate, Constraints, Evaluate, Gains, Objective, Outcome, OvershootScope, SearchBox,
+    Settings, Violation,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -36,6 +36,7 @@ fn run_inline(g: &Gains, k_e: f64) -> Outcome {
             mse: f64::NAN,
             itae: f64::NAN,
             overshoot_pct: f64::NAN,
+            contact_overshoot_pct: f64::NAN,
             saturated_fraction: 1.0,
         };
     };
@@ -70,11 +71,18 @@ fn run_inline(g: &Gains, k_e: f64) -> Outcome {
         .collect();
     let mse = win.iter().sum::<f64>() / win.len() as f64;
     let overshoot_pct = es.iter().map(|e| 100.0 * e / f_r).fold(0.0, f64::max);
+    let contact_overshoot_pct = ts
+        .iter()
+        .zip(&es)
+        .take_while(|(t, _)| **t < WINDOW[0])
+        .map(|(_, e)| 100.0 * e / f_r)
+        .fold(0.0, f64::max);
     let saturated_fraction = saturated as f64 / ts.len() as f64;
     Outcome {
         mse,
         itae: itae(&ts, &es),
         overshoot_pct,
+        contact_overshoot_pct,
         saturated_fraction,
     }
 }
@@ -139,6 +147,8 @@ fn small_budget() -> Settings {
         polish_iterations: 10,
         constraints: Constraints {
             max_overshoot_pct: Some(5.0),
+            // The whole run: the assertions below bound the peak excess anywhere.
+            overshoot_scope: OvershootScope::Run,
             ..Constraints::default()
         },
         ..Settings::default()
@@ -241,7 +251,12 @@ fn robust_mode_worst_case_covers_every_stiffness() {
 
 #[test]
 fn violations_order_the_penalties() {
-    let o = Violation::Overshoot { pct: 1.5, max: 1.0 }.cost();
+    let o = Violation::Overshoot {
+        pct: 1.5,
+        max: 1.0,
+        scope: OvershootScope::Contact,
+    }
+    .cost();
     let s = Violation::Saturated {
         fraction: 0.5,
         max: 0.01,
@@ -256,6 +271,7 @@ fn violations_order_the_penalties() {
     assert!(1.0 < o && o < s && s < d && d < u);
     let c = Constraints::default();
     assert_eq!(c.max_overshoot_pct, Some(1.0));
+    assert_eq!(c.overshoot_scope, OvershootScope::Contact);
 }
 
 #[test]

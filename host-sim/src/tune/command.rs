@@ -32,6 +32,8 @@ pub struct TuneOptions {
     pub normalize: Normalization,
     /// Overshoot bound, % (negative: none).
     pub max_overshoot: f64,
+    /// Which overshoot the bound applies to.
+    pub overshoot_scope: crate::tune::OvershootScope,
     /// Share of samples with a limit active, % (negative: none).
     pub max_saturation: f64,
     /// Stiffness range (robust mode), N/m.
@@ -59,7 +61,7 @@ pub fn comparison_table(r: &TuneReport, objective: Objective) -> String {
     let mut s = String::new();
     let _ = writeln!(
         s,
-        "| case | hand-tuned MSE | tuned MSE | MSE change | hand-tuned ITAE | tuned ITAE | hand-tuned overshoot | tuned overshoot | tuned limits active | tuned {objective} / normalizer | hand-tuned verdict | tuned verdict |"
+        "| case | hand-tuned MSE | tuned MSE | MSE change | hand-tuned ITAE | tuned ITAE | hand-tuned overshoot, contact / run | tuned overshoot, contact / run | tuned limits active | tuned {objective} / normalizer | hand-tuned verdict | tuned verdict |"
     );
     let _ = writeln!(s, "|---|---|---|---|---|---|---|---|---|---|---|---|");
     for (c, norm) in r.cases.iter().zip(&r.normalizers) {
@@ -68,14 +70,16 @@ pub fn comparison_table(r: &TuneReport, objective: Objective) -> String {
         };
         let _ = writeln!(
             s,
-            "| {} | {:.4e} | {:.4e} | {:+.1} % | {:.4e} | {:.4e} | {:.3} % | {:.3} % | {:.2} % | {:.3} | {} | {} |",
+            "| {} | {:.4e} | {:.4e} | {:+.1} % | {:.4e} | {:.4e} | {:.3} / {:.3} % | {:.3} / {:.3} % | {:.2} % | {:.3} | {} | {} |",
             c.name,
             c.baseline.mse,
             c.tuned.mse,
             100.0 * (c.tuned.mse / c.baseline.mse - 1.0),
             c.baseline.itae,
             c.tuned.itae,
+            c.baseline.contact_overshoot_pct,
             c.baseline.overshoot_pct,
+            c.tuned.contact_overshoot_pct,
             c.tuned.overshoot_pct,
             100.0 * c.tuned.saturated_fraction,
             objective.of(&c.tuned) / norm,
@@ -113,6 +117,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
     let bound = |v: f64| (v >= 0.0).then_some(v);
     let mut constraints = Constraints {
         max_overshoot_pct: bound(o.max_overshoot),
+        overshoot_scope: o.overshoot_scope,
         max_saturated_fraction: bound(o.max_saturation).map(|p| p / 100.0),
         ..Constraints::default()
     };
@@ -133,12 +138,13 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
     let n_cases = cases.cases.len();
     outln!(
         "tuning kp, ki, kd, lambda, mu for {} case(s) on the {} plant: objective {}, {} over cases, \
-         overshoot <= {}, limits active <= {}; swarm {} x {} generations + {} Nelder-Mead iterations, \
+         {} overshoot <= {}, limits active <= {}; swarm {} x {} generations + {} Nelder-Mead iterations, \
          {} threads",
         n_cases,
         o.plant.name(),
         o.objective,
         o.aggregate,
+        o.overshoot_scope.name(),
         settings.constraints.max_overshoot_pct.map_or("any".into(), |v| format!("{v} %")),
         settings.constraints.max_saturated_fraction.map_or("any".into(), |v| format!("{} %", 100.0 * v)),
         o.particles,

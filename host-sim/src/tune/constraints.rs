@@ -4,7 +4,8 @@
 //! share of the samples (the run left the unsaturated regime the gains are meant for; a few
 //! samples are tolerated because the paper's own gains hit the impedance velocity bound for a
 //! few milliseconds at first contact, through the derivative's response to the force step);
-//! the overshoot exceeded the bound.
+//! the overshoot exceeded the bound (by default the contact transient's, before the error window:
+//! the paper's meaning; `OvershootScope::Run` bounds the peak excess anywhere in the run).
 //!
 //! An unacceptable gain set costs [`INFEASIBLE`] × (1 + severity), far above any acceptable
 //! cost (an acceptable cost is the normalized score, about 1 for the paper's gains), and ordered
@@ -25,6 +26,8 @@ pub const INFEASIBLE: f64 = 1e3;
 pub struct Constraints {
     /// Largest acceptable overshoot, % (`None`: no bound).
     pub max_overshoot_pct: Option<f64>,
+    /// Which overshoot the bound applies to.
+    pub overshoot_scope: OvershootScope,
     /// Largest acceptable share (0–1) of samples with a controller or actuator limit active
     /// (`None`: no bound).
     pub max_saturated_fraction: Option<f64>,
@@ -33,12 +36,13 @@ pub struct Constraints {
 }
 
 impl Default for Constraints {
-    /// Overshoot ≤ 1 % (the goal of issue 10); limits active in at most 1 % of the samples
+    /// Contact overshoot ≤ 1 % (the goal of issue 10); limits active in at most 1 % of the samples
     /// (50 ms of a 5 s run: an order of magnitude more than the paper's gains need at contact);
     /// no extra stiffnesses.
     fn default() -> Self {
         Self {
             max_overshoot_pct: Some(1.0),
+            overshoot_scope: OvershootScope::Contact,
             max_saturated_fraction: Some(0.01),
             stability_stiffness: Vec::new(),
         }
@@ -50,6 +54,34 @@ impl Constraints {
     pub fn with_stability_range(mut self, range: StiffnessRange) -> Self {
         self.stability_stiffness.extend(range.samples(8));
         self
+    }
+}
+
+/// Where the overshoot bound applies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum OvershootScope {
+    /// The contact transient, before the error window opens (the paper's "overshoot during
+    /// contact"; [`crate::metrics`]' contact overshoot).
+    Contact,
+    /// Anywhere in the run: also bounds every tracking peak on a moving surface.
+    Run,
+}
+
+impl OvershootScope {
+    /// The CLI name.
+    pub const fn name(self) -> &'static str {
+        match self {
+            Self::Contact => "contact",
+            Self::Run => "run",
+        }
+    }
+
+    /// The overshoot of `o` this scope bounds, %.
+    pub fn of(self, o: &Outcome) -> f64 {
+        match self {
+            Self::Contact => o.contact_overshoot_pct,
+            Self::Run => o.overshoot_pct,
+        }
     }
 }
 
@@ -81,6 +113,8 @@ pub enum Violation {
         pct: f64,
         /// Bound, %.
         max: f64,
+        /// Which overshoot.
+        scope: OvershootScope,
     },
 }
 
@@ -88,7 +122,7 @@ impl Violation {
     /// The cost of a gain set rejected for this reason.
     pub fn cost(&self) -> f64 {
         let severity = match self {
-            Self::Overshoot { pct, max } => ((pct - max) / 100.0).clamp(0.0, 1.0),
+            Self::Overshoot { pct, max, .. } => ((pct - max) / 100.0).clamp(0.0, 1.0),
             Self::Saturated { .. } => 1.5,
             Self::Diverged => 2.5,
             Self::Unchecked(_) => 3.5,
@@ -113,8 +147,12 @@ impl fmt::Display for Violation {
                 100.0 * fraction,
                 100.0 * max
             ),
-            Self::Overshoot { pct, max } => {
-                write!(f, "overshoot {pct:.3} % above the bound {max} %")
+            Self::Overshoot { pct, max, scope } => {
+                let what = match scope {
+                    OvershootScope::Contact => "contact overshoot",
+                    OvershootScope::Run => "overshoot (anywhere in the run)",
+                };
+                write!(f, "{what} {pct:.3} % above the bound {max} %")
             }
         }
     }
@@ -154,10 +192,12 @@ pub fn run_violation(o: &Outcome, c: &Constraints) -> Option<Violation> {
             });
         }
     }
+    let pct = c.overshoot_scope.of(o);
     match c.max_overshoot_pct {
-        Some(max) if o.overshoot_pct > max => Some(Violation::Overshoot {
-            pct: o.overshoot_pct,
+        Some(max) if pct > max => Some(Violation::Overshoot {
+            pct,
             max,
+            scope: c.overshoot_scope,
         }),
         _ => None,
     }

@@ -16,7 +16,7 @@ pub mod objective;
 pub mod search;
 pub mod simulated;
 
-pub use constraints::{Constraints, Violation};
+pub use constraints::{Constraints, OvershootScope, Violation};
 pub use gains::{Gains, SearchBox};
 pub use objective::{Aggregate, Objective, Outcome};
 pub use search::{tune, CaseResult, Evaluate, Normalization, Settings, TuneReport};

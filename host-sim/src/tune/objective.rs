@@ -110,8 +110,11 @@ pub struct Outcome {
     pub mse: f64,
     /// ∫ t |f_e − f_r| dt over the run, N·s².
     pub itae: f64,
-    /// Peak relative excess of f_e over f_r, % (the simulator's metric).
+    /// Peak relative excess of f_e over f_r anywhere in the run, % (the simulator's metric).
     pub overshoot_pct: f64,
+    /// The same before the error window opens: the contact transient's overshoot, %
+    /// ([`crate::metrics`]).
+    pub contact_overshoot_pct: f64,
     /// Share of the samples (0–1) in which a controller bound (impedance displacement or
     /// velocity, FOPID output, estimator projection) or an actuator (joint torque) limit was
     /// active.
@@ -121,7 +124,10 @@ pub struct Outcome {
 impl Outcome {
     /// True if a score is NaN or infinite: the run diverged.
     pub fn diverged(&self) -> bool {
-        !(self.mse.is_finite() && self.itae.is_finite() && self.overshoot_pct.is_finite())
+        !(self.mse.is_finite()
+            && self.itae.is_finite()
+            && self.overshoot_pct.is_finite()
+            && self.contact_overshoot_pct.is_finite())
             || self.saturated_fraction.is_nan()
     }
 }

@@ -98,6 +98,7 @@ pub fn outcome(trace: &Trace) -> Outcome {
         mse: m.mse,
         itae: itae(&t, &e),
         overshoot_pct: m.overshoot_pct,
+        contact_overshoot_pct: m.contact_overshoot_pct,
         saturated_fraction: saturated as f64 / trace.rows.len().max(1) as f64,
     }
 }
