@@ -74,7 +74,10 @@ pub type Vec2 = [f64; 2];
 pub type Mat2 = [[f64; 2]; 2];
 
 /// Solves `a · x = b` for a 2×2 matrix by Cramer's rule; `None` if `a` is singular
-/// (|det| below 1e-12 of the squared matrix norm).
+/// (|det| below 1e-12 of the squared matrix norm). The reciprocal of the determinant is taken
+/// first and multiplied in: in the integrator `a` (the inertia matrix) is known long before `b`
+/// (the torques, after the contact force), so the division leaves the dependency chain (one
+/// more rounding than dividing each entry: ≤ 1 ulp).
 #[inline(always)]
 pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
     let [[a11, a12], [a21, a22]] = *a;
@@ -83,9 +86,10 @@ pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
     if !det.is_finite() || det.abs() <= 1e-12 * scale * scale {
         return None;
     }
+    let inv = 1.0 / det;
     Some([
-        (b[0] * a22 - a12 * b[1]) / det,
-        (a11 * b[1] - b[0] * a21) / det,
+        (b[0] * a22 - a12 * b[1]) * inv,
+        (a11 * b[1] - b[0] * a21) * inv,
     ])
 }
 
@@ -166,15 +170,20 @@ impl Trig {
 }
 
 /// Largest joint increment, rad, that [`Trig::near`] rotates by series instead of calling
-/// `sincos`: at 1e-2 the first omitted terms, δ⁹/9! and δ⁸/8!, are 3e-24 and 2.5e-21, below
-/// half an ulp of sin δ and cos δ.
+/// `sincos`: at 1e-2 the first omitted terms of the long series, δ⁹/9! and δ⁸/8!, are 3e-24 and
+/// 2.5e-21, below half an ulp of sin δ and cos δ.
 pub const SMALL_ANGLE: f64 = 1e-2;
 
-/// sin δ and cos δ for |δ| ≤ [`SMALL_ANGLE`] by their Taylor series through δ⁷ and δ⁶, in
-/// Horner form with multiplications by the rounded reciprocals (a division's latency is about
-/// three multiplications', and these terms sit on the integrator's dependency chain; the
-/// rounding of 1/6 etc. changes the result by less than an ulp, as the correction terms are
-/// below δ²/2 ≤ 5e-5).
+/// Below this |δ| (rad) the short series suffice: the first omitted terms, δ⁵/120 relative to
+/// δ⁴/120 ≤ 8.4e-19 of sin δ and δ⁶/720 ≤ 1.4e-27 of cos δ, are below half an ulp. The RK4
+/// stages of one servo sub-step (h = 50 µs) move the joints by about 1e-4 rad at 2 rad/s.
+const TINY_ANGLE: f64 = 1e-4;
+
+/// sin δ and cos δ for |δ| ≤ [`SMALL_ANGLE`] by their Taylor series (through δ³ and δ⁴ below
+/// [`TINY_ANGLE`], through δ⁷ and δ⁶ above), in Horner form with multiplications by the rounded
+/// reciprocals: a division's latency is about three multiplications', and these terms sit on
+/// the integrator's dependency chain; rounding 1/6 etc. changes the result by less than an ulp,
+/// as the correction terms are below δ²/2 ≤ 5e-5.
 fn small_sin_cos(d: f64) -> (f64, f64) {
     const S3: f64 = 1.0 / 6.0;
     const S5: f64 = 1.0 / 20.0;
@@ -183,6 +192,9 @@ fn small_sin_cos(d: f64) -> (f64, f64) {
     const C4: f64 = 1.0 / 12.0;
     const C6: f64 = 1.0 / 30.0;
     let d2 = d * d;
+    if d.abs() <= TINY_ANGLE {
+        return (d * (1.0 - d2 * S3), 1.0 - d2 * C2 * (1.0 - d2 * C4));
+    }
     let s = d * (1.0 - d2 * S3 * (1.0 - d2 * S5 * (1.0 - d2 * S7)));
     let c = 1.0 - d2 * C2 * (1.0 - d2 * C4 * (1.0 - d2 * C6));
     (s, c)
