@@ -189,12 +189,16 @@ impl ForceSensor {
 
     /// The reading at sample time `t` for the true force `f_true`, N (may be NaN under a fault).
     pub fn read(&mut self, t: f64, f_true: f64) -> f64 {
-        self.history.push_back(f_true);
-        while self.history.len() > self.delay_samples + 1 {
-            self.history.pop_front();
-        }
         // Before `delay` has elapsed the oldest available value (the initial force) is returned.
-        let delayed = self.history.front().copied().unwrap_or(f_true);
+        let delayed = if self.delay_samples == 0 {
+            f_true
+        } else {
+            self.history.push_back(f_true);
+            while self.history.len() > self.delay_samples + 1 {
+                self.history.pop_front();
+            }
+            self.history.front().copied().unwrap_or(f_true)
+        };
         let dropped = self.config.dropout_probability > 0.0
             && rand_distr::Bernoulli::new(self.config.dropout_probability)
                 .map(|b| b.sample(&mut self.rng))
