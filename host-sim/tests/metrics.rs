@@ -39,38 +39,24 @@ fn contact_overshoot_counts_only_the_samples_before_the_error_window() {
     let dt = 1e-3;
     let t = time(dt, 2.0);
     let f_r = vec![10.0; t.len()];
-    // A 4 N bump at t = 0.3 s (the contact transient) and a 1 N bump at t = 1.5 s (a tracking
-    // peak inside the window [1, 2] s): contact overshoot 40 %, overshoot anywhere 40 %; with
-    // the bumps swapped in size, 10 % and 40 %.
-    let bump = |t: f64, at: f64, h: f64| h * (1.0 - ((t - at).abs() / 0.05)).max(0.0);
-    let f_e: Vec<f64> = t
-        .iter()
-        .map(|&t| 10.0 + bump(t, 0.3, 4.0) + bump(t, 1.5, 1.0))
-        .collect();
-    let m = compute(&t, &f_e, &f_r, [1.0, 2.0]);
+    // f_r = 10 N plus a bump of `early` N at t = 0.3 s (the contact transient) and one of
+    // `late` N at t = 1.5 s (a tracking peak inside the window [1, 2] s).
+    let run = |early: f64, late: f64, window: [f64; 2]| {
+        let bump = |t: f64, at: f64, h: f64| h * (1.0 - ((t - at).abs() / 0.05)).max(0.0);
+        let f_e: Vec<f64> = t
+            .iter()
+            .map(|&t| 10.0 + bump(t, 0.3, early) + bump(t, 1.5, late))
+            .collect();
+        let m = compute(&t, &f_e, &f_r, window);
+        (m.contact_overshoot_pct, m.overshoot_pct)
+    };
     // Both apexes fall on samples: only rounding separates them from the exact values.
-    assert!(
-        (m.contact_overshoot_pct - 40.0).abs() < 1e-9,
-        "{}",
-        m.contact_overshoot_pct
-    );
-    assert!((m.overshoot_pct - 40.0).abs() < 1e-9);
-    let f_e: Vec<f64> = t
-        .iter()
-        .map(|&t| 10.0 + bump(t, 0.3, 1.0) + bump(t, 1.5, 4.0))
-        .collect();
-    let m = compute(&t, &f_e, &f_r, [1.0, 2.0]);
-    assert!(
-        (m.contact_overshoot_pct - 10.0).abs() < 1e-9,
-        "{}",
-        m.contact_overshoot_pct
-    );
-    assert!((m.overshoot_pct - 40.0).abs() < 1e-9);
+    let close =
+        |(a, b): (f64, f64), (x, y): (f64, f64)| (a - x).abs() < 1e-9 && (b - y).abs() < 1e-9;
+    assert!(close(run(4.0, 1.0, [1.0, 2.0]), (40.0, 40.0)));
+    assert!(close(run(1.0, 4.0, [1.0, 2.0]), (10.0, 40.0)));
     // A window opening at t = 0 leaves no transient: 0, not NaN.
-    assert_eq!(
-        compute(&t, &f_e, &f_r, [0.0, 2.0]).contact_overshoot_pct,
-        0.0
-    );
+    assert_eq!(run(1.0, 4.0, [0.0, 2.0]).0, 0.0);
 }
 
 #[test]
