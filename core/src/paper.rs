@@ -176,7 +176,9 @@ pub fn guard() -> GuardConfig {
 }
 
 /// The FOAIC loop of `surface` against a surface of stiffness `k_e` (N/m), as the stability
-/// checks of eqs. 40–43 take it: the paper's impedance (m, b, k) and that surface's FOPID gains.
+/// checks of eqs. 40–43 take it: the paper's impedance (m, b, k), that surface's FOPID gains and
+/// the derivative roll-off of [`fopid`] ([`FOAIC_DERIVATIVE_ROLLOFF`]; set
+/// `derivative_rolloff: None` for the paper's bare derivative).
 pub fn loop_parameters(surface: PaperSurface, k_e: f64) -> LoopParameters {
     let imp = impedance();
     let (kp, ki, kd, lambda, mu) = fopid_gains(surface);
@@ -190,5 +192,6 @@ pub fn loop_parameters(surface: PaperSurface, k_e: f64) -> LoopParameters {
         kd: kd.into(),
         lambda: lambda.into(),
         mu: mu.into(),
+        derivative_rolloff: Some(FOAIC_DERIVATIVE_ROLLOFF.into()),
     }
 }

@@ -113,6 +113,8 @@ fn routh_hurwitz_verdict_matches_the_integer_order_loop() {
         kd: 0.0,
         lambda: 1.0,
         mu: 1.0,
+        // kd = 0 below: the roll-off of the simulated preset acts on a zero derivative term.
+        derivative_rolloff: None,
     };
     let (kp, kd) = (0.05, 0.0);
     let ki_crit = (base.b + kd * base.k_e) * (base.k + kp * base.k_e) / (base.m * base.k_e);
