@@ -6,9 +6,66 @@ use foaic::stability::{matignon, routh_hurwitz, LoopParameters};
 use foaic_sim::stability::map::parse_axes;
 use foaic_sim::stability::{check_range, critical_ki, MapAxis, StabilityMap, StiffnessRange};
 
-/// The paper's plane loop (Section 5.2.2) at k_e = 5000 N/m.
+/// The paper's plane loop (Section 5.2.2) at k_e = 5000 N/m, bare derivative (eq. 40–43).
 fn plane() -> LoopParameters {
+    LoopParameters {
+        derivative_rolloff: None,
+        ..plane_rolled_off()
+    }
+}
+
+/// The same with the simulator's default derivative roll-off (100 rad/s).
+fn plane_rolled_off() -> LoopParameters {
     foaic::paper::loop_parameters(foaic::paper::PaperSurface::Plane, 5000.0)
+}
+
+/// The smallest ki at which Routh–Hurwitz says unstable, by bisection on [lo, hi], 1e-12
+/// relative.
+fn routh_hurwitz_boundary(p: &LoopParameters, (mut lo, mut hi): (f64, f64)) -> f64 {
+    let stable = |ki: f64| routh_hurwitz(&LoopParameters { ki, ..*p }).unwrap().stable;
+    assert!(stable(lo) && !stable(hi));
+    while hi / lo - 1.0 > 1e-12 {
+        let mid = (lo * hi).sqrt();
+        if stable(mid) {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
+}
+
+#[test]
+fn integer_order_boundary_with_the_rolloff_is_the_quartics() {
+    // λ = μ = 1, derivative rolled off at 100 rad/s: the D-decomposition's ki must be where the
+    // quartic's Routh–Hurwitz conditions fail, for the paper's plane gains and for kp = 10,
+    // kd = 0.05, at both ends of the paper's stiffness range.
+    for (kp, kd) in [(0.85, 0.3), (10.0, 0.05)] {
+        for k_e in [2000.0, 50_000.0] {
+            let p = LoopParameters {
+                lambda: 1.0,
+                mu: 1.0,
+                kp,
+                kd,
+                k_e,
+                ..plane_rolled_off()
+            };
+            let c = critical_ki(&p).expect("a boundary exists");
+            let ki_rh = routh_hurwitz_boundary(&p, (1.0, 1e9));
+            let bare = critical_ki(&LoopParameters {
+                derivative_rolloff: None,
+                ..p
+            })
+            .unwrap();
+            println!(
+                "kp {kp} kd {kd} ke {k_e}: rolled off ki_c = {:.1} at {:.1} rad/s (quartic {ki_rh:.1}); bare {:.1} at {:.1} rad/s",
+                c.ki, c.omega, bare.ki, bare.omega
+            );
+            // 1e-8: the ω bisection stops at 1e-12 relative width, the ki one at 1e-12; ki
+            // depends on ω with a relative sensitivity of order 1 to 10 here.
+            assert!((c.ki / ki_rh - 1.0).abs() < 1e-8, "{c:?} vs {ki_rh}");
+        }
+    }
 }
 
 #[test]
@@ -40,7 +97,10 @@ fn fractional_boundary_agrees_with_matignon_for_all_four_paper_sets() {
         (0.9, 0.23, 0.25, 0.8, 0.8),
         (0.96, 0.3, 0.3, 0.6, 0.8),
     ] {
-        for k_e in [2000.0, 5000.0, 50_000.0] {
+        for (k_e, derivative_rolloff) in [2000.0, 5000.0, 50_000.0]
+            .into_iter()
+            .flat_map(|k| [(k, None), (k, Some(100.0))])
+        {
             let p = LoopParameters {
                 kp,
                 ki,
@@ -48,6 +108,7 @@ fn fractional_boundary_agrees_with_matignon_for_all_four_paper_sets() {
                 lambda,
                 mu,
                 k_e,
+                derivative_rolloff,
                 ..plane()
             };
             let c = critical_ki(&p).expect("a boundary exists");
@@ -64,7 +125,7 @@ fn fractional_boundary_agrees_with_matignon_for_all_four_paper_sets() {
             })
             .unwrap();
             println!(
-                "kp {kp} lambda {lambda} mu {mu} ke {k_e}: ki_c = {:.1} at {:.1} rad/s; margins {:+.2e} / {:+.2e}",
+                "kp {kp} lambda {lambda} mu {mu} ke {k_e} roll-off {derivative_rolloff:?}: ki_c = {:.1} at {:.1} rad/s; margins {:+.2e} / {:+.2e}",
                 c.ki, c.omega, below.margin, above.margin
             );
             assert!(below.stable && !above.stable, "{p:?}: {c:?}");
@@ -100,6 +161,45 @@ fn exact_worst_case_of_eq_43_lies_at_the_vertex_inside_the_range() {
 }
 
 #[test]
+fn rolled_off_worst_case_matches_a_dense_scan() {
+    // With the roll-off the worst case of Routh–Hurwitz over k_e is scanned and refined; a
+    // brute-force scan 50× denser must not find a smaller relative margin (beyond 1e-6 of it: the
+    // dense scan's own resolution is 0.016 % in k_e, near a smooth minimum a change of ~1e-8).
+    let base = LoopParameters {
+        lambda: 1.0,
+        mu: 1.0,
+        ..plane_rolled_off()
+    };
+    // From 100 N/m: the minimum then lies inside the range (at ~300 N/m, near the bare
+    // derivative's vertex sqrt(b k / (kd kp)) = 307 N/m), not at an end.
+    let range = StiffnessRange::new(100.0, 50_000.0).unwrap();
+    for ki in [10.0, 1e4, 6e4] {
+        let p = LoopParameters { ki, ..base };
+        let r = check_range(&p, range, 5).unwrap();
+        let worst = r.routh_hurwitz_worst.routh_hurwitz_relative;
+        let dense = range
+            .samples(20_000)
+            .into_iter()
+            .map(|k_e| {
+                let q = LoopParameters { k_e, ..p };
+                let [_, a1, a2, _, _] = foaic::stability::integer_order_polynomial(&q).unwrap();
+                routh_hurwitz(&q).unwrap().margin / (a2 * a1)
+            })
+            .fold(f64::INFINITY, f64::min);
+        println!(
+            "ki {ki}: worst {worst:.9} at {:.1} N/m, dense {dense:.9}",
+            r.routh_hurwitz_worst.k_e
+        );
+        assert!(worst <= dense + 1e-6, "{worst} vs {dense}");
+        // 1e-12: the samples' k_e carry exp/ln round-off (1999.9999999999998 for 2000).
+        assert!(r
+            .samples
+            .iter()
+            .all(|s| s.routh_hurwitz_relative >= worst - 1e-12));
+    }
+}
+
+#[test]
 fn stiffness_range_parses_and_samples_in_log_scale() {
     let r: StiffnessRange = "2000:50000".parse().unwrap();
     let s = r.samples(3);
@@ -117,7 +217,12 @@ fn stiffness_range_parses_and_samples_in_log_scale() {
 
 #[test]
 fn kp_ki_map_boundary_matches_the_d_decomposition() {
-    let base = plane();
+    for base in [plane(), plane_rolled_off()] {
+        kp_ki_map_boundary_matches(base);
+    }
+}
+
+fn kp_ki_map_boundary_matches(base: LoopParameters) {
     let xs = MapAxis::Kp.grid((0.1, 10.0), 5);
     let ys = MapAxis::Ki.grid((1.0, 1e6), 61);
     let map = StabilityMap::compute(

@@ -5,7 +5,11 @@
 //! excites it.
 //!
 //! Two boundaries: the integer-order loop (λ = μ = 1, eq. 43) and the paper's plane orders
-//! λ = 0.5, μ = 0.8 (Matignon: ki_c ≈ 4.6e4 at 4.4e3 rad/s, above the paper's Oustaloup band).
+//! λ = 0.5, μ = 0.8 (Matignon: ki_c ≈ 4.6e4 at 4.4e3 rad/s, above the paper's Oustaloup band),
+//! each with the paper's bare derivative and with the derivative rolled off at 100 rad/s (the
+//! simulator's default), where the checks model the roll-off: it moves the boundary by more than
+//! the factor 2 the tests step either side of it (integer loop: 1.04e4 → 6.4e4; fractional loop:
+//! 4.6e4 → 8.0e3), so each rolled-off test has a point where the bare model's verdict is wrong.
 //! Both run at T = 20 µs with ω_h = 3e4 rad/s, where the Oustaloup operators still follow s^±α
 //! at the crossing frequencies; the paper's band would hide the boundary (see the first test).
 
@@ -16,13 +20,13 @@ use foaic_sim::plant::PlantKind;
 use foaic_sim::scenario::Scenario;
 use foaic_sim::stability::critical_ki;
 use foaic_sim::tune::simulated::run_foaic;
-use foaic_sim::tune::Gains;
+use foaic_sim::tune::{Gains, LoopModel};
 
 /// A plane at x_e = 0.3 m, k_e = 5000 N/m, with the estimates initialized at the truth so that
 /// x_r(0) = x_e + f_r/k_e puts the tool in contact at equilibrium (f_e = f_r = 12 N); f_r steps
-/// to 13 N at 0.05 s. Guard off (its force-jump test is a nonlinearity); no derivative roll-off
-/// (the simulator's default FOAIC rolls kd s^μ off at 100 rad/s, which eq. 40 does not model).
-fn scenario(sample_period: f64, omega_h: f64, duration: f64) -> Scenario {
+/// to 13 N at 0.05 s. Guard off (its force-jump test is a nonlinearity). `rolloff`: the TOML
+/// value of `derivative_rolloff` (`"none"`: the paper's bare kd s^μ, or a corner in rad/s).
+fn scenario(sample_period: f64, omega_h: f64, duration: f64, rolloff: &str) -> Scenario {
     let text = format!(
         r#"
 name = "stability-probe"
@@ -48,7 +52,7 @@ eta1 = 75.0
 eta2 = 13.0
 omega_b = 1e-3
 omega_h = {omega_h}
-derivative_rolloff = "none"
+derivative_rolloff = {rolloff}
 guard = false
 [controller.fopid]
 kp = 0.85
@@ -97,14 +101,15 @@ fn simulated_stable(s: &Scenario, g: &Gains) -> (bool, f64, f64) {
     )
 }
 
+/// The loop the checks analyse for `s`: impedance and derivative roll-off as simulated.
 fn loop_of(s: &Scenario, g: &Gains) -> LoopParameters {
-    let c = &s.file.controller;
-    g.loop_parameters((c.m, c.b, c.k), s.file.surface.stiffness)
+    g.loop_parameters(&LoopModel::of(s), s.file.surface.stiffness)
 }
 
 /// Factor either side of the boundary: 2× keeps the verdicts clear of the boundary's shift by
 /// sampling (one period of transport delay plus ZOH: 1.5 ωT ≈ 0.05 rad at 170 rad/s, 0.13 rad at
-/// 4.4e3 rad/s with T = 20 µs) and by the Oustaloup approximation, both a few percent in ki.
+/// 4.4e3 rad/s with T = 20 µs; 0.03 and 0.06 rad at the rolled-off crossings, 1.0e3 and
+/// 2.1e3 rad/s) and by the Oustaloup approximation, both a few percent in ki.
 const FACTOR: f64 = 2.0;
 
 #[test]
@@ -116,7 +121,7 @@ fn integer_order_loop_agrees_with_eq_43_on_both_sides() {
     // the boundary decays at under 1 1/s even at half the critical ki, so sampling and the
     // Oustaloup ripple shift the simulated boundary by tens of percent (measured: 1.3–1.5×);
     // here the boundary is well damped on both sides (simulated boundary within 1.0–1.25×).
-    let s = scenario(2e-5, 3e4, 0.5);
+    let s = scenario(2e-5, 3e4, 0.5, r#""none""#);
     let base = Gains {
         kp: 10.0,
         ki: 0.1,
@@ -137,7 +142,7 @@ fn integer_order_loop_agrees_with_eq_43_on_both_sides() {
 
 #[test]
 fn fractional_loop_agrees_with_matignon_on_both_sides() {
-    let s = scenario(2e-5, 3e4, 0.3);
+    let s = scenario(2e-5, 3e4, 0.3, r#""none""#);
     let base = Gains {
         kp: 0.85,
         ki: 0.1,
@@ -164,4 +169,81 @@ fn fractional_loop_agrees_with_matignon_on_both_sides() {
     // The paper's own plane gains: stable by Matignon and in simulation.
     let (sim, ..) = simulated_stable(&s, &base);
     assert!(sim && matignon(&loop_of(&s, &base)).unwrap().stable);
+}
+
+/// Both sides of the boundary of a loop whose FOAIC rolls the derivative off at `rolloff`
+/// rad/s, checked by `check` (the criterion that applies to its orders), with the bare-derivative
+/// model's verdict at the same ki printed and returned: `(ki, simulated, bare verdict)`.
+fn rolled_off_both_sides(
+    base: &Gains,
+    rolloff: f64,
+    duration: f64,
+    check: fn(&LoopParameters) -> Result<foaic::stability::Verdict, foaic::ConfigError>,
+) -> Vec<(f64, bool, bool)> {
+    let s = scenario(2e-5, 3e4, duration, &format!("{rolloff:.1}"));
+    let bare = scenario(2e-5, 3e4, duration, r#""none""#);
+    assert_eq!(LoopModel::of(&s).derivative_rolloff, Some(rolloff));
+    let c = critical_ki(&loop_of(&s, base)).unwrap();
+    let cb = critical_ki(&loop_of(&bare, base)).unwrap();
+    println!(
+        "lambda {} mu {}: boundary rolled off at {rolloff} rad/s ki = {:.0} at {:.0} rad/s; bare ki = {:.0} at {:.0} rad/s",
+        base.lambda, base.mu, c.ki, c.omega, cb.ki, cb.omega
+    );
+    let mut out = Vec::new();
+    for (ki, expect) in [(c.ki / FACTOR, true), (c.ki * FACTOR, false)] {
+        let g = Gains { ki, ..*base };
+        let v = check(&loop_of(&s, &g)).unwrap();
+        let vb = check(&loop_of(&bare, &g)).unwrap();
+        let (sim, early, late) = simulated_stable(&s, &g);
+        println!(
+            "  ki = {ki:.0}: rolled-off check {} (margin {:.4e}), bare check {}, simulated {sim} (|e| {early:.3} -> {late:.3e} N)",
+            v.stable, v.margin, vb.stable
+        );
+        assert_eq!(v.stable, expect);
+        assert_eq!(
+            sim, expect,
+            "simulation disagrees with the rolled-off check at ki = {ki}"
+        );
+        out.push((ki, sim, vb.stable));
+    }
+    out
+}
+
+#[test]
+fn integer_order_loop_with_rolloff_agrees_with_the_quartic_on_both_sides() {
+    // The paper's plane kp, kd with λ = μ = 1 and the simulator's default 100 rad/s roll-off:
+    // the quartic's boundary ki = 6.4e4 (at 1.0e3 rad/s) is 6.2× eq. 43's 1.04e4, so at half of it
+    // the bare model says unstable while the rolled-off loop is stable: ignoring the roll-off
+    // fails this test.
+    let base = Gains {
+        kp: 0.85,
+        ki: 0.1,
+        kd: 0.3,
+        lambda: 1.0,
+        mu: 1.0,
+    };
+    let r = rolled_off_both_sides(&base, 100.0, 0.3, routh_hurwitz);
+    assert!(
+        r[0].1 && !r[0].2,
+        "the bare model must disagree below the boundary: {r:?}"
+    );
+}
+
+#[test]
+fn fractional_loop_with_rolloff_agrees_with_matignon_on_both_sides() {
+    // The paper's plane gains (λ = 0.5, μ = 0.8) rolled off at 100 rad/s: Matignon's boundary
+    // ki = 8.0e3 (at 2.1e3 rad/s) is 5.8× below the bare derivative's 4.6e4, so at twice it the
+    // bare model says stable while the rolled-off loop is unstable.
+    let base = Gains {
+        kp: 0.85,
+        ki: 0.1,
+        kd: 0.3,
+        lambda: 0.5,
+        mu: 0.8,
+    };
+    let r = rolled_off_both_sides(&base, 100.0, 0.3, matignon);
+    assert!(
+        !r[1].1 && r[1].2,
+        "the bare model must disagree above the boundary: {r:?}"
+    );
 }

@@ -10,8 +10,8 @@ use foaic::strategy::Foaic;
 use foaic::{Sample, Strategy};
 use foaic_sim::tune::objective::itae;
 use foaic_sim::tune::{
-    tune, Aggregate, Constraints, Evaluate, Gains, Objective, Outcome, SearchBox, Settings,
-    Violation,
+    tune, Aggregate, Constraints, Evaluate, Gains, LoopModel, Objective, Outcome, SearchBox,
+    Settings, Violation,
 };
 use std::sync::atomic::{AtomicUsize, Ordering};
 
@@ -103,8 +103,17 @@ impl Evaluate for Inline {
     fn case_name(&self, case: usize) -> String {
         format!("inline sine k_e = {}", self.k_e[case])
     }
-    fn impedance(&self, _case: usize) -> (f64, f64, f64) {
-        (0.15, 300.0, 80.0)
+    fn loop_model(&self, _case: usize) -> LoopModel {
+        // run_inline's FOAIC: the paper's impedance and the preset's derivative roll-off.
+        LoopModel {
+            m: 0.15,
+            b: 300.0,
+            k: 80.0,
+            derivative_rolloff: paper::foaic(PaperSurface::Sine)
+                .fopid
+                .derivative_rolloff
+                .map(f64::from),
+        }
     }
     fn stiffness(&self, case: usize) -> f64 {
         self.k_e[case]

@@ -1,7 +1,11 @@
-//! The stability boundary in the integral gain ki, by D-decomposition of eq. 40's denominator.
+//! The stability boundary in the integral gain ki, by D-decomposition of the loop's
+//! characteristic equation (eq. 40's denominator, with the derivative roll-off if any).
 //!
-//! With `P(s) = m s^{λ+2} + b s^{λ+1} + (k + kp k_e) s^λ + kd k_e s^{λ+μ}`, the characteristic
-//! equation is `P(s) + ki k_e = 0`. A root crosses the imaginary axis at `s = jω` exactly when
+//! With `P(s) = m s^{λ+2} + b s^{λ+1} + (k + kp k_e) s^λ + kd k_e s^{λ+μ} R(s)`, where
+//! `R(s) = 1/(1 + s/ω_r)` is the FOPID's derivative roll-off (`R = 1` for the paper's bare
+//! derivative), the characteristic equation divided by `1 + s/ω_r` is `P(s) + ki k_e = 0`
+//! (`1 + jω/ω_r` never vanishes, so the division adds no root and removes none on the
+//! imaginary axis). A root crosses the imaginary axis at `s = jω` exactly when
 //! `ki k_e = −P(jω)`, which needs `Im P(jω) = 0` and `Re P(jω) < 0`; with
 //! `(jω)^a = ω^a (cos aπ/2 + j sin aπ/2)` both are explicit. The smallest such ki is where the
 //! loop, stable for small ki > 0, first loses stability, and ω is the frequency it then
@@ -34,11 +38,21 @@ fn p_of_j_omega(p: &LoopParameters, omega: f64) -> (f64, f64) {
         let mag = coef * omega.powf(a);
         (mag * (a * half_pi).cos(), mag * (a * half_pi).sin())
     };
+    // R(jω) = 1/(1 + jω/ω_r) = (1 − jω/ω_r)/(1 + (ω/ω_r)²).
+    let (d_re, d_im) = term(p.kd * p.k_e, p.lambda + p.mu);
+    let derivative = match p.derivative_rolloff {
+        None => (d_re, d_im),
+        Some(w) => {
+            let x = omega / w;
+            let den = 1.0 + x * x;
+            ((d_re + d_im * x) / den, (d_im - d_re * x) / den)
+        }
+    };
     let terms = [
         term(p.m, p.lambda + 2.0),
         term(p.b, p.lambda + 1.0),
         term(p.k + p.kp * p.k_e, p.lambda),
-        term(p.kd * p.k_e, p.lambda + p.mu),
+        derivative,
     ];
     terms
         .iter()

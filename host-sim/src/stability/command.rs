@@ -7,7 +7,7 @@ use crate::stability::boundary::critical_ki;
 use crate::stability::map::{parse_axes, MapAxis, StabilityMap};
 use crate::stability::plot::{draw_map, Marker};
 use crate::stability::range::{check_range, StiffnessRange};
-use crate::tune::gains::Gains;
+use crate::tune::gains::{Gains, LoopModel};
 use crate::tune::simulated::scenario_gains;
 use anyhow::{anyhow, Result};
 use foaic::paper::PaperSurface;
@@ -31,10 +31,10 @@ pub struct StabilityOptions {
     pub out: Option<PathBuf>,
 }
 
-/// The linear loop of Section 4.2 for `scenario` with `gains` (k_e left at the scenario's).
+/// The linear loop of Section 4.2 for `scenario` with `gains` (k_e left at the scenario's), with
+/// the derivative roll-off the scenario's FOAIC uses ([`LoopModel::of`]).
 pub fn loop_of(scenario: &Scenario, gains: &Gains) -> LoopParameters {
-    let c = &scenario.file.controller;
-    gains.loop_parameters((c.m, c.b, c.k), scenario.file.surface.stiffness)
+    gains.loop_parameters(&LoopModel::of(scenario), scenario.file.surface.stiffness)
 }
 
 /// The range of stiffness a scenario visits (its initial value and every step).
@@ -70,6 +70,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         Some(r) => r,
         None => scenario_range(&sc)?,
     };
+    let model = LoopModel::of(&sc);
     let p = loop_of(&sc, &gains);
     let report = check_range(&p, range, o.samples)
         .map_err(|e| anyhow!("scenario `{}`: stability check: {e}", sc.origin))?;
@@ -83,11 +84,28 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         range.hi
     );
     outln!(
-        "eq. 43 = Routh-Hurwitz on eq. 42 (integer orders, lambda = mu = 1), relative margin \
-         1 - m ki k_e / ((b + kd k_e)(k + kp k_e));"
+        "derivative checked: {} (the scenario's FOAIC)",
+        model.derivative_description()
     );
+    match model.derivative_rolloff {
+        None => outln!(
+            "eq. 43 = Routh-Hurwitz on eq. 42 (integer orders, lambda = mu = 1), relative margin \
+             1 - m ki k_e / ((b + kd k_e)(k + kp k_e));"
+        ),
+        Some(_) => outln!(
+            "eq. 43 = Routh-Hurwitz on the integer-order loop (lambda = mu = 1) with the roll-off: \
+             the quartic a4 s^4 + a3 s^3 + a2 s^2 + a1 s + a0, relative margin \
+             1 - a4 a1/(a3 a2) - a3 a0/(a2 a1);"
+        ),
+    }
     outln!(
-        "Matignon = Lemma 1 on eq. 40 with lambda = {}, mu = {}, margin min|arg w| - q pi/2 (rad).",
+        "Matignon = Lemma 1 on the characteristic equation (eq. 40{}) with lambda = {}, mu = {}, \
+         margin min|arg w| - q pi/2 (rad).",
+        if model.derivative_rolloff.is_some() {
+            " times (1 + s/w_r), derivative rolled off"
+        } else {
+            ""
+        },
         gains.lambda,
         gains.mu
     );
@@ -112,7 +130,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
     let rw = &report.routh_hurwitz_worst;
     let mw = &report.matignon_worst;
     outln!(
-        "worst case eq. 43 (exact over the interval): {} at k_e = {:.1} N/m, relative margin {:.6}",
+        "worst case eq. 43 (over the interval): {} at k_e = {:.1} N/m, relative margin {:.6}",
         verdict(rw.routh_hurwitz.stable),
         rw.k_e,
         rw.routh_hurwitz_relative
@@ -125,7 +143,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
     );
     if let Some(c) = critical_ki(&LoopParameters { k_e: mw.k_e, ..p }) {
         outln!(
-            "boundary in ki at k_e = {:.1} N/m (D-decomposition of eq. 40): ki = {:.4} ({:.3e} x the scenario's), \
+            "boundary in ki at k_e = {:.1} N/m (D-decomposition, derivative as checked): ki = {:.4} ({:.3e} x the scenario's), \
              crossing at {:.1} rad/s",
             mw.k_e,
             c.ki,
@@ -138,16 +156,6 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         verdict(report.matignon_stable()),
         verdict(report.routh_hurwitz_stable())
     );
-    if let Some(w) = crate::controllers::configs(&sc)
-        .foaic
-        .fopid
-        .derivative_rolloff
-    {
-        outln!(
-            "note: this scenario's FOAIC rolls the derivative off at {w} rad/s (kd s^mu * w/(s + w)); \
-             eq. 40 and 43 model the bare kd s^mu, as the paper does"
-        );
-    }
     if let Some(spec) = &o.map {
         let (xa, ya) = parse_axes(spec).map_err(|e| anyhow!("--map: {e}"))?;
         let path = o
@@ -165,7 +173,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         let markers: Vec<Marker> = SURFACES
             .iter()
             .map(|(name, s)| {
-                let g = Gains::paper(*s).loop_parameters((p.m, p.b, p.k), p.k_e);
+                let g = Gains::paper(*s).loop_parameters(&model, p.k_e);
                 Marker {
                     label: (*name).to_owned(),
                     x: xa.get(&g),
@@ -185,9 +193,13 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         .map(|a| format!("{} = {}", a.name(), a.get(&p)))
         .collect();
         let title = format!(
-            "green stable, red unstable (Matignon, worst over k_e in [{:.0}, {:.0}] N/m); {}",
+            "green stable, red unstable (Matignon, worst over k_e in [{:.0}, {:.0}] N/m, {}); {}",
             range.lo,
             range.hi,
+            match model.derivative_rolloff {
+                None => "bare derivative".to_owned(),
+                Some(w) => format!("derivative rolled off at {w} rad/s"),
+            },
             others.join(", ")
         );
         draw_map(&map, &markers, &title, &path)?;

@@ -12,7 +12,7 @@
 //! better than saturation, which is better than divergence, which is better than instability.
 
 use crate::stability::StiffnessRange;
-use crate::tune::gains::Gains;
+use crate::tune::gains::{Gains, LoopModel};
 use crate::tune::objective::Outcome;
 use foaic::stability::matignon;
 use std::fmt;
@@ -120,14 +120,15 @@ impl fmt::Display for Violation {
     }
 }
 
-/// Matignon's criterion for `gains` with impedance `(m, b, k)` at every stiffness of `k_e`.
+/// Matignon's criterion for `gains` in `model` (impedance and derivative roll-off) at every
+/// stiffness of `k_e`.
 pub fn stability_violation(
     gains: &Gains,
-    impedance: (f64, f64, f64),
+    model: &LoopModel,
     k_e: impl IntoIterator<Item = f64>,
 ) -> Option<Violation> {
     for k in k_e {
-        match matignon(&gains.loop_parameters(impedance, k)) {
+        match matignon(&gains.loop_parameters(model, k)) {
             Ok(v) if v.stable => {}
             Ok(v) => {
                 return Some(Violation::Unstable {

@@ -1,5 +1,6 @@
 //! The gain set the tuner searches — the FOPID parameters (kp, ki, kd, λ, μ) of eq. 36/37 — its
-//! search box, and the map between the optimizer's coordinates and gains.
+//! search box, the map between the optimizer's coordinates and gains, and the [`LoopModel`]
+//! (impedance and derivative roll-off) the stability checks put them in.
 //!
 //! Coordinates: `[log10 kp, log10 ki, log10 kd, λ, μ]`. Gains are searched in log scale because
 //! good values span decades; the orders are snapped to multiples of 1/10 on decoding so that
@@ -42,19 +43,62 @@ impl Gains {
         }
     }
 
-    /// The linear loop of Section 4.2 with these gains, impedance `(m, b, k)` (kg, N·s/m, N/m)
-    /// and environment stiffness `k_e` (N/m).
-    pub fn loop_parameters(&self, (m, b, k): (f64, f64, f64), k_e: f64) -> LoopParameters {
+    /// The linear loop of Section 4.2 with these gains in `model` (impedance and derivative
+    /// roll-off) against environment stiffness `k_e` (N/m).
+    pub fn loop_parameters(&self, model: &LoopModel, k_e: f64) -> LoopParameters {
         LoopParameters {
-            m,
-            b,
-            k,
+            m: model.m,
+            b: model.b,
+            k: model.k,
             k_e,
             kp: self.kp,
             ki: self.ki,
             kd: self.kd,
             lambda: self.lambda,
             mu: self.mu,
+            derivative_rolloff: model.derivative_rolloff,
+        }
+    }
+}
+
+/// What the stability checks need of a scenario besides the gains and k_e: the impedance
+/// (eq. 4) and the FOPID's derivative roll-off.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct LoopModel {
+    /// Impedance mass m, kg.
+    pub m: f64,
+    /// Impedance damping b, N·s/m.
+    pub b: f64,
+    /// Impedance stiffness k, N/m.
+    pub k: f64,
+    /// Corner ω_r of the derivative roll-off `1/(1 + s/ω_r)`, rad/s; `None`: the paper's bare
+    /// `kd s^μ`.
+    pub derivative_rolloff: Option<f64>,
+}
+
+impl LoopModel {
+    /// The loop of `scenario` as the simulator runs it: its `[controller]` impedance and the
+    /// roll-off its FOAIC actually uses (the core preset's when the file leaves it out).
+    pub fn of(scenario: &crate::scenario::Scenario) -> Self {
+        let c = &scenario.file.controller;
+        Self {
+            m: c.m,
+            b: c.b,
+            k: c.k,
+            derivative_rolloff: crate::controllers::configs(scenario)
+                .foaic
+                .fopid
+                .derivative_rolloff
+                .map(f64::from),
+        }
+    }
+
+    /// How the derivative is modelled, for reports: `bare kd s^mu` or `kd s^mu rolled off at
+    /// W rad/s`.
+    pub fn derivative_description(&self) -> String {
+        match self.derivative_rolloff {
+            None => "bare kd s^mu (the paper's eq. 40)".to_owned(),
+            Some(w) => format!("kd s^mu rolled off at {w} rad/s (kd s^mu / (1 + s/{w}))"),
         }
     }
 }

@@ -17,6 +17,6 @@ pub mod search;
 pub mod simulated;
 
 pub use constraints::{Constraints, Violation};
-pub use gains::{Gains, SearchBox};
+pub use gains::{Gains, LoopModel, SearchBox};
 pub use objective::{Aggregate, Objective, Outcome};
 pub use search::{tune, CaseResult, Evaluate, Normalization, Settings, TuneReport};

@@ -13,7 +13,7 @@
 use crate::tune::constraints::{
     run_violation, stability_violation, Constraints, Violation, INFEASIBLE,
 };
-use crate::tune::gains::{Gains, SearchBox};
+use crate::tune::gains::{Gains, LoopModel, SearchBox};
 use crate::tune::objective::{Aggregate, Objective, Outcome};
 use anyhow::{anyhow, Context, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -32,8 +32,9 @@ pub trait Evaluate: Sync {
     fn cases(&self) -> usize;
     /// A short label of case `case` (scenario, plant, stiffness).
     fn case_name(&self, case: usize) -> String;
-    /// The impedance `(m, b, k)` of case `case` (kg, N·s/m, N/m), for the stability check.
-    fn impedance(&self, case: usize) -> (f64, f64, f64);
+    /// The loop of case `case` apart from gains and stiffness (impedance and derivative
+    /// roll-off), for the stability check.
+    fn loop_model(&self, case: usize) -> LoopModel;
     /// The environment stiffness of case `case`, N/m.
     fn stiffness(&self, case: usize) -> f64;
     /// The hand-tuned gains of case `case` (its scenario's), the reference of the normalization.
@@ -122,8 +123,8 @@ impl Evaluate for Subset<'_> {
     fn case_name(&self, i: usize) -> String {
         self.inner.case_name(self.at(i))
     }
-    fn impedance(&self, i: usize) -> (f64, f64, f64) {
-        self.inner.impedance(self.at(i))
+    fn loop_model(&self, i: usize) -> LoopModel {
+        self.inner.loop_model(self.at(i))
     }
     fn stiffness(&self, i: usize) -> f64 {
         self.inner.stiffness(self.at(i))
@@ -236,10 +237,10 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
 
     /// The cost of `g` (module documentation).
     fn cost_of(&self, g: &Gains) -> Result<f64> {
-        // Every case shares the controller's impedance in practice; check each case's own.
+        // Every case shares the controller's loop model in practice; check each case's own.
         for c in 0..self.eval.cases() {
-            let imp = self.eval.impedance(c);
-            if let Some(v) = stability_violation(g, imp, self.stiffness.iter().copied()) {
+            let model = self.eval.loop_model(c);
+            if let Some(v) = stability_violation(g, &model, self.stiffness.iter().copied()) {
                 self.rejected.fetch_add(1, Ordering::Relaxed);
                 if let Some(p) = &self.progress {
                     p.inc(self.eval.cases() as u64);
@@ -514,10 +515,10 @@ fn tune_dyn(
             name: eval.case_name(c),
             baseline_gains: bg,
             baseline: bo,
-            baseline_violation: stability_violation(&bg, eval.impedance(c), [eval.stiffness(c)])
+            baseline_violation: stability_violation(&bg, &eval.loop_model(c), [eval.stiffness(c)])
                 .or_else(|| run_violation(&bo, &settings.constraints)),
             tuned: to,
-            tuned_violation: stability_violation(&best, eval.impedance(c), [eval.stiffness(c)])
+            tuned_violation: stability_violation(&best, &eval.loop_model(c), [eval.stiffness(c)])
                 .or_else(|| run_violation(&to, &settings.constraints)),
         })
         .collect();

@@ -9,7 +9,7 @@ use crate::controllers::{self, StrategyKind, FOAIC_SECTIONS};
 use crate::plant::PlantKind;
 use crate::scenario::{FopidSection, Scenario};
 use crate::sim::{simulate, Trace};
-use crate::tune::gains::Gains;
+use crate::tune::gains::{Gains, LoopModel};
 use crate::tune::objective::{itae, Outcome};
 use crate::tune::search::Evaluate;
 use anyhow::{anyhow, Context, Result};
@@ -170,11 +170,16 @@ impl Evaluate for SimulatedCases {
         )
     }
 
-    fn impedance(&self, case: usize) -> (f64, f64, f64) {
-        self.case(case).map_or((f64::NAN, f64::NAN, f64::NAN), |c| {
-            let k = &c.scenario.file.controller;
-            (k.m, k.b, k.k)
-        })
+    fn loop_model(&self, case: usize) -> LoopModel {
+        self.case(case).map_or(
+            LoopModel {
+                m: f64::NAN,
+                b: f64::NAN,
+                k: f64::NAN,
+                derivative_rolloff: None,
+            },
+            |c| LoopModel::of(&c.scenario),
+        )
     }
 
     fn stiffness(&self, case: usize) -> f64 {
