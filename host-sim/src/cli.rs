@@ -183,6 +183,11 @@ pub enum Command {
         /// Random seed of the swarm.
         #[arg(long, default_value_t = 1)]
         seed: u64,
+        /// Change one range of the search box, KEY=LO:HI with KEY one of kp, ki, kd, lambda, mu
+        /// (repeatable; e.g. `--bounds kp=0.05:100 --bounds kd=0.001:10`). Default box:
+        /// kp 0.05:20, ki 0.01:50, kd 0.005:3, lambda and mu 0.1:1.
+        #[arg(long = "bounds", value_name = "KEY=LO:HI")]
+        bounds: Vec<String>,
         /// Write the tuned gains as a scenario TOML (based on the first scenario).
         #[arg(long)]
         out: Option<PathBuf>,
@@ -357,6 +362,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             iterations,
             polish,
             seed,
+            bounds,
             out,
             quiet,
         } => crate::tune::command::tune_command(&crate::tune::command::TuneOptions {
@@ -373,6 +379,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             iterations,
             polish,
             seed,
+            bounds,
             out,
             quiet,
         }),

@@ -46,6 +46,12 @@ fn stability_prints_per_stiffness_verdicts_and_draws_a_map() {
         "{text}"
     );
     assert!(text.contains("boundary in ki"), "{text}");
+    // The built-in scenarios run FOAIC with the core preset's 100 rad/s roll-off: the checks
+    // say they model it.
+    assert!(
+        text.contains("derivative checked: kd s^mu rolled off at 100 rad/s"),
+        "{text}"
+    );
     let bytes = std::fs::read(&png).unwrap();
     assert_eq!(&bytes[..4], b"\x89PNG");
 }
@@ -90,6 +96,10 @@ fn tune_writes_a_scenario_that_run_accepts() {
         "1",
         "--polish",
         "0",
+        "--bounds",
+        "kp=1:5",
+        "--bounds",
+        "lambda=0.5:0.5",
         "--quiet",
         "--out",
     ]
@@ -106,6 +116,20 @@ fn tune_writes_a_scenario_that_run_accepts() {
         written.contains("name = \"plane-constant-tuned\""),
         "{written}"
     );
+    assert!(
+        written.contains("--bounds kp=1:5 --bounds lambda=0.5:0.5`"),
+        "{written}"
+    );
+    assert!(
+        written.contains(
+            "# Search box (as --bounds): kp=1:5 ki=0.01:50 kd=0.005:3 lambda=0.5:0.5 mu=0.1:1"
+        ),
+        "{written}"
+    );
+    // The tuned gains lie in the custom box (the paper's kp = 0.85 does not).
+    let tuned = foaic_sim::scenario::Scenario::from_toml(&written, "tuned").unwrap();
+    let f = &tuned.file.controller.fopid;
+    assert!((1.0..=5.0).contains(&f.kp) && f.lambda == 0.5, "{f:?}");
     let o = sim([
         OsStr::new("run"),
         "--strategy".as_ref(),
@@ -123,4 +147,26 @@ fn tune_names_a_missing_scenario() {
     let o = sim(["tune", "--scenario", "no-such-scenario", "--quiet"]);
     assert!(!o.status.success());
     assert!(stderr(&o).contains("no-such-scenario"), "{}", stderr(&o));
+}
+
+#[test]
+fn tune_rejects_bad_bounds_naming_the_key() {
+    for (spec, needle) in [
+        ("zeta=1:2", "unknown key `zeta`"),
+        ("kp=5:1", "`kp`: LO must be below HI"),
+        ("kd=0:1", "`kd`: must be > 0"),
+        ("mu=0.5:2", "`mu`: the orders must lie in (0, 1]"),
+    ] {
+        let o = sim([
+            "tune",
+            "--scenario",
+            "plane-constant",
+            "--bounds",
+            spec,
+            "--quiet",
+        ]);
+        assert!(!o.status.success(), "{spec}");
+        let e = stderr(&o);
+        assert!(e.contains("--bounds") && e.contains(needle), "{spec}: {e}");
+    }
 }

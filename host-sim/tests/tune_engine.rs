@@ -205,8 +205,10 @@ fn the_same_seed_gives_the_same_result() {
 
 #[test]
 fn unstable_candidates_are_rejected_before_simulation() {
-    // ki from 1e6 to 2e6: above the critical ki of every (kp, kd, λ, μ) in the box (the
-    // largest in the box is about 6e5, kp = kd = 1, λ = 0.8, μ = 1; see stability_analysis.rs).
+    // ki from 1e6 to 2e6: above the critical ki of every (kp, kd, λ, μ) in the box (with the
+    // bare derivative the largest in the box is about 6e5, kp = kd = 1, λ = 0.8, μ = 1, see
+    // stability_analysis.rs; this loop rolls the derivative off at 100 rad/s, which here lowers
+    // the fractional boundaries, e.g. 4.6e4 → 8.0e3 for the paper's plane gains).
     let eval = Inline::new(&[5000.0], detuned());
     let s = Settings {
         search_box: SearchBox {
@@ -221,11 +223,14 @@ fn unstable_candidates_are_rejected_before_simulation() {
         ..Settings::default()
     };
     let r = tune(&eval, &s, None).unwrap();
-    // Only the baseline gains were simulated: once as the reference, once as a candidate, once
-    // as the final re-run of the best gains.
-    assert_eq!(r.found_by, "hand-tuned");
-    assert_eq!(r.best, detuned());
-    assert_eq!(eval.runs.load(Ordering::Relaxed), 3);
+    // The baseline gains lie outside this box, so they are only simulated as the reference of
+    // the normalization, not offered as a candidate; every candidate (4 particles × 3
+    // generations) is rejected unstable without a simulation, and the result is the swarm's
+    // best (rejected) point, inside the box.
+    assert_eq!(r.found_by, "swarm");
+    // Two simulations: the reference and the final re-run of the best gains.
+    assert_eq!(eval.runs.load(Ordering::Relaxed), 2);
+    assert!(s.search_box.contains(&r.best) && r.cost >= foaic_sim::tune::constraints::INFEASIBLE);
     assert_eq!(r.rejected_unstable, 4 * 3);
 }
 
@@ -349,4 +354,75 @@ fn per_case_optimum_normalization_measures_the_distance_to_each_optimum() {
         .iter()
         .zip(&r.normalizers)
         .all(|(c, n)| (n / c.baseline.mse - 1.0).abs() > 1e-6));
+}
+
+#[test]
+fn bounds_parse_and_name_the_key_and_the_problem() {
+    let b = SearchBox::default()
+        .with_bound("kp=0.05:100")
+        .unwrap()
+        .with_bound("kd=0.001:10")
+        .unwrap()
+        .with_bound("mu=1:1")
+        .unwrap();
+    assert_eq!(
+        (b.kp, b.kd, b.mu),
+        ((0.05, 100.0), (0.001, 10.0), (1.0, 1.0))
+    );
+    assert_eq!(b.ki, SearchBox::default().ki);
+    assert_eq!(
+        b.to_args(),
+        "kp=0.05:100 ki=0.01:50 kd=0.001:10 lambda=0.1:1 mu=1:1"
+    );
+    let d = SearchBox::default();
+    for (spec, needles) in [
+        ("zeta=1:2", &["zeta", "unknown key"][..]),
+        ("kp=5:1", &["kp", "LO must be below HI"][..]),
+        ("ki=2:2", &["ki", "LO must be below HI"][..]),
+        ("kd=0:1", &["kd", "> 0", "log scale"][..]),
+        ("kp=-1:1", &["kp", "> 0"][..]),
+        ("lambda=0:1", &["lambda", "(0, 1]"][..]),
+        ("mu=0.5:1.5", &["mu", "(0, 1]"][..]),
+        ("mu=0.9:0.5", &["mu", "LO must not exceed HI"][..]),
+        ("mu=0.42:0.48", &["mu", "multiple of 0.1"][..]),
+        ("kp=a:1", &["kp", "`a` is not a finite number"][..]),
+        ("kp=inf:1", &["kp", "not a finite number"][..]),
+        ("kp1:2", &["KEY=LO:HI"][..]),
+        ("kp=1", &["KEY=LO:HI"][..]),
+    ] {
+        let e = d.with_bound(spec).unwrap_err();
+        for n in needles {
+            assert!(e.contains(n), "`{spec}`: `{e}` lacks `{n}`");
+        }
+    }
+}
+
+#[test]
+fn the_search_stays_inside_a_custom_box() {
+    // A box that excludes the baseline (`detuned`: kp 0.225, kd 0.025) and the
+    // default box's corners: every candidate the swarm, the hand-tuned start points and the
+    // polish could return must lie inside it.
+    let eval = Inline::new(&[5000.0], detuned());
+    let search_box = SearchBox::default()
+        .with_bound("kp=2:4")
+        .unwrap()
+        .with_bound("kd=0.05:0.2")
+        .unwrap()
+        .with_bound("lambda=0.7:0.9")
+        .unwrap();
+    let s = Settings {
+        search_box,
+        particles: 4,
+        iterations: 2,
+        polish_iterations: 6,
+        ..Settings::default()
+    };
+    assert!(!search_box.contains(&detuned()));
+    let r = tune(&eval, &s, None).unwrap();
+    assert!(
+        search_box.contains(&r.best),
+        "{} outside {search_box:?}",
+        r.best
+    );
+    assert_ne!(r.found_by, "hand-tuned");
 }

@@ -11,6 +11,7 @@ use crate::plant::PlantKind;
 use crate::scenario::Scenario;
 use crate::stability::StiffnessRange;
 use crate::tune::constraints::Constraints;
+use crate::tune::gains::SearchBox;
 use crate::tune::objective::{Aggregate, Objective};
 use crate::tune::search::{tune, Normalization, Settings, TuneReport};
 use crate::tune::simulated::{with_gains, SimulatedCases};
@@ -48,6 +49,8 @@ pub struct TuneOptions {
     pub polish: u64,
     /// Random seed.
     pub seed: u64,
+    /// `KEY=LO:HI` changes to the default search box ([`SearchBox::with_bound`]), in order.
+    pub bounds: Vec<String>,
     /// Output scenario TOML.
     pub out: Option<PathBuf>,
     /// No progress bar.
@@ -100,6 +103,11 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
     if o.scenarios.is_empty() {
         return Err(anyhow!("tune: give at least one --scenario"));
     }
+    let search_box = o
+        .bounds
+        .iter()
+        .try_fold(SearchBox::default(), |b, spec| b.with_bound(spec))
+        .map_err(|e| anyhow!("tune: --bounds: {e}"))?;
     let scenarios = o
         .scenarios
         .iter()
@@ -124,6 +132,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         aggregate: o.aggregate,
         normalization: o.normalize,
         constraints,
+        search_box,
         particles: o.particles,
         iterations: o.iterations,
         polish_iterations: o.polish,
@@ -146,6 +155,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         o.polish,
         rayon::current_num_threads()
     );
+    outln!("search box: {}", search_box.to_args());
     let bar = if o.quiet {
         None
     } else {
@@ -177,13 +187,18 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         let mut text = String::new();
         let _ = writeln!(
             text,
-            "# Written by `foaic-sim tune --scenario {} --objective {} --plant {}{}`.",
+            "# Written by `foaic-sim tune --scenario {} --objective {} --plant {}{}{}`.",
             o.scenarios.join(" "),
             o.objective,
             o.plant.name(),
             o.ke_range
-                .map_or(String::new(), |r| format!(" --ke-range {r}"))
+                .map_or(String::new(), |r| format!(" --ke-range {r}")),
+            o.bounds
+                .iter()
+                .map(|b| format!(" --bounds {b}"))
+                .collect::<String>(),
         );
+        let _ = writeln!(text, "# Search box (as --bounds): {}", search_box.to_args());
         for line in comparison_table(&r, o.objective).lines() {
             let _ = writeln!(text, "# {line}");
         }

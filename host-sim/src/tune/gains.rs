@@ -4,9 +4,12 @@
 //!
 //! Coordinates: `[log10 kp, log10 ki, log10 kd, λ, μ]`. Gains are searched in log scale because
 //! good values span decades; the orders are snapped to multiples of 1/10 on decoding so that
-//! Matignon's criterion applies to every candidate: it needs commensurate orders, and the core's
-//! root finder converges for denominators ≤ 10 but not on the degree-41–60 polynomials of
-//! denominator 20 (measured, `host-sim/tests/stability_analysis.rs`).
+//! Matignon's criterion applies to every candidate: it needs commensurate orders. (The core's
+//! root finder also converges on denominator 20, every pair of a 0.05 grid with and without the
+//! roll-off, core test; a finer grid would only multiply the polynomial degree, up to 80, per
+//! candidate, for order steps the simulated cost barely resolves.)
+//!
+//! The box can be changed from the command line: `--bounds kp=0.05:100` ([`SearchBox::with_bound`]).
 
 use foaic::paper::{fopid_gains, PaperSurface};
 use foaic::stability::LoopParameters;
@@ -150,6 +153,89 @@ fn snap_order(v: f64, (lo, hi): (f64, f64)) -> f64 {
 }
 
 impl SearchBox {
+    /// The keys [`SearchBox::with_bound`] accepts.
+    pub const KEYS: [&'static str; 5] = ["kp", "ki", "kd", "lambda", "mu"];
+
+    /// This box with one range replaced, from `KEY=LO:HI` (e.g. `kp=0.05:100`, `mu=0.5:1`).
+    /// Rejected, with a message naming the key and the problem: an unknown key, a missing `=` or
+    /// `:`, a bound that is not a finite number, LO ≥ HI for a gain (LO > HI for an order: `=1:1`
+    /// pins it), a gain bound ≤ 0 (gains are searched in log scale), an order bound outside
+    /// (0, 1], or an order range holding no multiple of [`ORDER_STEP`].
+    pub fn with_bound(mut self, spec: &str) -> Result<Self, String> {
+        let (key, range) = spec
+            .split_once('=')
+            .ok_or_else(|| format!("bound `{spec}`: expected KEY=LO:HI, e.g. kp=0.05:100"))?;
+        let key = key.trim();
+        let (lo, hi) = range
+            .split_once(':')
+            .ok_or_else(|| format!("bound `{spec}`: expected KEY=LO:HI, e.g. kp=0.05:100"))?;
+        let num = |t: &str| {
+            t.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    format!("bound of `{key}` in `{spec}`: `{t}` is not a finite number")
+                })
+        };
+        let (lo, hi) = (num(lo)?, num(hi)?);
+        let slot = match key {
+            "kp" => &mut self.kp,
+            "ki" => &mut self.ki,
+            "kd" => &mut self.kd,
+            "lambda" => &mut self.lambda,
+            "mu" => &mut self.mu,
+            other => {
+                return Err(format!(
+                    "bound `{spec}`: unknown key `{other}`, expected one of {}",
+                    Self::KEYS.join(", ")
+                ))
+            }
+        };
+        let is_order = matches!(key, "lambda" | "mu");
+        if is_order {
+            if !(lo > 0.0 && hi <= 1.0) {
+                return Err(format!(
+                    "bound of `{key}`: the orders must lie in (0, 1], got {lo}:{hi}"
+                ));
+            }
+            if lo > hi {
+                return Err(format!(
+                    "bound of `{key}`: LO must not exceed HI, got {lo}:{hi}"
+                ));
+            }
+        } else {
+            if !(lo > 0.0) {
+                return Err(format!(
+                    "bound of `{key}`: must be > 0 (gains are searched in log scale), got {lo}:{hi}"
+                ));
+            }
+            if lo >= hi {
+                return Err(format!(
+                    "bound of `{key}`: LO must be below HI, got {lo}:{hi}"
+                ));
+            }
+        }
+        *slot = (lo, hi);
+        self.validate()?;
+        Ok(self)
+    }
+
+    /// The box as `--bounds` arguments, `kp=LO:HI ki=… kd=… lambda=… mu=…`.
+    pub fn to_args(&self) -> String {
+        [
+            ("kp", self.kp),
+            ("ki", self.ki),
+            ("kd", self.kd),
+            ("lambda", self.lambda),
+            ("mu", self.mu),
+        ]
+        .iter()
+        .map(|(k, (lo, hi))| format!("{k}={lo}:{hi}"))
+        .collect::<Vec<_>>()
+        .join(" ")
+    }
+
     /// Checks that every range is finite, ordered, gains > 0, orders inside (0, 1] and each
     /// order range holds a multiple of [`ORDER_STEP`]. `Err` names the parameter.
     pub fn validate(&self) -> Result<(), String> {

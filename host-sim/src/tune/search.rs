@@ -455,7 +455,8 @@ fn tune_dyn(
     let mut found_by = "swarm".to_owned();
 
     // Other starting points: the per-case or per-group optima and the cases' own hand-tuned gains (so the
-    // result is never worse than what the cases came with).
+    // result is never worse than what the cases came with), those inside the search box only (a
+    // `--bounds` box may exclude the hand-tuned gains; the result must stay inside it).
     let mut candidates: Vec<(Gains, String)> = optima
         .iter()
         .map(|g| (*g, "a per-case or per-group optimum".to_owned()))
@@ -465,7 +466,7 @@ fn tune_dyn(
             candidates.push((*g, "hand-tuned".to_owned()));
         }
     }
-    for (g, origin) in candidates {
+    for (g, origin) in candidates.into_iter().filter(|(g, _)| sb.contains(g)) {
         let c = problem.cost_of(&g)?;
         if c < best_cost {
             (best, best_cost, found_by) = (g, c, origin);
