@@ -2,6 +2,8 @@
 //! against Matignon and against eq. 43's closed form, the exact worst case of eq. 43 over a
 //! stiffness interval, and the maps.
 
+#![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
 use foaic::stability::{matignon, routh_hurwitz, LoopParameters};
 use foaic_sim::stability::map::parse_axes;
 use foaic_sim::stability::{check_range, critical_ki, MapAxis, StabilityMap, StiffnessRange};

@@ -137,7 +137,6 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         iterations: o.iterations,
         polish_iterations: o.polish,
         seed: o.seed,
-        ..Settings::default()
     };
     let n_cases = cases.cases.len();
     outln!(

@@ -205,7 +205,7 @@ impl SearchBox {
                 ));
             }
         } else {
-            if !(lo > 0.0) {
+            if lo <= 0.0 {
                 return Err(format!(
                     "bound of `{key}`: must be > 0 (gains are searched in log scale), got {lo}:{hi}"
                 ));
