@@ -120,85 +120,9 @@ pub enum Command {
         plot: Option<PathBuf>,
     },
     /// Eq. 43 and Matignon's criterion for a scenario's gains over a stiffness range; map.
-    Stability {
-        /// Built-in scenario name or path to a scenario TOML file.
-        #[arg(long)]
-        scenario: String,
-        /// Stiffness range LO:HI in N/m (default: the scenario's own stiffness and its steps).
-        #[arg(long)]
-        ke_range: Option<crate::stability::StiffnessRange>,
-        /// Stiffness samples (log-spaced) over the range.
-        #[arg(long, default_value_t = 9)]
-        samples: usize,
-        /// Draw the stability region over two parameters, e.g. kp:kd or lambda:mu.
-        #[arg(long)]
-        map: Option<String>,
-        /// Grid points per gain axis of the map (orders use steps of 0.1).
-        #[arg(long, default_value_t = 60)]
-        grid: usize,
-        /// Map file (.png or .svg; default stability-X-Y.png).
-        #[arg(long)]
-        out: Option<PathBuf>,
-    },
+    Stability(crate::stability::command::StabilityOptions),
     /// Tune kp, ki, kd, lambda, mu by closed-loop simulation (particle swarm + Nelder-Mead).
-    Tune {
-        /// Built-in scenario names or TOML paths; several tune one robust gain set.
-        #[arg(long, num_args = 1.., required = true)]
-        scenario: Vec<String>,
-        /// Score of one run: mse (eq. 45 over the error window) or itae.
-        #[arg(long, default_value = "mse")]
-        objective: crate::tune::Objective,
-        /// How cases combine (each normalized by its hand-tuned score): worst or mean.
-        #[arg(long, default_value = "worst")]
-        aggregate: crate::tune::Aggregate,
-        /// Divide each case's score by its hand-tuned score (hand-tuned), by its own optimum found
-        /// first by tuning each case alone (optimum), or by what the best gains for its scenario
-        /// alone over the stiffness range achieve on it (group-optimum).
-        #[arg(long, default_value = "hand-tuned")]
-        normalize: crate::tune::Normalization,
-        /// Overshoot bound, % (negative: none).
-        #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-        max_overshoot: f64,
-        /// Which overshoot --max-overshoot bounds: the contact transient before the error window
-        /// (contact, the paper's meaning) or the peak excess anywhere in the run (run).
-        #[arg(long, value_enum, default_value = "contact")]
-        overshoot_scope: crate::tune::OvershootScope,
-        /// Bound on the share of samples with a controller or actuator limit active, %.
-        #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
-        max_saturation: f64,
-        /// Robust over stiffness LO:HI, N/m (simulated at --ke-samples log-spaced values).
-        #[arg(long)]
-        ke_range: Option<crate::stability::StiffnessRange>,
-        /// Stiffness samples simulated over --ke-range.
-        #[arg(long, default_value_t = 3)]
-        ke_samples: usize,
-        /// Plant.
-        #[arg(long, value_enum, default_value = "ideal")]
-        plant: PlantKind,
-        /// Particle-swarm size.
-        #[arg(long, default_value_t = 12)]
-        particles: usize,
-        /// Particle-swarm generations after the first.
-        #[arg(long, default_value_t = 10)]
-        iterations: u64,
-        /// Nelder-Mead iterations on (kp, ki, kd) after the swarm (0: none).
-        #[arg(long, default_value_t = 20)]
-        polish: u64,
-        /// Random seed of the swarm.
-        #[arg(long, default_value_t = 1)]
-        seed: u64,
-        /// Change one range of the search box, KEY=LO:HI with KEY one of kp, ki, kd, lambda, mu
-        /// (repeatable; e.g. `--bounds kp=0.05:100 --bounds kd=0.001:10`). Default box:
-        /// kp 0.05:20, ki 0.01:50, kd 0.005:3, lambda and mu 0.1:1.
-        #[arg(long = "bounds", value_name = "KEY=LO:HI")]
-        bounds: Vec<String>,
-        /// Write the tuned gains as a scenario TOML (based on the first scenario).
-        #[arg(long)]
-        out: Option<PathBuf>,
-        /// No progress bar.
-        #[arg(long)]
-        quiet: bool,
-    },
+    Tune(crate::tune::command::TuneOptions),
     /// Scenario files.
     Scenario {
         /// What to do with them.
@@ -338,58 +262,8 @@ pub fn execute(cli: Cli) -> Result<()> {
                 plot: plot_path,
             })
         }
-        Command::Stability {
-            scenario,
-            ke_range,
-            samples,
-            map,
-            grid,
-            out,
-        } => crate::stability::command::stability(&crate::stability::command::StabilityOptions {
-            scenario,
-            ke_range,
-            samples,
-            map,
-            grid,
-            out,
-        }),
-        Command::Tune {
-            scenario,
-            objective,
-            aggregate,
-            normalize,
-            max_overshoot,
-            overshoot_scope,
-            max_saturation,
-            ke_range,
-            ke_samples,
-            plant,
-            particles,
-            iterations,
-            polish,
-            seed,
-            bounds,
-            out,
-            quiet,
-        } => crate::tune::command::tune_command(&crate::tune::command::TuneOptions {
-            scenarios: scenario,
-            objective,
-            aggregate,
-            normalize,
-            max_overshoot,
-            overshoot_scope,
-            max_saturation,
-            ke_range,
-            ke_samples,
-            plant,
-            particles,
-            iterations,
-            polish,
-            seed,
-            bounds,
-            out,
-            quiet,
-        }),
+        Command::Stability(o) => crate::stability::command::stability(&o),
+        Command::Tune(o) => crate::tune::command::tune_command(&o),
         Command::Scenario {
             action: ScenarioAction::Show { name },
         } => {

@@ -14,20 +14,27 @@ use foaic::paper::PaperSurface;
 use foaic::stability::LoopParameters;
 use std::path::PathBuf;
 
-/// Options of the `stability` command.
-#[derive(Debug, Clone)]
+/// Options of the `stability` command; also its command line (clap, flattened into
+/// [`crate::cli::Command::Stability`]), so each field's documentation is its `--help` text.
+#[derive(Debug, Clone, clap::Args)]
 pub struct StabilityOptions {
-    /// Built-in scenario name or TOML path.
+    /// Built-in scenario name or path to a scenario TOML file.
+    #[arg(long)]
     pub scenario: String,
-    /// Stiffness range; default: the scenario's own stiffness (all its steps).
+    /// Stiffness range LO:HI in N/m (default: the scenario's own stiffness and its steps).
+    #[arg(long)]
     pub ke_range: Option<StiffnessRange>,
-    /// Stiffness samples over the range.
+    /// Stiffness samples (log-spaced) over the range.
+    #[arg(long, default_value_t = 9)]
     pub samples: usize,
-    /// `X:Y` axes of a map to draw.
+    /// Draw the stability region over two parameters, e.g. kp:kd or lambda:mu.
+    #[arg(long)]
     pub map: Option<String>,
-    /// Grid points per gain axis of the map.
+    /// Grid points per gain axis of the map (orders use steps of 0.1).
+    #[arg(long, default_value_t = 60)]
     pub grid: usize,
-    /// Where to write the map (.png or .svg); default `stability-X-Y.png`.
+    /// Map file (.png or .svg; default stability-X-Y.png).
+    #[arg(long)]
     pub out: Option<PathBuf>,
 }
 

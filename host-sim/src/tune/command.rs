@@ -20,42 +20,65 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-/// Options of the `tune` command.
-#[derive(Debug, Clone)]
+/// Options of the `tune` command; also its command line (clap, flattened into
+/// [`crate::cli::Command::Tune`]), so each field's documentation is its `--help` text.
+#[derive(Debug, Clone, clap::Args)]
 pub struct TuneOptions {
-    /// Scenario names or paths (several: robust mode).
+    /// Built-in scenario names or TOML paths; several tune one robust gain set.
+    #[arg(long = "scenario", value_name = "SCENARIO", num_args = 1.., required = true)]
     pub scenarios: Vec<String>,
-    /// Objective.
+    /// Score of one run: mse (eq. 45 over the error window) or itae.
+    #[arg(long, default_value = "mse")]
     pub objective: Objective,
-    /// Aggregate over cases.
+    /// How cases combine (each normalized by its hand-tuned score): worst or mean.
+    #[arg(long, default_value = "worst")]
     pub aggregate: Aggregate,
-    /// What each case's score is divided by.
+    /// Divide each case's score by its hand-tuned score (hand-tuned), by its own optimum found
+    /// first by tuning each case alone (optimum), or by what the best gains for its scenario
+    /// alone over the stiffness range achieve on it (group-optimum).
+    #[arg(long, default_value = "hand-tuned")]
     pub normalize: Normalization,
     /// Overshoot bound, % (negative: none).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub max_overshoot: f64,
-    /// Which overshoot the bound applies to.
+    /// Which overshoot --max-overshoot bounds: the contact transient before the error window
+    /// (contact, the paper's meaning) or the peak excess anywhere in the run (run).
+    #[arg(long, value_enum, default_value = "contact")]
     pub overshoot_scope: crate::tune::OvershootScope,
-    /// Share of samples with a limit active, % (negative: none).
+    /// Bound on the share of samples with a controller or actuator limit active, %.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub max_saturation: f64,
-    /// Stiffness range (robust mode), N/m.
+    /// Robust over stiffness LO:HI, N/m (simulated at --ke-samples log-spaced values).
+    #[arg(long)]
     pub ke_range: Option<StiffnessRange>,
-    /// Stiffness samples simulated over the range.
+    /// Stiffness samples simulated over --ke-range.
+    #[arg(long, default_value_t = 3)]
     pub ke_samples: usize,
     /// Plant.
+    #[arg(long, value_enum, default_value = "ideal")]
     pub plant: PlantKind,
-    /// Swarm size, generations, Nelder–Mead iterations, seed.
+    /// Particle-swarm size.
+    #[arg(long, default_value_t = 12)]
     pub particles: usize,
-    /// Swarm generations after the first.
+    /// Particle-swarm generations after the first.
+    #[arg(long, default_value_t = 10)]
     pub iterations: u64,
-    /// Nelder–Mead iterations.
+    /// Nelder-Mead iterations on (kp, ki, kd) after the swarm (0: none).
+    #[arg(long, default_value_t = 20)]
     pub polish: u64,
-    /// Random seed.
+    /// Random seed of the swarm.
+    #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// `KEY=LO:HI` changes to the default search box ([`SearchBox::with_bound`]), in order.
+    /// Change one range of the search box, KEY=LO:HI with KEY one of kp, ki, kd, lambda, mu
+    /// (repeatable; e.g. `--bounds kp=0.05:100 --bounds kd=0.001:10`). Default box:
+    /// kp 0.05:20, ki 0.01:50, kd 0.005:3, lambda and mu 0.1:1.
+    #[arg(long = "bounds", value_name = "KEY=LO:HI")]
     pub bounds: Vec<String>,
-    /// Output scenario TOML.
+    /// Write the tuned gains as a scenario TOML (based on the first scenario).
+    #[arg(long)]
     pub out: Option<PathBuf>,
     /// No progress bar.
+    #[arg(long)]
     pub quiet: bool,
 }
 
