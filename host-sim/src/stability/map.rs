@@ -1,10 +1,9 @@
 //! Two-gain stability maps: the worst Matignon margin (Lemma 1 on eq. 40) over a set of
 //! environment stiffnesses, on a grid spanned by two of the FOPID parameters (kp, ki, kd, λ, μ)
-//! with the others held at a base gain set. Gains are gridded in log scale (they span decades),
-//! the orders λ, μ on multiples of [`ORDER_STEP`] = 1/10: Matignon needs commensurate orders,
-//! and although the core accepts denominators up to 20, its root finder does not converge on the
-//! degree-41–60 polynomials that denominator 20 gives (measured: every (λ, μ) cell with
-//! denominator 20 of a 0.05 grid fails with the paper's gains), while denominators ≤ 10 do.
+//! with the others held at a base gain set (its derivative roll-off included). Gains are gridded
+//! in log scale (they span decades), the orders λ, μ on multiples of [`ORDER_STEP`] = 1/10, the
+//! tuner's grid: Matignon needs commensurate orders (the core's root finder also converges on
+//! denominator 20, degrees up to 80, but a map on it would cost about 4× per cell).
 
 use foaic::stability::{matignon, LoopParameters};
 use rayon::prelude::*;

@@ -1,14 +1,18 @@
 //! The search: argmin's particle swarm over the [`SearchBox`] (each generation's particles are
 //! simulated in parallel through argmin's rayon-backed `bulk_cost`); the best of the swarm's
-//! best, the per-case optima (if computed) and the cases' own hand-tuned gains (so the result is
-//! never worse than the starting point); then argmin's Nelder–Mead on (log kp, log ki, log kd)
-//! from there with the orders fixed.
+//! best, the per-case optima (if computed) and the cases' own hand-tuned gains when they lie in
+//! the box (so the result is never worse than the starting point, and never outside the box);
+//! then argmin's Nelder–Mead on (log kp, log ki, log kd) from there with the orders fixed.
 //!
 //! The simulator plugs in through [`Evaluate`]: a list of cases (a scenario on a plant at one
-//! stiffness), each with its impedance, stiffness and hand-tuned gains, and a `run` that
-//! simulates one case with given gains. Cost of a gain set (see [`crate::tune::objective`] and
-//! [`crate::tune::constraints`]): Matignon at every case's stiffness and the extra ones, else the
-//! runs of all cases (in parallel), else the aggregate of the normalized scores.
+//! stiffness), each with its loop model (impedance and derivative roll-off), stiffness and
+//! hand-tuned gains, and a `run` that simulates one case with given gains. Cost of a gain set
+//! (see [`crate::tune::objective`] and [`crate::tune::constraints`]): Matignon at every case's
+//! stiffness and the extra ones, on the loop with the FOPID's roll-off as simulated (so a
+//! rejection predicts an instability of the simulated controller's continuous-time loop, not of
+//! the paper's bare-derivative one; the Oustaloup band and sampling are not modelled, and the
+//! simulation stays the judge of what passes), else the runs of all cases (in parallel), else
+//! the aggregate of the normalized scores.
 
 use crate::tune::constraints::{
     run_violation, stability_violation, Constraints, Violation, INFEASIBLE,
