@@ -10,8 +10,9 @@
 //! simulator's default), where the checks model the roll-off: it moves the boundary by more than
 //! the factor 2 the tests step either side of it (integer loop: 1.04e4 → 6.4e4; fractional loop:
 //! 4.6e4 → 8.0e3), so each rolled-off test has a point where the bare model's verdict is wrong.
-//! Both run at T = 20 µs with ω_h = 3e4 rad/s, where the Oustaloup operators still follow s^±α
-//! at the crossing frequencies; the paper's band would hide the boundary (see the first test).
+//! They run at T = 20 µs with ω_h = 3e4 rad/s, where the Oustaloup operators still follow s^±α
+//! at the crossing frequencies; the paper's band would hide the boundary (see the first test)
+//! or, with the roll-off, pull it far below the checks' (the last test).
 
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
@@ -246,4 +247,44 @@ fn fractional_loop_with_rolloff_agrees_with_matignon_on_both_sides() {
         !r[1].1 && r[1].2,
         "the bare model must disagree above the boundary: {r:?}"
     );
+}
+
+#[test]
+fn with_the_papers_band_the_rolled_off_checks_are_optimistic() {
+    // The measured limitation (TUNING.md): at the paper's T = 0.2 ms and Oustaloup band
+    // [1e-3, 1e3] rad/s the rolled-off crossings (1.0e3 rad/s integer, 2.1e3 rad/s fractional)
+    // sit at or above ω_h, which the continuous checks do not model, and the simulated loop loses
+    // stability well below their boundary: measured between 0.3× and 0.4× the quartic's ki_c
+    // (λ = μ = 1) and between 0.15× and 0.2× Matignon's (λ = 0.5, μ = 0.8). Checked here at
+    // points clear of those intervals by ≥ 1.5× either way: stable at 0.2× and 0.1×, unstable
+    // at 0.6× and 0.3×, where both checks say stable. If this fails because the simulated loop
+    // became stable at 0.6× / 0.3×, the band edge has stopped mattering and TUNING.md's caveat
+    // must be re-measured.
+    for (lambda, mu, below, above) in [(1.0, 1.0, 0.2, 0.6), (0.5, 0.8, 0.1, 0.3)] {
+        let base = Gains {
+            kp: 0.85,
+            ki: 0.1,
+            kd: 0.3,
+            lambda,
+            mu,
+        };
+        let s = scenario(2e-4, 1e3, 1.0, "100.0");
+        let c = critical_ki(&loop_of(&s, &base)).unwrap();
+        for (f, expect) in [(below, true), (above, false)] {
+            let g = Gains {
+                ki: c.ki * f,
+                ..base
+            };
+            let m = matignon(&loop_of(&s, &g)).unwrap();
+            let (sim, early, late) = simulated_stable(&s, &g);
+            println!(
+                "paper band, lambda {lambda} mu {mu}, {f} x ki_c = {:.0}: Matignon {} ({:+.4} rad), simulated {sim} (|e| {early:.3} -> {late:.3e} N)",
+                c.ki * f,
+                m.stable,
+                m.margin
+            );
+            assert!(m.stable, "the check says stable at {f} x its boundary");
+            assert_eq!(sim, expect, "lambda {lambda} mu {mu}: {f} x ki_c");
+        }
+    }
 }
