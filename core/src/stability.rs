@@ -112,12 +112,12 @@ pub fn integer_order_polynomial(p: &LoopParameters) -> Result<[f64; 5], ConfigEr
     let kd_ke = p.kd * p.k_e;
     Ok(match p.derivative_rolloff {
         None => [a0, a1_bare, p.b + kd_ke, p.m, 0.0],
-        Some(w) => [
+        Some(omega_r) => [
             a0,
-            a1_bare + a0 / w,
-            p.b + kd_ke + a1_bare / w,
-            p.m + p.b / w,
-            p.m / w,
+            a1_bare + a0 / omega_r,
+            p.b + kd_ke + a1_bare / omega_r,
+            p.m + p.b / omega_r,
+            p.m / omega_r,
         ],
     })
 }
@@ -126,16 +126,16 @@ pub fn integer_order_polynomial(p: &LoopParameters) -> Result<[f64; 5], ConfigEr
 /// for the bare derivative, the quartic conditions with the roll-off (module documentation).
 pub fn routh_hurwitz(p: &LoopParameters) -> Result<Verdict, ConfigError> {
     let [a0, a1, a2, a3, a4] = integer_order_polynomial(p)?;
-    let positive_coefficients = a0 > 0.0 && a1 > 0.0 && a2 > 0.0 && a3 > 0.0;
-    let margin = if p.derivative_rolloff.is_some() {
-        (a1 * (a3 * a2 - a4 * a1) - a3 * a3 * a0) / a3
-    } else {
-        a2 * a1 - a3 * a0
+    let cubic_positive = a0 > 0.0 && a1 > 0.0 && a2 > 0.0 && a3 > 0.0;
+    let (positive_coefficients, margin) = match p.derivative_rolloff {
+        None => (cubic_positive, a2 * a1 - a3 * a0),
+        Some(_) => (
+            cubic_positive && a4 > 0.0,
+            (a1 * (a3 * a2 - a4 * a1) - a3 * a3 * a0) / a3,
+        ),
     };
     Ok(Verdict {
-        stable: positive_coefficients
-            && (a4 > 0.0 || p.derivative_rolloff.is_none())
-            && margin > 0.0,
+        stable: positive_coefficients && margin > 0.0,
         margin,
     })
 }
@@ -315,13 +315,13 @@ pub fn matignon(p: &LoopParameters) -> Result<Verdict, ConfigError> {
             }
             (el + 2 * lu, p.m)
         }
-        Some(w) => {
-            // (bare)(1 + w^L/ω_r).
+        Some(omega_r) => {
+            // (bare)(1 + w^L/ω_r): s/ω_r is w^L/ω_r.
             for (pow, v) in bare {
                 add(pow, v);
-                add(pow + lu, v / w);
+                add(pow + lu, v / omega_r);
             }
-            (el + 3 * lu, p.m / w)
+            (el + 3 * lu, p.m / omega_r)
         }
     };
     add(el + em, p.kd * p.k_e);
