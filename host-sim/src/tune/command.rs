@@ -11,6 +11,7 @@ use crate::plant::PlantKind;
 use crate::scenario::Scenario;
 use crate::stability::StiffnessRange;
 use crate::tune::constraints::Constraints;
+use crate::tune::gains::SearchBox;
 use crate::tune::objective::{Aggregate, Objective};
 use crate::tune::search::{tune, Normalization, Settings, TuneReport};
 use crate::tune::simulated::{with_gains, SimulatedCases};
@@ -19,40 +20,65 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-/// Options of the `tune` command.
-#[derive(Debug, Clone)]
+/// Options of the `tune` command; also its command line (clap, flattened into
+/// [`crate::cli::Command::Tune`]), so each field's documentation is its `--help` text.
+#[derive(Debug, Clone, clap::Args)]
 pub struct TuneOptions {
-    /// Scenario names or paths (several: robust mode).
+    /// Built-in scenario names or TOML paths; several tune one robust gain set.
+    #[arg(long = "scenario", value_name = "SCENARIO", num_args = 1.., required = true)]
     pub scenarios: Vec<String>,
-    /// Objective.
+    /// Score of one run: mse (eq. 45 over the error window) or itae.
+    #[arg(long, default_value = "mse")]
     pub objective: Objective,
-    /// Aggregate over cases.
+    /// How cases combine (each normalized by its hand-tuned score): worst or mean.
+    #[arg(long, default_value = "worst")]
     pub aggregate: Aggregate,
-    /// What each case's score is divided by.
+    /// Divide each case's score by its hand-tuned score (hand-tuned), by its own optimum found
+    /// first by tuning each case alone (optimum), or by what the best gains for its scenario
+    /// alone over the stiffness range achieve on it (group-optimum).
+    #[arg(long, default_value = "hand-tuned")]
     pub normalize: Normalization,
     /// Overshoot bound, % (negative: none).
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub max_overshoot: f64,
-    /// Which overshoot the bound applies to.
+    /// Which overshoot --max-overshoot bounds: the contact transient before the error window
+    /// (contact, the paper's meaning) or the peak excess anywhere in the run (run).
+    #[arg(long, value_enum, default_value = "contact")]
     pub overshoot_scope: crate::tune::OvershootScope,
-    /// Share of samples with a limit active, % (negative: none).
+    /// Bound on the share of samples with a controller or actuator limit active, %.
+    #[arg(long, default_value_t = 1.0, allow_hyphen_values = true)]
     pub max_saturation: f64,
-    /// Stiffness range (robust mode), N/m.
+    /// Robust over stiffness LO:HI, N/m (simulated at --ke-samples log-spaced values).
+    #[arg(long)]
     pub ke_range: Option<StiffnessRange>,
-    /// Stiffness samples simulated over the range.
+    /// Stiffness samples simulated over --ke-range.
+    #[arg(long, default_value_t = 3)]
     pub ke_samples: usize,
     /// Plant.
+    #[arg(long, value_enum, default_value = "ideal")]
     pub plant: PlantKind,
-    /// Swarm size, generations, Nelder–Mead iterations, seed.
+    /// Particle-swarm size.
+    #[arg(long, default_value_t = 12)]
     pub particles: usize,
-    /// Swarm generations after the first.
+    /// Particle-swarm generations after the first.
+    #[arg(long, default_value_t = 10)]
     pub iterations: u64,
-    /// Nelder–Mead iterations.
+    /// Nelder-Mead iterations on (kp, ki, kd) after the swarm (0: none).
+    #[arg(long, default_value_t = 20)]
     pub polish: u64,
-    /// Random seed.
+    /// Random seed of the swarm.
+    #[arg(long, default_value_t = 1)]
     pub seed: u64,
-    /// Output scenario TOML.
+    /// Change one range of the search box, KEY=LO:HI with KEY one of kp, ki, kd, lambda, mu
+    /// (repeatable; e.g. `--bounds kp=0.05:100 --bounds kd=0.001:10`). Default box:
+    /// kp 0.05:20, ki 0.01:50, kd 0.005:3, lambda and mu 0.1:1.
+    #[arg(long = "bounds", value_name = "KEY=LO:HI")]
+    pub bounds: Vec<String>,
+    /// Write the tuned gains as a scenario TOML (based on the first scenario).
+    #[arg(long)]
     pub out: Option<PathBuf>,
     /// No progress bar.
+    #[arg(long)]
     pub quiet: bool,
 }
 
@@ -104,6 +130,11 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
     if o.scenarios.is_empty() {
         return Err(anyhow!("tune: give at least one --scenario"));
     }
+    let search_box = o
+        .bounds
+        .iter()
+        .try_fold(SearchBox::default(), |b, spec| b.with_bound(spec))
+        .map_err(|e| anyhow!("tune: --bounds: {e}"))?;
     let scenarios = o
         .scenarios
         .iter()
@@ -129,11 +160,11 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         aggregate: o.aggregate,
         normalization: o.normalize,
         constraints,
+        search_box,
         particles: o.particles,
         iterations: o.iterations,
         polish_iterations: o.polish,
         seed: o.seed,
-        ..Settings::default()
     };
     let n_cases = cases.cases.len();
     outln!(
@@ -152,6 +183,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         o.polish,
         rayon::current_num_threads()
     );
+    outln!("search box: {}", search_box.to_args());
     let bar = if o.quiet {
         None
     } else {
@@ -183,13 +215,18 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         let mut text = String::new();
         let _ = writeln!(
             text,
-            "# Written by `foaic-sim tune --scenario {} --objective {} --plant {}{}`.",
+            "# Written by `foaic-sim tune --scenario {} --objective {} --plant {}{}{}`.",
             o.scenarios.join(" "),
             o.objective,
             o.plant.name(),
             o.ke_range
-                .map_or(String::new(), |r| format!(" --ke-range {r}"))
+                .map_or(String::new(), |r| format!(" --ke-range {r}")),
+            o.bounds
+                .iter()
+                .map(|b| format!(" --bounds {b}"))
+                .collect::<String>(),
         );
+        let _ = writeln!(text, "# Search box (as --bounds): {}", search_box.to_args());
         for line in comparison_table(&r, o.objective).lines() {
             let _ = writeln!(text, "# {line}");
         }

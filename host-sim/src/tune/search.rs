@@ -1,19 +1,23 @@
 //! The search: argmin's particle swarm over the [`SearchBox`] (each generation's particles are
 //! simulated in parallel through argmin's rayon-backed `bulk_cost`); the best of the swarm's
-//! best, the per-case optima (if computed) and the cases' own hand-tuned gains (so the result is
-//! never worse than the starting point); then argmin's Nelder–Mead on (log kp, log ki, log kd)
-//! from there with the orders fixed.
+//! best, the per-case optima (if computed) and the cases' own hand-tuned gains when they lie in
+//! the box (so the result is never worse than the starting point, and never outside the box);
+//! then argmin's Nelder–Mead on (log kp, log ki, log kd) from there with the orders fixed.
 //!
 //! The simulator plugs in through [`Evaluate`]: a list of cases (a scenario on a plant at one
-//! stiffness), each with its impedance, stiffness and hand-tuned gains, and a `run` that
-//! simulates one case with given gains. Cost of a gain set (see [`crate::tune::objective`] and
-//! [`crate::tune::constraints`]): Matignon at every case's stiffness and the extra ones, else the
-//! runs of all cases (in parallel), else the aggregate of the normalized scores.
+//! stiffness), each with its loop model (impedance and derivative roll-off), stiffness and
+//! hand-tuned gains, and a `run` that simulates one case with given gains. Cost of a gain set
+//! (see [`crate::tune::objective`] and [`crate::tune::constraints`]): Matignon at every case's
+//! stiffness and the extra ones, on the loop with the FOPID's roll-off as simulated (so a
+//! rejection predicts an instability of the simulated controller's continuous-time loop, not of
+//! the paper's bare-derivative one; the Oustaloup band and sampling are not modelled, and the
+//! simulation stays the judge of what passes), else the runs of all cases (in parallel), else
+//! the aggregate of the normalized scores.
 
 use crate::tune::constraints::{
     run_violation, stability_violation, Constraints, Violation, INFEASIBLE,
 };
-use crate::tune::gains::{Gains, SearchBox};
+use crate::tune::gains::{Gains, LoopModel, SearchBox};
 use crate::tune::objective::{Aggregate, Objective, Outcome};
 use anyhow::{anyhow, Context, Result};
 use argmin::core::{CostFunction, Executor, State};
@@ -32,8 +36,9 @@ pub trait Evaluate: Sync {
     fn cases(&self) -> usize;
     /// A short label of case `case` (scenario, plant, stiffness).
     fn case_name(&self, case: usize) -> String;
-    /// The impedance `(m, b, k)` of case `case` (kg, N·s/m, N/m), for the stability check.
-    fn impedance(&self, case: usize) -> (f64, f64, f64);
+    /// The loop of case `case` apart from gains and stiffness (impedance and derivative
+    /// roll-off), for the stability check.
+    fn loop_model(&self, case: usize) -> LoopModel;
     /// The environment stiffness of case `case`, N/m.
     fn stiffness(&self, case: usize) -> f64;
     /// The hand-tuned gains of case `case` (its scenario's), the reference of the normalization.
@@ -122,8 +127,8 @@ impl Evaluate for Subset<'_> {
     fn case_name(&self, i: usize) -> String {
         self.inner.case_name(self.at(i))
     }
-    fn impedance(&self, i: usize) -> (f64, f64, f64) {
-        self.inner.impedance(self.at(i))
+    fn loop_model(&self, i: usize) -> LoopModel {
+        self.inner.loop_model(self.at(i))
     }
     fn stiffness(&self, i: usize) -> f64 {
         self.inner.stiffness(self.at(i))
@@ -236,10 +241,10 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
 
     /// The cost of `g` (module documentation).
     fn cost_of(&self, g: &Gains) -> Result<f64> {
-        // Every case shares the controller's impedance in practice; check each case's own.
+        // Every case shares the controller's loop model in practice; check each case's own.
         for c in 0..self.eval.cases() {
-            let imp = self.eval.impedance(c);
-            if let Some(v) = stability_violation(g, imp, self.stiffness.iter().copied()) {
+            let model = self.eval.loop_model(c);
+            if let Some(v) = stability_violation(g, &model, self.stiffness.iter().copied()) {
                 self.rejected.fetch_add(1, Ordering::Relaxed);
                 if let Some(p) = &self.progress {
                     p.inc(self.eval.cases() as u64);
@@ -454,7 +459,8 @@ fn tune_dyn(
     let mut found_by = "swarm".to_owned();
 
     // Other starting points: the per-case or per-group optima and the cases' own hand-tuned gains (so the
-    // result is never worse than what the cases came with).
+    // result is never worse than what the cases came with), those inside the search box only (a
+    // `--bounds` box may exclude the hand-tuned gains; the result must stay inside it).
     let mut candidates: Vec<(Gains, String)> = optima
         .iter()
         .map(|g| (*g, "a per-case or per-group optimum".to_owned()))
@@ -464,7 +470,7 @@ fn tune_dyn(
             candidates.push((*g, "hand-tuned".to_owned()));
         }
     }
-    for (g, origin) in candidates {
+    for (g, origin) in candidates.into_iter().filter(|(g, _)| sb.contains(g)) {
         let c = problem.cost_of(&g)?;
         if c < best_cost {
             (best, best_cost, found_by) = (g, c, origin);
@@ -514,10 +520,10 @@ fn tune_dyn(
             name: eval.case_name(c),
             baseline_gains: bg,
             baseline: bo,
-            baseline_violation: stability_violation(&bg, eval.impedance(c), [eval.stiffness(c)])
+            baseline_violation: stability_violation(&bg, &eval.loop_model(c), [eval.stiffness(c)])
                 .or_else(|| run_violation(&bo, &settings.constraints)),
             tuned: to,
-            tuned_violation: stability_violation(&best, eval.impedance(c), [eval.stiffness(c)])
+            tuned_violation: stability_violation(&best, &eval.loop_model(c), [eval.stiffness(c)])
                 .or_else(|| run_violation(&to, &settings.constraints)),
         })
         .collect();
