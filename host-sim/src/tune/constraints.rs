@@ -1,5 +1,6 @@
 //! What makes a gain set unacceptable to the tuner, checked in this order: not stable by
-//! Matignon's criterion (Lemma 1 on eq. 40) at some stiffness — rejected before any simulation —;
+//! Matignon's criterion (Lemma 1 on eq. 40, with the derivative roll-off when the scenario has
+//! one) at some stiffness — rejected before any simulation —;
 //! the simulated run diverged; a controller or actuator limit was active in more than a small
 //! share of the samples (the run left the unsaturated regime the gains are meant for; a few
 //! samples are tolerated because the paper's own gains hit the impedance velocity bound for a
@@ -61,7 +62,7 @@ impl Constraints {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
 pub enum OvershootScope {
     /// The contact transient, before the error window opens (the paper's "overshoot during
-    /// contact"; [`crate::metrics`]' contact overshoot).
+    /// contact"; the contact overshoot of the metrics module).
     Contact,
     /// Anywhere in the run: also bounds every tracking peak on a moving surface.
     Run,
