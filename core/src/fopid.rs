@@ -187,6 +187,8 @@ pub struct FopidState<const S: usize> {
     /// Retuning offset of the literal integral, N.
     offset: f32,
     last_error: f32,
+    /// Last accepted separate derivative input of [`Fopid::step_split`], N (0 if none yet).
+    last_derivative_input: f32,
     last_i: f32,
     last_total: f32,
 }
@@ -200,6 +202,11 @@ impl<const S: usize> FopidState<S> {
     /// The last applied (limited) output, N.
     pub fn last_output(&self) -> f32 {
         self.last_total
+    }
+
+    /// The last accepted separate derivative input of [`Fopid::step_split`], N (0 if none).
+    pub fn last_derivative_input(&self) -> f32 {
+        self.last_derivative_input
     }
 }
 
@@ -349,11 +356,11 @@ impl<const S: usize> Fopid<S> {
         (self.lo, self.hi)
     }
 
-    /// P and D terms on `e` (advancing the derivative state) and the decayed offset.
-    fn p_d(&self, state: &mut FopidState<S>, e: f32) -> (f32, f32, f32) {
+    /// P on `e`, D on `d_in` (advancing the derivative state) and the decayed offset.
+    fn p_d(&self, state: &mut FopidState<S>, e: f32, d_in: f32) -> (f32, f32, f32) {
         let p = self.kp * e;
         let offset = state.offset - self.offset_decay * state.offset;
-        let raw_d = self.derivative.step(&mut state.derivative, e);
+        let raw_d = self.derivative.step(&mut state.derivative, d_in);
         let shaped = match &self.rolloff {
             Some(sec) => sec.step(&mut state.rolloff, raw_d),
             None => raw_d,
@@ -361,9 +368,9 @@ impl<const S: usize> Fopid<S> {
         (p, self.kd * shaped, offset)
     }
 
-    /// Advances the three operators on `e` without limits: (p, i, d).
-    fn advance(&self, state: &mut FopidState<S>, e: f32) -> (f32, f32, f32) {
-        let (p, d, offset) = self.p_d(state, e);
+    /// Advances the three operators (P and I on `e`, D on `d_in`) without limits: (p, i, d).
+    fn advance(&self, state: &mut FopidState<S>, e: f32, d_in: f32) -> (f32, f32, f32) {
+        let (p, d, offset) = self.p_d(state, e, d_in);
         let i = self.integral.step(&mut state.integral, self.ki * e) + offset;
         (p, i, d)
     }
@@ -377,15 +384,44 @@ impl<const S: usize> Fopid<S> {
     /// bounds the derivative chain). Inlined, see `tests/firmware/BENCHMARKS-firmware.md`.
     #[inline(always)]
     pub fn step(&self, state: &mut FopidState<S>, error: f32) -> FopidOutput {
-        // One test for NaN, ±∞ and errors beyond the derivative chain's input limit.
+        self.step_split(state, error, None)
+    }
+
+    /// [`Self::step`] with the derivative acting on `Some(derivative_input)` (N) instead of the
+    /// error: `u = kp e + ki D^−λ e + kd D^μ derivative_input` (a two-degree-of-freedom FOPID;
+    /// `None` is [`Self::step`]). With `derivative_input = −f_e` (derivative on the measurement)
+    /// the derivative does not respond to steps of f_r, nor to the error step at start-up, which
+    /// on a stiff surface is what makes the contact overshoot (`TUNING.md`). A non-finite or
+    /// out-of-limit `derivative_input` is replaced by the last accepted one, as the error is.
+    /// One code path for both (the firmware budgets count this step).
+    #[inline(always)]
+    pub fn step_split(
+        &self,
+        state: &mut FopidState<S>,
+        error: f32,
+        derivative_input: Option<f32>,
+    ) -> FopidOutput {
+        // One test for NaN, ±∞ and inputs beyond the derivative chain's input limit.
         let e = if error.abs() <= self.error_limit {
             error
         } else {
             state.last_error
         };
+        let d_in = match derivative_input {
+            None => e,
+            Some(y) => {
+                let y = if y.abs() <= self.error_limit {
+                    y
+                } else {
+                    state.last_derivative_input
+                };
+                state.last_derivative_input = y;
+                y
+            }
+        };
         let p = self.kp * e;
         let offset = state.offset - self.offset_decay * state.offset;
-        let raw_d = self.derivative.step_accepted(&mut state.derivative, e);
+        let raw_d = self.derivative.step_accepted(&mut state.derivative, d_in);
         let d = self.kd
             * match &self.rolloff {
                 // Always in the low-pass form (its zero is at z = −1, d_z = 2); bounded by
@@ -446,10 +482,29 @@ impl<const S: usize> Fopid<S> {
     /// following samples show a transient of about `kd ω_h^μ |Δe|` (its high-frequency gain
     /// times the per-sample change of the error) that decays at the fast corners (ms).
     pub fn retune(&self, new: &Self, state: &mut FopidState<S>, last_error: f32) {
+        self.retune_split(new, state, last_error, None);
+    }
+
+    /// [`Self::retune`] for a controller stepped by [`Self::step_split`]: the derivative is
+    /// restarted on `Some(last_derivative_input)` (N; non-finite: the one the state remembers;
+    /// `None`: on the error, as [`Self::retune`]), the proportional and integral parts on
+    /// `last_error`.
+    pub fn retune_split(
+        &self,
+        new: &Self,
+        state: &mut FopidState<S>,
+        last_error: f32,
+        last_derivative_input: Option<f32>,
+    ) {
         let e = if last_error.is_finite() {
             last_error
         } else {
             state.last_error
+        };
+        let d_in = match last_derivative_input {
+            None => e,
+            Some(y) if y.is_finite() => y,
+            Some(_) => state.last_derivative_input,
         };
         let target = state.last_total.max(new.lo).min(new.hi);
         let same_integral = new.integral == self.integral;
@@ -480,10 +535,10 @@ impl<const S: usize> Fopid<S> {
             state.offset = 0.0;
         }
         if new.derivative != self.derivative {
-            state.derivative = new.derivative.steady_state(e);
+            state.derivative = new.derivative.steady_state(d_in);
         }
         if new.rolloff != self.rolloff || new.derivative != self.derivative {
-            let dc = new.derivative.dc_gain() * f64::from(e);
+            let dc = new.derivative.dc_gain() * f64::from(d_in);
             state.rolloff = match &new.rolloff {
                 Some(sec) => {
                     let x = sec.equilibrium(dc).1;
@@ -497,7 +552,7 @@ impl<const S: usize> Fopid<S> {
         }
         // Dry run of the new controller on the last error, then absorb the difference.
         let mut probe = *state;
-        let (p, i, d) = new.advance(&mut probe, e);
+        let (p, i, d) = new.advance(&mut probe, e, d_in);
         let delta = target - (p + i + d);
         if !delta.is_finite() {
             return;
@@ -511,5 +566,8 @@ impl<const S: usize> Fopid<S> {
         state.last_i = i + delta;
         state.last_total = target;
         state.last_error = e;
+        if last_derivative_input.is_some() {
+            state.last_derivative_input = d_in;
+        }
     }
 }

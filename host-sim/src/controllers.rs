@@ -12,14 +12,16 @@
 //! fractional operator (`Foaic<5>`).
 
 use crate::plant::PlantKind;
-use crate::scenario::{IntegralChoice, Rolloff, Scenario};
+use crate::scenario::{DerivativeInputChoice, IntegralChoice, Rolloff, Scenario};
 use crate::sim::{simulate, Trace};
 use anyhow::{anyhow, Result};
 use foaic::estimator::EstimatorConfig;
 use foaic::guard::{GuardConfig, Guarded};
 use foaic::impedance::ImpedanceConfig;
 use foaic::paper;
-use foaic::strategy::{Aic, AicConfig, Cic, CicConfig, Foaic, FoaicConfig, Vic, VicConfig};
+use foaic::strategy::{
+    Aic, AicConfig, Cic, CicConfig, Foaic, FoaicConfig, FoaicOnMeasurement, Vic, VicConfig,
+};
 use foaic::{ConfigError, FopidConfig, IntegralRealization, Strategy};
 
 /// Oustaloup sections per fractional operator in the simulator.
@@ -198,12 +200,21 @@ pub fn run(kind: StrategyKind, scenario: &Scenario, plant: PlantKind) -> Result<
             scenario,
             plant,
         ),
-        StrategyKind::Foaic => run_with(
-            Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic).map_err(err)?,
-            guard,
-            kind,
-            scenario,
-            plant,
-        ),
+        StrategyKind::Foaic => match scenario.file.controller.derivative_input {
+            None | Some(DerivativeInputChoice::Error) => run_with(
+                Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic).map_err(err)?,
+                guard,
+                kind,
+                scenario,
+                plant,
+            ),
+            Some(DerivativeInputChoice::Measurement) => run_with(
+                FoaicOnMeasurement::<FOAIC_SECTIONS>::new(&cfg.foaic).map_err(err)?,
+                guard,
+                kind,
+                scenario,
+                plant,
+            ),
+        },
     }
 }

@@ -184,6 +184,10 @@ pub struct ControllerSection {
     /// Realization of FOAIC's fractional integral D^−λ (default: the core's default).
     #[serde(default)]
     pub integral: Option<IntegralChoice>,
+    /// What FOAIC's derivative differentiates: `"error"` (Δf, eq. 36/37, the default) or
+    /// `"measurement"` (−f_e, derivative on the measurement; not in the paper).
+    #[serde(default)]
+    pub derivative_input: Option<DerivativeInputChoice>,
     /// Wrap every strategy in the core's input guard (default true).
     #[serde(default = "default_true")]
     pub guard: bool,
@@ -209,6 +213,16 @@ pub enum IntegralChoice {
     Literal,
     /// (1/s)·s^(1−λ): true integral action.
     Split,
+}
+
+/// What FOAIC's derivative acts on (mirrors `foaic::strategy::DerivativeInput`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum DerivativeInputChoice {
+    /// The force error Δf = f_r − f_e (the paper's eq. 36/37).
+    Error,
+    /// The measured force, −f_e.
+    Measurement,
 }
 
 /// Optional overrides of the two-link arm's inner loop.

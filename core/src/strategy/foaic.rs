@@ -9,6 +9,14 @@
 //! transient falls quickly to ~1e-3 f_r and then slowly (measured worst case on random planes:
 //! 1.3e-3 f_r at 20 s, 9.8e-4 at 90 s, 7.2e-4 at 200 s; `core/tests/strategies.rs`). A contact
 //! impact that saturates the FOPID leaves a longer tail (0.8 % of f_r for tens of seconds).
+//!
+//! The second parameter chooses at compile time what the derivative term differentiates:
+//! `Foaic<S>` (= `Foaic<S, false>`) the force error Δf as in eq. 36/37, the paper's controller;
+//! [`FoaicOnMeasurement<S>`] (= `Foaic<S, true>`) the measured force −f_e (derivative on the
+//! measurement, not in the paper): then neither the error step at start-up nor a step of f_r
+//! kicks the derivative, which removes the contact overshoot on stiff surfaces (`TUNING.md`).
+//! A type parameter rather than a configuration field so that the paper's step carries no
+//! branch for it (the firmware budgets count that step's instructions).
 
 use crate::error::ConfigError;
 use crate::estimator::{EnvironmentEstimator, EstimatorCoefficients, EstimatorConfig};
@@ -47,10 +55,15 @@ pub struct FoaicCoefficients<const S: usize> {
 
 /// Fractional-order PID adaptive impedance control. Coefficients: immutable, `Copy`.
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Foaic<const S: usize> {
+pub struct Foaic<const S: usize, const ON_MEASUREMENT: bool = false> {
     core: LoopCore<EnvironmentEstimator>,
     fopid: Fopid<S>,
 }
+
+/// FOAIC with the FOPID's derivative on the measured force: `kd D^μ (−f_e)` in place of eq.
+/// 37's `kd D^μ Δf` (with constant f_r the two differ only by the derivative of the f_r step
+/// at t = 0; P and I act on Δf as in the paper). Not in the paper.
+pub type FoaicOnMeasurement<const S: usize> = Foaic<S, true>;
 
 /// State of [`Foaic`]: estimator, impedance model and FOPID.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
@@ -66,7 +79,7 @@ impl<const S: usize> FoaicState<S> {
     }
 }
 
-impl<const S: usize> Foaic<S> {
+impl<const S: usize, const ON_MEASUREMENT: bool> Foaic<S, ON_MEASUREMENT> {
     /// Validates the configuration (see [`ImpedanceModel::new`], [`EnvironmentEstimator::new`],
     /// [`Fopid::new`]).
     pub fn new(config: &FoaicConfig) -> Result<Self, ConfigError> {
@@ -110,22 +123,30 @@ impl<const S: usize> Foaic<S> {
     /// Bumpless retuning: switches `state` from `self`'s coefficients to `new`'s so that the next
     /// command does not jump. The impedance and estimator states carry over unchanged (their
     /// coefficients change the dynamics, not the stored `Δx`, `k̂_e`, `x̂_e`); the FOPID state is
-    /// adjusted by [`Fopid::retune`] with the last force error `last_df` (N).
+    /// adjusted by [`Fopid::retune`] with the last force error `last_df` (N) (by
+    /// [`Fopid::retune_split`] with the last −f_e when `new` differentiates the measurement).
     pub fn retune(&self, new: &Self, state: &mut FoaicState<S>, last_df: f32) {
-        self.fopid.retune(&new.fopid, &mut state.fopid, last_df);
+        let last_d_in = ON_MEASUREMENT.then(|| state.fopid.last_derivative_input());
+        self.fopid
+            .retune_split(&new.fopid, &mut state.fopid, last_df, last_d_in);
     }
 }
 
-impl<const S: usize> Strategy for Foaic<S> {
+impl<const S: usize, const ON_MEASUREMENT: bool> Strategy for Foaic<S, ON_MEASUREMENT> {
     type State = FoaicState<S>;
 
     #[inline]
     fn step(&self, state: &mut FoaicState<S>, sample: Sample) -> Command {
         let fopid = &self.fopid;
         let fopid_state = &mut state.fopid;
+        let d_in = if ON_MEASUREMENT {
+            Some(-sample.f_e)
+        } else {
+            None
+        };
         // The FOPID's output is finite for every input (clamped, or the last output held).
         self.core.step_finite_law(&mut state.core, sample, |df| {
-            let out = fopid.step(fopid_state, df);
+            let out = fopid.step_split(fopid_state, df, d_in);
             (out.total, out.saturated)
         })
     }

@@ -20,7 +20,7 @@ mod vic;
 
 pub use aic::{Aic, AicConfig, AicState};
 pub use cic::{Cic, CicConfig, CicState};
-pub use foaic::{Foaic, FoaicCoefficients, FoaicConfig, FoaicState};
+pub use foaic::{Foaic, FoaicCoefficients, FoaicConfig, FoaicOnMeasurement, FoaicState};
 pub use vic::{Vic, VicConfig, VicState};
 
 /// One control sample: what the strategy reads from the sensors and the task.

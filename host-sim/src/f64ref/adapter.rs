@@ -11,7 +11,7 @@ use super::problem::{
 };
 use super::scenarios::{StrategyKind, FOAIC_DERIVATIVE_ROLLOFF, VIC_SIGMA};
 use super::signal::Signal;
-use crate::scenario::{IntegralChoice, Rolloff, Scenario};
+use crate::scenario::{DerivativeInputChoice, IntegralChoice, Rolloff, Scenario};
 use crate::surface::Schedule;
 
 /// `Schedule` → (switch times, values before/after each switch).
@@ -94,6 +94,10 @@ pub fn from_scenario(scenario: &Scenario, kind: StrategyKind) -> Result<Referenc
                 Some(Rolloff::Corner(w)) => Some(*w),
                 Some(Rolloff::Off(_)) => None,
             },
+            derivative_on_measurement: matches!(
+                c.derivative_input,
+                Some(DerivativeInputChoice::Measurement)
+            ),
         },
     };
     let k = if matches!(kind, StrategyKind::Cic) {

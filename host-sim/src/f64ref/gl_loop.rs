@@ -35,6 +35,7 @@ pub fn run(problem: &ReferenceProblem, h: f64, record_every: usize) -> Result<Ve
     let Law::Foaic {
         gains,
         derivative_rolloff,
+        derivative_on_measurement,
         ..
     } = problem.law
     else {
@@ -71,7 +72,7 @@ pub fn run(problem: &ReferenceProblem, h: f64, record_every: usize) -> Result<Ve
             out.push(GlSample { t, f_e, x_d: x });
         }
         let df = f_r - f_e;
-        let d_raw = op_d.push(df);
+        let d_raw = op_d.push(if derivative_on_measurement { -f_e } else { df });
         let d_term = match derivative_rolloff {
             Some(_) => roll,
             None => d_raw,

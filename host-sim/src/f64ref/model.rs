@@ -200,6 +200,7 @@ impl ClosedLoop {
                 gains,
                 integral,
                 derivative_rolloff,
+                derivative_on_measurement,
                 ..
             } => {
                 let ni = self
@@ -219,10 +220,10 @@ impl ClosedLoop {
                     .integral
                     .as_ref()
                     .map_or(0.0, |op| op.derivative(df, wi, dwi));
-                let op_d = self
-                    .derivative
-                    .as_ref()
-                    .map_or(0.0, |op| op.derivative(df, wd, dwd));
+                let op_d = self.derivative.as_ref().map_or(0.0, |op| {
+                    let d_in = if derivative_on_measurement { -f_e } else { df };
+                    op.derivative(d_in, wd, dwd)
+                });
                 let (int_term, aux_rate) = match integral {
                     IntegralRealization::Literal => (op_i, 0.0),
                     IntegralRealization::Split => (y[AUX], op_i),

@@ -115,6 +115,7 @@ pub fn law(kind: StrategyKind, surface: &str, integral: IntegralRealization) -> 
             band: OustaloupBand::default(),
             integral,
             derivative_rolloff: Some(FOAIC_DERIVATIVE_ROLLOFF),
+            derivative_on_measurement: false,
         },
     })
 }

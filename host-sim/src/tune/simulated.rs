@@ -7,14 +7,15 @@
 
 use crate::controllers::{self, StrategyKind, FOAIC_SECTIONS};
 use crate::plant::PlantKind;
-use crate::scenario::{FopidSection, Scenario};
+use crate::scenario::{DerivativeInputChoice, FopidSection, Scenario};
 use crate::sim::{simulate, Trace};
 use crate::tune::gains::{Gains, LoopModel};
 use crate::tune::objective::{itae, Outcome};
 use crate::tune::search::Evaluate;
 use anyhow::{anyhow, Context, Result};
 use foaic::guard::Guarded;
-use foaic::strategy::Foaic;
+use foaic::strategy::{Foaic, FoaicOnMeasurement};
+use foaic::Strategy;
 
 /// The gains in `scenario`'s `[controller.fopid]`.
 pub fn scenario_gains(scenario: &Scenario) -> Gains {
@@ -57,20 +58,40 @@ pub fn run_foaic(
     }
     let mut cfg = controllers::configs(&s);
     cfg.foaic.estimator.contact_threshold = Some(f32::MAX);
-    let ctl = Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic).map_err(|e| {
+    let trace = match s.file.controller.derivative_input {
+        None | Some(DerivativeInputChoice::Error) => {
+            frozen_run(Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic), &cfg, &s, plant)?
+        }
+        Some(DerivativeInputChoice::Measurement) => frozen_run(
+            FoaicOnMeasurement::<FOAIC_SECTIONS>::new(&cfg.foaic),
+            &cfg,
+            &s,
+            plant,
+        )?,
+    };
+    trace.map_err(|e| anyhow!("scenario `{}` on {}: {e}", s.name(), plant.name()))
+}
+
+/// The frozen-estimator run of `ctl` (the core's verdict on the configuration first).
+fn frozen_run<C: Strategy>(
+    ctl: Result<C, foaic::ConfigError>,
+    cfg: &controllers::Configs,
+    s: &Scenario,
+    plant: PlantKind,
+) -> Result<std::result::Result<Trace, String>> {
+    let ctl = ctl.map_err(|e| {
         anyhow!(
             "scenario file `{}`: FOAIC rejected by the core: {e}",
             s.origin
         )
     })?;
-    let trace = if s.file.controller.guard {
+    Ok(if s.file.controller.guard {
         let g = Guarded::new(ctl, &cfg.guard)
             .map_err(|e| anyhow!("scenario file `{}`: guard rejected: {e}", s.origin))?;
-        simulate(&g, "foaic (estimator frozen)", &s, plant)
+        simulate(&g, "foaic (estimator frozen)", s, plant)
     } else {
-        simulate(&ctl, "foaic (estimator frozen)", &s, plant)
-    };
-    trace.map_err(|e| anyhow!("scenario `{}` on {}: {e}", s.name(), plant.name()))
+        simulate(&ctl, "foaic (estimator frozen)", s, plant)
+    })
 }
 
 /// `scenario` with its surface stiffness set to `k_e` (N/m) and its stiffness steps scaled by
