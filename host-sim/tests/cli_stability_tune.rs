@@ -170,3 +170,29 @@ fn tune_rejects_bad_bounds_naming_the_key() {
         assert!(e.contains("--bounds") && e.contains(needle), "{spec}: {e}");
     }
 }
+
+#[test]
+fn tune_rejects_bad_overrides_naming_the_key() {
+    for (spec, needle) in [
+        ("controller.bogus=1", "unknown field `bogus`"),
+        (
+            "controller.derivative_input=\"sideways\"",
+            "unknown variant `sideways`",
+        ),
+    ] {
+        let o = sim([
+            "tune",
+            "--scenario",
+            "plane-constant",
+            "--set",
+            spec,
+            "--quiet",
+        ]);
+        assert!(!o.status.success(), "{spec}");
+        let e = stderr(&o);
+        assert!(
+            e.contains("--set") && e.contains("plane-constant") && e.contains(needle),
+            "{spec}: {e}"
+        );
+    }
+}

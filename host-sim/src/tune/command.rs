@@ -74,6 +74,10 @@ pub struct TuneOptions {
     /// kp 0.05:20, ki 0.01:50, kd 0.005:3, lambda and mu 0.1:1.
     #[arg(long = "bounds", value_name = "KEY=LO:HI")]
     pub bounds: Vec<String>,
+    /// Override a key of every scenario before tuning, as `run --set` does, e.g.
+    /// `--set controller.derivative_input="measurement"` (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     /// Write the tuned gains as a scenario TOML (based on the first scenario).
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -138,7 +142,17 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
     let scenarios = o
         .scenarios
         .iter()
-        .map(|s| Scenario::load(s).map_err(|e| anyhow!("{e}")))
+        .map(|s| {
+            Scenario::load(s)
+                .and_then(|sc| {
+                    if o.set.is_empty() {
+                        Ok(sc)
+                    } else {
+                        sc.with_overrides(&o.set)
+                    }
+                })
+                .map_err(|e| anyhow!("{e}"))
+        })
         .collect::<Result<Vec<_>>>()?;
     let stiffness = o
         .ke_range
