@@ -149,6 +149,25 @@ fn tune_names_a_missing_scenario() {
     assert!(stderr(&o).contains("no-such-scenario"), "{}", stderr(&o));
 }
 
+/// `tune --scenario plane-constant FLAG SPEC` fails, and its error names the flag, the
+/// scenario where `scenario` says so, and `needle`.
+fn assert_tune_rejects(flag: &str, spec: &str, needle: &str, scenario: bool) {
+    let o = sim([
+        "tune",
+        "--scenario",
+        "plane-constant",
+        flag,
+        spec,
+        "--quiet",
+    ]);
+    assert!(!o.status.success(), "{spec}");
+    let e = stderr(&o);
+    assert!(
+        e.contains(flag) && e.contains(needle) && (!scenario || e.contains("plane-constant")),
+        "{spec}: {e}"
+    );
+}
+
 #[test]
 fn tune_rejects_bad_bounds_naming_the_key() {
     for (spec, needle) in [
@@ -157,17 +176,7 @@ fn tune_rejects_bad_bounds_naming_the_key() {
         ("kd=0:1", "`kd`: must be > 0"),
         ("mu=0.5:2", "`mu`: the orders must lie in (0, 1]"),
     ] {
-        let o = sim([
-            "tune",
-            "--scenario",
-            "plane-constant",
-            "--bounds",
-            spec,
-            "--quiet",
-        ]);
-        assert!(!o.status.success(), "{spec}");
-        let e = stderr(&o);
-        assert!(e.contains("--bounds") && e.contains(needle), "{spec}: {e}");
+        assert_tune_rejects("--bounds", spec, needle, false);
     }
 }
 
@@ -180,19 +189,6 @@ fn tune_rejects_bad_overrides_naming_the_key() {
             "unknown variant `sideways`",
         ),
     ] {
-        let o = sim([
-            "tune",
-            "--scenario",
-            "plane-constant",
-            "--set",
-            spec,
-            "--quiet",
-        ]);
-        assert!(!o.status.success(), "{spec}");
-        let e = stderr(&o);
-        assert!(
-            e.contains("--set") && e.contains("plane-constant") && e.contains(needle),
-            "{spec}: {e}"
-        );
+        assert_tune_rejects("--set", spec, needle, true);
     }
 }

@@ -103,6 +103,17 @@ fn simulated_stable(s: &Scenario, g: &Gains) -> (bool, f64, f64) {
 }
 
 /// The loop the checks analyse for `s`: impedance and derivative roll-off as simulated.
+/// The paper's plane-surface kp, ki, kd (Section 5) with the orders `lambda`, `mu`.
+fn plane_gains(lambda: f64, mu: f64) -> Gains {
+    Gains {
+        kp: 0.85,
+        ki: 0.1,
+        kd: 0.3,
+        lambda,
+        mu,
+    }
+}
+
 fn loop_of(s: &Scenario, g: &Gains) -> LoopParameters {
     g.loop_parameters(&LoopModel::of(s), s.file.surface.stiffness)
 }
@@ -144,13 +155,7 @@ fn integer_order_loop_agrees_with_eq_43_on_both_sides() {
 #[test]
 fn fractional_loop_agrees_with_matignon_on_both_sides() {
     let s = scenario(2e-5, 3e4, 0.3, r#""none""#);
-    let base = Gains {
-        kp: 0.85,
-        ki: 0.1,
-        kd: 0.3,
-        lambda: 0.5,
-        mu: 0.8,
-    };
+    let base = plane_gains(0.5, 0.8);
     let c = critical_ki(&loop_of(&s, &base)).unwrap();
     println!(
         "Matignon boundary: ki = {:.0} at {:.0} rad/s",
@@ -216,13 +221,7 @@ fn integer_order_loop_with_rolloff_agrees_with_the_quartic_on_both_sides() {
     // the quartic's boundary ki = 6.4e4 (at 1.0e3 rad/s) is 6.2× eq. 43's 1.04e4, so at half of it
     // the bare model says unstable while the rolled-off loop is stable: ignoring the roll-off
     // fails this test.
-    let base = Gains {
-        kp: 0.85,
-        ki: 0.1,
-        kd: 0.3,
-        lambda: 1.0,
-        mu: 1.0,
-    };
+    let base = plane_gains(1.0, 1.0);
     let r = rolled_off_both_sides(&base, 100.0, 0.3, routh_hurwitz);
     assert!(
         r[0].1 && !r[0].2,
@@ -235,13 +234,7 @@ fn fractional_loop_with_rolloff_agrees_with_matignon_on_both_sides() {
     // The paper's plane gains (λ = 0.5, μ = 0.8) rolled off at 100 rad/s: Matignon's boundary
     // ki = 8.0e3 (at 2.1e3 rad/s) is 5.8× below the bare derivative's 4.6e4, so at twice it the
     // bare model says stable while the rolled-off loop is unstable.
-    let base = Gains {
-        kp: 0.85,
-        ki: 0.1,
-        kd: 0.3,
-        lambda: 0.5,
-        mu: 0.8,
-    };
+    let base = plane_gains(0.5, 0.8);
     let r = rolled_off_both_sides(&base, 100.0, 0.3, matignon);
     assert!(
         !r[1].1 && r[1].2,
