@@ -214,6 +214,40 @@ fn the_same_seed_gives_the_same_result() {
 }
 
 #[test]
+fn several_starts_keep_the_best_swarm() {
+    // Three swarms with seeds 1, 2, 3 against each alone: the multi-start result is the best of
+    // the three single-seed results (no polish, so nothing else moves the best point).
+    let eval = Inline::new(&[5000.0], detuned());
+    let single = |seed: u64| Settings {
+        particles: 4,
+        iterations: 2,
+        polish_iterations: 0,
+        seed,
+        ..Settings::default()
+    };
+    let alone: Vec<_> = (1..=3)
+        .map(|seed| tune(&eval, &single(seed), None).unwrap())
+        .collect();
+    let multi = tune(
+        &eval,
+        &Settings {
+            starts: 3,
+            ..single(1)
+        },
+        None,
+    )
+    .unwrap();
+    let best = alone.iter().map(|r| r.cost).fold(f64::INFINITY, f64::min);
+    assert_eq!(multi.cost, best);
+    assert!(alone.iter().any(|r| r.best == multi.best));
+    // It ran all three swarms: more simulations than any one start, fewer than the three runs
+    // (which each pay the baseline, the hand-tuned candidate and the final run again).
+    let total: usize = alone.iter().map(|r| r.simulations).sum();
+    assert!(alone.iter().all(|r| multi.simulations > r.simulations));
+    assert!(multi.simulations < total);
+}
+
+#[test]
 fn unstable_candidates_are_rejected_before_simulation() {
     // ki from 1e6 to 2e6: above the critical ki of every (kp, kd, λ, μ) in the box (with the
     // bare derivative the largest in the box is about 6e5, kp = kd = 1, λ = 0.8, μ = 1, see

@@ -69,6 +69,10 @@ pub struct TuneOptions {
     /// Random seed of the swarm.
     #[arg(long, default_value_t = 1)]
     pub seed: u64,
+    /// Independent swarms (seeds SEED, SEED+1, …; the best goes on, and the group optima of
+    /// --normalize are searched the same way): the robust search is seed-sensitive.
+    #[arg(long, default_value_t = 1, value_parser = clap::value_parser!(u64).range(1..))]
+    pub starts: u64,
     /// Change one range of the search box, KEY=LO:HI with KEY one of kp, ki, kd, lambda, mu
     /// (repeatable; e.g. `--bounds kp=0.05:100 --bounds kd=0.001:10`). Default box:
     /// kp 0.05:20, ki 0.01:50, kd 0.005:3, lambda and mu 0.1:1.
@@ -179,12 +183,13 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         iterations: o.iterations,
         polish_iterations: o.polish,
         seed: o.seed,
+        starts: o.starts,
     };
     let n_cases = cases.cases.len();
     outln!(
         "tuning kp, ki, kd, lambda, mu for {} case(s) on the {} plant: objective {}, {} over cases, \
-         {} overshoot <= {}, limits active <= {}; swarm {} x {} generations + {} Nelder-Mead iterations, \
-         {} threads",
+         {} overshoot <= {}, limits active <= {}; {} swarm(s) of {} x {} generations (seed {}) + {} \
+         Nelder-Mead iterations, {} threads",
         n_cases,
         o.plant.name(),
         o.objective,
@@ -192,8 +197,10 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         o.overshoot_scope.name(),
         settings.constraints.max_overshoot_pct.map_or("any".into(), |v| format!("{v} %")),
         settings.constraints.max_saturated_fraction.map_or("any".into(), |v| format!("{} %", 100.0 * v)),
+        o.starts,
         o.particles,
         o.iterations + 1,
+        o.seed,
         o.polish,
         rayon::current_num_threads()
     );

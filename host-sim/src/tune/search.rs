@@ -72,6 +72,11 @@ pub struct Settings {
     pub polish_iterations: u64,
     /// Seed of the swarm's random numbers (runs are reproducible for a given seed).
     pub seed: u64,
+    /// Independent swarms (seeds `seed`, `seed + 1`, …), the best of which goes on; the
+    /// per-group optima of the normalization are searched the same way. Measured: the robust
+    /// four-surface search finds results from 1.19× to none acceptable depending on the seed
+    /// (TUNING.md). 0 is taken as 1.
+    pub starts: u64,
     /// What each case's score is divided by.
     pub normalization: Normalization,
 }
@@ -155,6 +160,7 @@ impl Default for Settings {
             iterations: 10,
             polish_iterations: 20,
             seed: 1,
+            starts: 1,
             normalization: Normalization::HandTuned,
         }
     }
@@ -344,9 +350,10 @@ fn tune_dyn(
         return Err(anyhow!("tune: the swarm needs at least 2 particles"));
     }
     if let Some(p) = &progress {
-        let candidates = settings.particles as u64 * (settings.iterations + 1)
-            + 2 * settings.polish_iterations
-            + 2;
+        let candidates =
+            settings.particles as u64 * (settings.iterations + 1) * settings.starts.max(1)
+                + 2 * settings.polish_iterations
+                + 2;
         p.set_length((candidates + 2) * n as u64);
     }
     let mut stiffness: Vec<f64> = (0..n).map(|c| eval.stiffness(c)).collect();
@@ -439,24 +446,38 @@ fn tune_dyn(
         }
     }
 
-    // Global stage: particle swarm.
+    // Global stage: particle swarms, one per start; the best goes on.
     let sb = &settings.search_box;
-    let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
-        .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(settings.seed));
-    let res = Executor::new(Full(&problem), swarm)
-        .configure(|s| s.max_iters(settings.iterations))
-        .run()
-        .context("particle swarm")?;
-    let state = res.state();
-    let swarm_x = state
-        .get_best_param()
-        .map(|p| p.position.clone())
-        .ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
-    let mut best = sb
-        .decode(&swarm_x)
-        .ok_or_else(|| anyhow!("the swarm's best point {swarm_x:?} is not finite"))?;
-    let mut best_cost = state.get_best_cost();
-    let mut found_by = "swarm".to_owned();
+    let starts = settings.starts.max(1);
+    let mut global: Option<(Gains, f64, String)> = None;
+    for start in 0..starts {
+        let seed = settings.seed.wrapping_add(start);
+        let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
+            .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(seed));
+        let res = Executor::new(Full(&problem), swarm)
+            .configure(|s| s.max_iters(settings.iterations))
+            .run()
+            .context("particle swarm")?;
+        let state = res.state();
+        let swarm_x = state
+            .get_best_param()
+            .map(|p| p.position.clone())
+            .ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
+        let g = sb
+            .decode(&swarm_x)
+            .ok_or_else(|| anyhow!("the swarm's best point {swarm_x:?} is not finite"))?;
+        let c = state.get_best_cost();
+        if global.as_ref().is_none_or(|(_, best, _)| c < *best) {
+            let origin = if starts > 1 {
+                format!("swarm (seed {seed})")
+            } else {
+                "swarm".to_owned()
+            };
+            global = Some((g, c, origin));
+        }
+    }
+    let (mut best, mut best_cost, mut found_by) =
+        global.ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
 
     // Other starting points: the per-case or per-group optima and the cases' own hand-tuned gains (so the
     // result is never worse than what the cases came with), those inside the search box only (a
