@@ -57,7 +57,7 @@ pub const PAPER_TABLES: [(&str, StrategyKind, f64, f64, f64); 6] = [
 
 /// The exact header of `summary.csv`.
 pub const SUMMARY_HEADER: &str =
-    "plant,scenario,strategy,overshoot_pct,settling_time_s,steady_state_error,mae,rmse,mse,peak_force";
+    "plant,scenario,strategy,overshoot_pct,contact_overshoot_pct,settling_time_s,steady_state_error,mae,rmse,mse,peak_force";
 
 /// The outcome of one run kept by `compare`.
 #[derive(Debug, Clone)]
@@ -129,11 +129,12 @@ pub fn write_summary_csv(
         let name = scenarios.get(r.scenario).map_or("?", |s| s.name());
         let _ = writeln!(
             out,
-            "{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{}",
             r.plant.name(),
             name,
             r.strategy.name(),
             m.overshoot_pct,
+            m.contact_overshoot_pct,
             m.settling_time_s,
             m.steady_state_error,
             m.mae,
@@ -229,15 +230,16 @@ pub fn summary_markdown(
     }
     for &plant in plants {
         let _ = writeln!(md, "## {} plant\n", plant.name());
-        md.push_str("| scenario | strategy | overshoot % | settling s | ss error N | MAE N | RMSE N | MSE N² | peak N | first contact s |\n|---|---|---|---|---|---|---|---|---|---|\n");
+        md.push_str("| scenario | strategy | overshoot % | contact overshoot % | settling s | ss error N | MAE N | RMSE N | MSE N² | peak N | first contact s |\n|---|---|---|---|---|---|---|---|---|---|---|\n");
         for r in results.iter().filter(|r| r.plant == plant) {
             let m = &r.metrics;
             let _ = writeln!(
                 md,
-                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
+                "| {} | {} | {} | {} | {} | {} | {} | {} | {} | {} | {} |",
                 scenarios.get(r.scenario).map_or("?", |s| s.name()),
                 r.strategy.name(),
                 fmt(m.overshoot_pct, 2),
+                fmt(m.contact_overshoot_pct, 2),
                 fmt(m.settling_time_s, 3),
                 fmt(m.steady_state_error, 4),
                 fmt(m.mae, 4),
