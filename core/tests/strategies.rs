@@ -7,7 +7,7 @@
 use foaic::cartesian::{Cartesian, CartesianState};
 use foaic::estimator::{EnvironmentEstimator, EstimatorState};
 use foaic::paper::{self, PaperSurface};
-use foaic::strategy::{Aic, Cic, Foaic, Vic};
+use foaic::strategy::{Aic, Cic, Foaic, FoaicOnMeasurement, Vic};
 use foaic::{Sample, Strategy};
 use proptest::prelude::*;
 
@@ -119,6 +119,52 @@ fn foaic_with_only_kp_one_is_aic() {
         assert_eq!(a.x_d.to_bits(), f.x_d.to_bits());
         x = f64::from(a.x_d);
     }
+}
+
+#[test]
+fn foaic_on_measurement_differs_from_foaic_only_by_the_derivative_input() {
+    // With kd = 0 the derivative input does not matter: bit for bit the same commands. With the
+    // paper's kd the two converge to the same force on a plane (both have integral action), and
+    // the measurement form does not kick at start-up: its first command moves the tool by P and
+    // I alone, the error form's by the derivative's response to the 12 N step as well.
+    let mut cfg = paper::foaic(PaperSurface::Plane);
+    cfg.fopid.kd = 0.0;
+    let (a, b) = (
+        Foaic::<5>::new(&cfg).unwrap(),
+        FoaicOnMeasurement::<5>::new(&cfg).unwrap(),
+    );
+    let x0 = f64::from(a.initial_command(12.0).x_d);
+    let (fa, _) = run_plane(&a, &mut Default::default(), x0, 10_000, 5000.0, 0.3, 12.0);
+    let (fb, _) = run_plane(&b, &mut Default::default(), x0, 10_000, 5000.0, 0.3, 12.0);
+    assert!(fa.iter().zip(&fb).all(|(p, q)| p.to_bits() == q.to_bits()));
+
+    let cfg = paper::foaic(PaperSurface::Plane);
+    let (a, b) = (
+        Foaic::<5>::new(&cfg).unwrap(),
+        FoaicOnMeasurement::<5>::new(&cfg).unwrap(),
+    );
+    let start = Sample {
+        f_e: 0.0,
+        x: x0 as f32,
+        f_r: 12.0,
+    };
+    let (ca, cb) = (
+        a.step(&mut Default::default(), start),
+        b.step(&mut Default::default(), start),
+    );
+    // The derivative's first output on the 12 N step (kd times the rolled-off cascade's first-
+    // sample gain times 12 N) is measured at 8.35 N (u = 18.56 vs 10.20 N); half of it bounds the
+    // difference from below with room for any retuning of the presets' band.
+    assert!(ca.u > cb.u + 4.0, "{} vs {}", ca.u, cb.u);
+    let (fa, _) = run_plane(&a, &mut Default::default(), x0, 100_000, 5000.0, 0.3, 12.0);
+    let (fb, _) = run_plane(&b, &mut Default::default(), x0, 100_000, 5000.0, 0.3, 12.0);
+    let (la, lb) = (fa[fa.len() - 1], fb[fb.len() - 1]);
+    // 1.3e-3 f_r = 0.0156 N at 20 s: the worst case of FOAIC's algebraic convergence over random
+    // planes (module docs). Measured here: 1.1e-4 N (error form), 1.0e-3 N (measurement form).
+    assert!(
+        (la - 12.0).abs() < 0.0156 && (lb - 12.0).abs() < 0.0156,
+        "{la} {lb}"
+    );
 }
 
 #[test]
