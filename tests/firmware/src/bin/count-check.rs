@@ -5,9 +5,11 @@
 #![no_std]
 #![no_main]
 
+#[path = "../probe.rs"]
+mod probe;
+
 use core::hint::black_box;
 use cortex_m_rt::entry;
-use cortex_m_semihosting::debug;
 use foaic::paper::{self, PaperSurface};
 use foaic::strategy::Foaic;
 use foaic::{Command, Sample, Strategy};
@@ -33,20 +35,5 @@ fn main() -> ! {
         }
         Err(_) => false,
     };
-    debug::exit(if ok {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    loop {
-        cortex_m::asm::nop();
-    }
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        cortex_m::asm::nop();
-    }
+    probe::exit(ok)
 }

@@ -4,48 +4,27 @@
 #![no_std]
 #![no_main]
 
+#[path = "../probe.rs"]
+mod probe;
+
 use core::hint::black_box;
 use cortex_m_rt::entry;
-use cortex_m_semihosting::debug;
 use foaic::guard::Guarded;
 use foaic::paper::{self, PaperSurface};
 use foaic::strategy::{Aic, Cic, Foaic, Vic};
-use foaic::{ConfigError, Sample, Strategy};
-
-fn exercise<S: Strategy>(strategy: &S) {
-    let mut state = S::State::default();
-    for _ in 0..black_box(10u32) {
-        let sample: Sample = black_box(Sample::default());
-        black_box(strategy.step(&mut state, sample));
-    }
-}
+use foaic::ConfigError;
 
 fn all() -> Result<(), ConfigError> {
-    exercise(&Cic::new(black_box(&paper::cic()))?);
-    exercise(&Aic::new(black_box(&paper::aic()))?);
-    exercise(&Vic::new(black_box(&paper::vic()))?);
+    probe::exercise(&Cic::new(black_box(&paper::cic()))?);
+    probe::exercise(&Aic::new(black_box(&paper::aic()))?);
+    probe::exercise(&Vic::new(black_box(&paper::vic()))?);
     let foaic = Foaic::<5>::new(black_box(&paper::foaic(PaperSurface::Plane)))?;
-    exercise(&foaic);
-    exercise(&Guarded::new(foaic, black_box(&paper::guard()))?);
+    probe::exercise(&foaic);
+    probe::exercise(&Guarded::new(foaic, black_box(&paper::guard()))?);
     Ok(())
 }
 
 #[entry]
 fn main() -> ! {
-    debug::exit(if all().is_ok() {
-        debug::EXIT_SUCCESS
-    } else {
-        debug::EXIT_FAILURE
-    });
-    loop {
-        cortex_m::asm::nop();
-    }
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        cortex_m::asm::nop();
-    }
+    probe::exit(all().is_ok())
 }

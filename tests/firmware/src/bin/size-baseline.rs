@@ -4,9 +4,11 @@
 #![no_std]
 #![no_main]
 
+#[path = "../probe.rs"]
+mod probe;
+
 use core::hint::black_box;
 use cortex_m_rt::entry;
-use cortex_m_semihosting::debug;
 use foaic::{Command, Sample};
 
 #[entry]
@@ -18,16 +20,5 @@ fn main() -> ! {
             ..Command::default()
         });
     }
-    debug::exit(debug::EXIT_SUCCESS);
-    loop {
-        cortex_m::asm::nop();
-    }
-}
-
-#[panic_handler]
-fn panic(_: &core::panic::PanicInfo) -> ! {
-    debug::exit(debug::EXIT_FAILURE);
-    loop {
-        cortex_m::asm::nop();
-    }
+    probe::exit(true)
 }
