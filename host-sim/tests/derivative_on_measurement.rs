@@ -6,7 +6,6 @@
 
 use foaic_sim::controllers::{run, StrategyKind};
 use foaic_sim::f64ref::adapter::from_scenario;
-use foaic_sim::f64ref::scenarios::StrategyKind as ReferenceLaw;
 use foaic_sim::f64ref::solve::{solve, SolverSettings};
 use foaic_sim::plant::PlantKind;
 use foaic_sim::scenario::Scenario;
@@ -27,7 +26,7 @@ fn f32_core_follows_the_f64_reference() {
     for (name, k_e) in [("complex-constant", 50000.0), ("sine-constant", 2000.0)] {
         let sc = scenario(name, k_e, "measurement");
         let core = run(StrategyKind::Foaic, &sc, PlantKind::Ideal).unwrap();
-        let problem = from_scenario(&sc, ReferenceLaw::Foaic).unwrap();
+        let problem = from_scenario(&sc, StrategyKind::Foaic).unwrap();
         let reference = solve(
             &problem,
             SolverSettings {

@@ -11,33 +11,9 @@ use super::problem::{
 };
 use super::signal::Signal;
 
-/// The four strategies compared in the paper.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum StrategyKind {
-    /// Traditional impedance control.
-    Cic,
-    /// Adaptive (hybrid) impedance control.
-    Aic,
-    /// Adaptive variable impedance control.
-    Vic,
-    /// Fractional-order PID adaptive impedance control (eq. 37).
-    Foaic,
-}
-
-impl StrategyKind {
-    /// All four, in the paper's order.
-    pub const ALL: [Self; 4] = [Self::Cic, Self::Aic, Self::Vic, Self::Foaic];
-
-    /// Lowercase name, as in file names.
-    pub fn name(self) -> &'static str {
-        match self {
-            Self::Cic => "cic",
-            Self::Aic => "aic",
-            Self::Vic => "vic",
-            Self::Foaic => "foaic",
-        }
-    }
-}
+/// The four strategies compared in the paper: the simulator's own enum (one list of strategies
+/// and names for the simulator, the references and the fixtures).
+pub use crate::controllers::StrategyKind;
 
 /// Names of the eleven scenarios, in fixture order.
 pub const SCENARIOS: [&str; 11] = [
