@@ -123,8 +123,8 @@ impl<const S: usize, const ON_MEASUREMENT: bool> Foaic<S, ON_MEASUREMENT> {
     /// Bumpless retuning: switches `state` from `self`'s coefficients to `new`'s so that the next
     /// command does not jump. The impedance and estimator states carry over unchanged (their
     /// coefficients change the dynamics, not the stored `Δx`, `k̂_e`, `x̂_e`); the FOPID state is
-    /// adjusted by [`Fopid::retune`] with the last force error `last_df` (N) (by
-    /// [`Fopid::retune_split`] with the last −f_e when `new` differentiates the measurement).
+    /// adjusted with the last force error `last_df` (N): by [`Fopid::retune`], or for
+    /// [`FoaicOnMeasurement`] by [`Fopid::retune_split`] with the last accepted −f_e.
     pub fn retune(&self, new: &Self, state: &mut FoaicState<S>, last_df: f32) {
         let last_d_in = ON_MEASUREMENT.then(|| state.fopid.last_derivative_input());
         self.fopid
