@@ -39,6 +39,8 @@ pub const MIN_STIFFNESS_BOUND: f32 = 1.0;
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(u8)]
 pub enum EstimatorLaw {
     /// Eq. 23: `x̂_e' = +(f̂_e − f_e)/k̂_e · (η1 x x̂_e + η2)`, the sign the Lyapunov derivation gives.
     #[default]
@@ -89,6 +91,8 @@ pub struct EnvironmentEstimator {
 /// [`EstimatorConfig`] of the same name, with the same rules.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct EstimatorCoefficients {
     /// `T η1` per sample, 1/(m·s)·s … (the f32 rounding of the f64 product), > 0.
     pub t_eta1: f32,

@@ -166,6 +166,8 @@ pub struct Fopid<const S: usize> {
         deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct FopidCoefficients<const S: usize> {
     /// Proportional gain k_p, ≥ 0.
     pub kp: f32,

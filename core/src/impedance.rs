@@ -47,6 +47,8 @@ pub struct ImpedanceModel {
 /// [`ImpedanceModel::coefficients`].
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct ImpedanceCoefficients {
     /// `Φ − I`, row-major, dimensionless / 1/s / s.
     pub phi_minus_i: [[f32; 2]; 2],

@@ -968,8 +968,9 @@ typedef struct FoaicEstimatorCoefficients {
   struct FoaicRange k_e_bounds;
   // Projection bounds of x̂_e, m (lo < hi).
   struct FoaicRange x_e_bounds;
-  // 1: adapt only while `f_e > contact_threshold`; 0: no gating (`contact_threshold` ignored).
-  uint8_t contact_gating;
+  // 1: adapt only while `f_e > contact_threshold`; 0: no gating (`contact_threshold`
+  // ignored). A 32-bit word: the tag of the core's `Option`.
+  uint32_t contact_gating;
   // Contact threshold on the measured force, N (finite), used when `contact_gating` = 1.
   float contact_threshold;
   // `FOAIC_ESTIMATOR_LAW_EQ23` or `FOAIC_ESTIMATOR_LAW_EQ25_PRINTED`.
@@ -992,12 +993,12 @@ typedef struct FoaicSectionCoefficients {
 typedef struct FoaicOustaloupCoefficients {
   // 1: every section in the high-pass (α > 0) form; 0: the low-pass (α ≤ 0) form.
   uint8_t differentiating;
+  // The sections in cascade order.
+  struct FoaicSectionCoefficients sections[FOAIC_SECTIONS];
   // 1: α = 0, every section an exact pass-through; 0 otherwise.
   uint8_t identity;
   // Sample period T, s (> 0).
   float sample_period;
-  // The sections in cascade order.
-  struct FoaicSectionCoefficients sections[FOAIC_SECTIONS];
 } FoaicOustaloupCoefficients;
 
 // The fractional integral `D^−λ` (`foaic::FractionalIntegralCoefficients<5>`).
@@ -1022,8 +1023,9 @@ typedef struct FoaicFopidCoefficients {
   struct FoaicIntegralCoefficients integral;
   // The Oustaloup operator of `s^μ`.
   struct FoaicOustaloupCoefficients derivative;
-  // 1: `rolloff` is the derivative roll-off (one low-pass section); 0: none (`rolloff` ignored).
-  uint8_t has_rolloff;
+  // 1: `rolloff` is the derivative roll-off (one low-pass section); 0: none (`rolloff`
+  // ignored). A 32-bit word: the tag of the core's `Option`.
+  uint32_t has_rolloff;
   // The derivative roll-off `ω_r/(s + ω_r)`, when `has_rolloff` = 1.
   struct FoaicSectionCoefficients rolloff;
   // Output limits, N (finite, lo < hi).

@@ -1062,7 +1062,7 @@ pub unsafe extern "C" fn foaic_foaic_from_coefficients(
     unsafe {
         storage::construct(out, "out", || {
             let c = storage::read(coefficients, "coefficients")?;
-            Ok(Foaic::<FOAIC_SECTIONS>::from_coefficients(&c.try_into()?)?)
+            Ok(Foaic::<FOAIC_SECTIONS>::from_coefficients(c.as_core()?)?)
         })
     }
 }
@@ -1240,7 +1240,7 @@ pub unsafe extern "C" fn foaic_foaic_guarded_from_coefficients(
             let c = storage::read(coefficients, "coefficients")?;
             let guard = storage::read(guard, "guard")?;
             Ok(Guarded::new(
-                FoaicViaExport::from(Foaic::<FOAIC_SECTIONS>::from_coefficients(&c.try_into()?)?),
+                FoaicViaExport::from(Foaic::<FOAIC_SECTIONS>::from_coefficients(c.as_core()?)?),
                 &guard.try_into()?,
             )?)
         })
@@ -1527,7 +1527,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_from_coefficients(
         storage::construct(out, "out", || {
             let c = storage::read(coefficients, "coefficients")?;
             Ok(FoaicOnMeasurement::<FOAIC_SECTIONS>::from_coefficients(
-                &c.try_into()?,
+                c.as_core()?,
             )?)
         })
     }
@@ -1709,7 +1709,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_from_coefficients(
             let guard = storage::read(guard, "guard")?;
             Ok(Guarded::new(
                 FoaicMeasViaExport::from(FoaicOnMeasurement::<FOAIC_SECTIONS>::from_coefficients(
-                    &c.try_into()?,
+                    c.as_core()?,
                 )?),
                 &guard.try_into()?,
             )?)

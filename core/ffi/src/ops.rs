@@ -22,26 +22,22 @@ fn finite_f_r(f_r: f32) -> Result<f32, FoaicError> {
     }
 }
 
-/// The error of a [`step`] whose pointers failed its combined test, out of line.
+/// The error of a [`step`] whose pointers failed its combined test (see
+/// [`storage::object_fault`]); `OK` if they are all usable after all.
 ///
 /// # Safety
 /// As [`step`].
-#[cold]
-#[inline(never)]
+#[inline(always)]
 unsafe fn step_error<C: Object, St: Object>(
     controller: *const C,
     state: *mut St,
     command: *mut FoaicCommand,
 ) -> FoaicError {
     // SAFETY: forwarded contract.
-    let objects = unsafe {
-        storage::get(controller, "controller")
-            .and_then(|_| storage::get(state.cast_const(), "state"))
-    };
-    match objects.and_then(|_| storage::check(command, "command")) {
-        Err(e) => e,
-        Ok(()) => FoaicError::OK,
-    }
+    unsafe { storage::fault_of(controller, "controller") }
+        .or_else(|| unsafe { storage::fault_of(state.cast_const(), "state") })
+        .or_else(|| storage::check(command, "command").err())
+        .unwrap_or(FoaicError::OK)
 }
 
 /// Resets (or initialises) the state object `state` to its t = 0 value.

@@ -7,7 +7,8 @@
 //! the type, then the Rust value. A constructor writes both; every other function first checks
 //! the pointer (NULL, alignment) and the tag, so a NULL, misaligned, never-constructed
 //! (zero-initialised), failed or wrongly typed object gets an error code instead of being read
-//! as a Rust value. This is the only module that turns raw pointers into references.
+//! as a Rust value. This is the only module that turns raw pointers into references (besides
+//! `coefficients.rs`, which reads a checked coefficient struct as the core's type in place).
 #![allow(unsafe_code)]
 
 use crate::error::{FoaicCode, FoaicError};
@@ -89,18 +90,52 @@ pub(crate) fn usable<T>(p: *const T) -> bool {
     addr != 0 && addr.is_multiple_of(align_of::<T>())
 }
 
-/// Why the object pointer `p` (named `name`) failed the fast check of [`get`]: out of line,
-/// so that the step's success path carries only the three tests.
+/// Why the object at `p` (named `name`; alignment `align`, tag word `tag` when constructed)
+/// is not usable, or `None` if it is: out of line and the same for every type, so that the
+/// success paths carry only the tests of [`constructed`] and a firmware links the error path
+/// once.
 ///
 /// # Safety
-/// As [`get`].
+/// `p` is NULL or points to readable memory of at least one `u32`.
 #[cold]
 #[inline(never)]
+pub(crate) unsafe fn object_fault(
+    p: *const u32,
+    align: usize,
+    tag: u32,
+    name: &'static str,
+) -> Option<FoaicError> {
+    let code = if p.is_null() {
+        FoaicCode::NullPointer
+    } else if !(p as usize).is_multiple_of(align) {
+        FoaicCode::Misaligned
+    // SAFETY: non-null and aligned (the tests above); readable by the contract.
+    } else if unsafe { p.read() } != tag {
+        FoaicCode::NotConstructed
+    } else {
+        return None;
+    };
+    Some(FoaicError::new(code, name))
+}
+
+/// [`object_fault`] of the object pointer `p` of type `O`.
+///
+/// # Safety
+/// As [`object_fault`].
+#[inline(always)]
+pub(crate) unsafe fn fault_of<O: Object>(p: *const O, name: &'static str) -> Option<FoaicError> {
+    // SAFETY: forwarded contract.
+    unsafe { object_fault(p.cast::<u32>(), align_of::<O>(), O::TAG, name) }
+}
+
+/// The error of an object pointer that failed [`constructed`].
+///
+/// # Safety
+/// As [`object_fault`].
+#[inline(always)]
 unsafe fn object_error<O: Object>(p: *const O, name: &'static str) -> FoaicError {
-    match check(p, name) {
-        Err(e) => e,
-        Ok(()) => FoaicError::new(FoaicCode::NotConstructed, name),
-    }
+    // SAFETY: forwarded contract.
+    unsafe { fault_of(p, name) }.unwrap_or(FoaicError::new(FoaicCode::NotConstructed, name))
 }
 
 /// `true` if the object pointer `p` is usable and holds a constructed object of type `O`.

@@ -23,6 +23,8 @@ use crate::error::{finite_f32, positive_f32, ConfigError};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(u8)]
 pub enum IntegralRealization {
     /// The Oustaloup of `s^−λ` (eq. 32–33 with α = −λ): finite DC gain `ω_b^−λ`.
     Literal,
@@ -84,6 +86,8 @@ pub struct FractionalIntegral<const S: usize> {
         deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct FractionalIntegralCoefficients<const S: usize> {
     /// The Oustaloup part: of s^−λ (literal) or s^(1−λ) (split).
     pub filter: OustaloupCoefficients<S>,

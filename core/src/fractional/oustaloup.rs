@@ -141,6 +141,8 @@ pub struct Oustaloup<const S: usize> {
         deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct OustaloupCoefficients<const S: usize> {
     /// `true`: every section is in the high-pass (differentiating, α > 0) form; `false`: in
     /// the low-pass (integrating, α ≤ 0) form (see the `section` module docs).

@@ -69,6 +69,8 @@ pub struct Section {
 /// `s ← s − d_p s + (u − u_prev)`, `y = a u + b s`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct SectionCoefficients {
     /// `g` (low-pass form) or `c_0` (high-pass form), in the operator's gain unit.
     pub a: f32,

@@ -54,6 +54,8 @@ pub struct FoaicConfig {
         deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
+// Layout-stable: the C interface (core/ffi) reads C-written coefficients as this type in place.
+#[repr(C)]
 pub struct FoaicCoefficients<const S: usize> {
     /// The impedance model (eq. 37, left-hand side).
     pub impedance: ImpedanceCoefficients,

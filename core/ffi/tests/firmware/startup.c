@@ -7,7 +7,10 @@
 extern uint32_t _stack_top, _data_start, _data_end, _data_load, _bss_start, _bss_end;
 int main(void);
 
-__attribute__((noreturn)) void reset_handler(void) {
+/* The copy and clear loops stay loops (no-tree-loop-distribute-patterns: GCC would otherwise
+ * turn them into memcpy/memset calls, which the link then takes from libfoaic_ffi.a's
+ * compiler_builtins): the firmware's own start-up must not count as the library's flash. */
+__attribute__((noreturn, optimize("no-tree-loop-distribute-patterns"))) void reset_handler(void) {
     /* CPACR: full access to CP10/CP11 (the FPU), before any floating-point instruction. */
     *(volatile uint32_t *)0xE000ED88u |= 0xFu << 20;
     __asm__ volatile("dsb\n\tisb" ::: "memory");
