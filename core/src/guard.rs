@@ -220,6 +220,24 @@ impl<S: Strategy> Guarded<S> {
         &self.config
     }
 
+    /// The force error `f_r − f_e` the wrapped strategy last saw, N: of the last accepted
+    /// sample, with `f_r` after the shaping's ramp and `f_e` after the tare and the low-pass
+    /// (0 before the first accepted sample). What a bumpless retune of the strategy needs
+    /// ([`Guarded::retune`]; the C interface retunes its guarded FOAIC with it).
+    pub fn last_force_error(&self, state: &GuardedState<S::State>) -> f32 {
+        match state.last_sample {
+            Some(s) => {
+                let f = if self.low_pass.is_some() {
+                    state.filtered
+                } else {
+                    s.f_e - state.bias
+                };
+                state.f_r - f
+            }
+            None => 0.0,
+        }
+    }
+
     /// No new sample arrived in this period: coasts, holds or faults by the missed-sample rule
     /// ([`crate::safety::missed`]); a retraction continues. Never fails, never panics.
     pub fn step_missed(&self, state: &mut GuardedState<S::State>) -> Command {
@@ -515,17 +533,7 @@ impl<const N: usize, const ON_MEASUREMENT: bool> Guarded<Foaic<N, ON_MEASUREMENT
     /// error it last saw; the guard's state (mode, follower, ramp, tare) carries over, so the
     /// next command continues from the last one's position and velocity.
     pub fn retune(&self, new: &Self, state: &mut GuardedState<FoaicState<N>>) {
-        let last_df = match state.last_sample {
-            Some(s) => {
-                let f = if self.low_pass.is_some() {
-                    state.filtered
-                } else {
-                    s.f_e - state.bias
-                };
-                state.f_r - f
-            }
-            None => 0.0,
-        };
+        let last_df = self.last_force_error(state);
         self.inner.retune(&new.inner, &mut state.inner, last_df);
     }
 }

@@ -8,9 +8,10 @@
 //!
 //! Strategies: `cic`, `aic`, `vic`, `foaic`, `foaic-meas` (FOAIC on the measurement), each
 //! also `-guarded` (behind `paper::guard()`), `foaic-supervised` (behind the guard with the
-//! set-point shaping on, `foaic_loop1d::cases::supervised_guard`), and `foaic-retuned` / `foaic-meas-retuned`
-//! (start with the other surface's gains, bumpless retune to this surface's at
-//! [`RETUNE_AT`]). The names shared with `foaic-loop1d`'s `trace_checksums` example (cic, aic,
+//! set-point shaping on, `foaic_loop1d::cases::supervised_guard`), `foaic-retuned` /
+//! `foaic-meas-retuned` (start with the other surface's gains, bumpless retune to this
+//! surface's at [`RETUNE_AT`]) and the same behind the supervised guard,
+//! `foaic-supervised-retuned` / `foaic-meas-supervised-retuned` (`Guarded::retune`). The names shared with `foaic-loop1d`'s `trace_checksums` example (cic, aic,
 //! vic, foaic, foaic-guarded, foaic-supervised) are the same cases: `tests/run` checks that their checksums
 //! agree with it.
 use foaic::guard::Guarded;
@@ -85,8 +86,50 @@ fn cases() -> Result<(), ConfigError> {
             &FoaicOnMeasurement::<5>::new(&paper::foaic(other))?,
             &meas,
         );
+        let supervised = foaic_loop1d::cases::supervised_guard();
+        retuned_guarded(
+            "foaic-supervised-retuned",
+            scenario,
+            &Guarded::new(Foaic::<5>::new(&paper::foaic(other))?, &supervised)?,
+            &Guarded::new(foaic, &supervised)?,
+        );
+        retuned_guarded(
+            "foaic-meas-supervised-retuned",
+            scenario,
+            &Guarded::new(
+                FoaicOnMeasurement::<5>::new(&paper::foaic(other))?,
+                &supervised,
+            )?,
+            &Guarded::new(meas, &supervised)?,
+        );
     }
     Ok(())
+}
+
+/// [`retuned`] behind the guard: `Guarded::retune` takes the force error from the guard's state.
+fn retuned_guarded<const M: bool>(
+    name: &str,
+    scenario: &Scenario,
+    first: &Guarded<Foaic<5, M>>,
+    then: &Guarded<Foaic<5, M>>,
+) {
+    let mut k = 0u32;
+    let outcome = run(first, scenario, |_, state, sample| {
+        if k == RETUNE_AT {
+            first.retune(then, state);
+        }
+        k += 1;
+        if k <= RETUNE_AT {
+            first.step(state, sample)
+        } else {
+            then.step(state, sample)
+        }
+    });
+    println!(
+        "RESULT {name} {} checksum={:#018x}",
+        scenario.name,
+        outcome.checksum.value()
+    );
 }
 
 /// Runs `first` until [`RETUNE_AT`], retunes to `then` with the last force error, runs `then`.

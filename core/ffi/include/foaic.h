@@ -512,6 +512,35 @@ typedef uint8_t FoaicMode;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
+// Why the supervisor faulted (`foaic::safety::Fault`); `FOAIC_FAULT_NONE` while it has not.
+// Written by the library only.
+enum FoaicFault
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint8_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  // The supervisor has not faulted.
+  FOAIC_FAULT_NONE = 0,
+  // `max_rejected` samples in a row were rejected as implausible.
+  FOAIC_FAULT_REJECTED_SAMPLES = 1,
+  // `missed.retract_after` periods in a row brought no sample.
+  FOAIC_FAULT_MISSED_SAMPLES = 2,
+  // The wrapped strategy produced a non-finite command (defence in depth: with the input
+  // checks this cannot happen).
+  FOAIC_FAULT_NON_FINITE_COMMAND = 3,
+  // The tare's readings varied more than `tare.max_std` allows.
+  FOAIC_FAULT_TARE_REFUSED = 4,
+  // The protective retraction reached `retraction.max_distance` without a release.
+  FOAIC_FAULT_RETRACTION_EXHAUSTED = 5,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum FoaicFault FoaicFault;
+#else
+typedef uint8_t FoaicFault;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
 // Result of every fallible function: `code` and, unless `code == FOAIC_CODE_OK`, the name of
 // the field or parameter concerned (`field`, `field_len` bytes, not NUL-terminated, static:
 // valid for the life of the program). On success `field` is NULL and `field_len` 0.
@@ -721,6 +750,23 @@ typedef struct FoaicGuardConfig {
 typedef struct FoaicCicGuardedState {
   uint32_t _opaque[FOAIC_CIC_GUARDED_STATE_WORDS];
 } FoaicCicGuardedState;
+
+// The supervisor of a guarded controller as its state holds it between samples
+// (`foaic::guard::GuardedState`: `mode`, `fault`, `in_safe_state`, `bias`), for a firmware's
+// safety layer: read it with `*_guarded_supervisor`.
+typedef struct FoaicSupervisor {
+  // The supervisor's mode (the one the last command's `status.mode` reported;
+  // `FOAIC_MODE_APPROACH` after a reset).
+  FoaicMode mode;
+  // Why it faulted, once it has (`FOAIC_FAULT_NONE` otherwise). Latched until reset.
+  FoaicFault fault;
+  // In a protective mode (overload, retracting, released-holding, faulted): the strategy no
+  // longer drives the command. Latched until reset.
+  bool safe_state;
+  // The sensor bias the tare found and removes from every reading, N (0 before the tare
+  // completes or without one).
+  float bias;
+} FoaicSupervisor;
 
 // Controller: CIC, traditional impedance control (Section 3.1), three decoupled Cartesian axes (eq. 2 diagonal). Opaque caller-owned storage: declare it zero-initialised, build it with its
 // constructor, never copy it by hand into a differently aligned buffer.
@@ -1259,6 +1305,18 @@ struct FoaicError foaic_cic_guarded_missed(const struct FoaicCicGuarded *control
                                            struct FoaicCicGuardedState *state,
                                            struct FoaicCommand *command);
 
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+// once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicCicGuardedState`; `out` a writable `FoaicSupervisor`.
+// On error nothing is written.
+struct FoaicError foaic_cic_guarded_supervisor(const struct FoaicCicGuardedState *state,
+                                               struct FoaicSupervisor *out);
+
 // Groups three constructed `FoaicCic` controllers (copied) into the three-axis controller
 // `out`, in axis order x, y, z (each axis keeps its own coefficients).
 //
@@ -1360,6 +1418,16 @@ struct FoaicError foaic_cic_guarded_cartesian3_missed(const struct FoaicCicGuard
                                                       struct FoaicCicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
 
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_cic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicCicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_cic_guarded_cartesian3_supervisor(const struct FoaicCicGuardedCartesian3State *state,
+                                                          struct FoaicSupervisor *out);
+
 // Builds a AIC controller into `out` from `config`, checking every field as
 // the Rust constructor does.
 //
@@ -1458,6 +1526,18 @@ struct FoaicError foaic_aic_guarded_initial_command(const struct FoaicAicGuarded
 struct FoaicError foaic_aic_guarded_missed(const struct FoaicAicGuarded *controller,
                                            struct FoaicAicGuardedState *state,
                                            struct FoaicCommand *command);
+
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+// once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicAicGuardedState`; `out` a writable `FoaicSupervisor`.
+// On error nothing is written.
+struct FoaicError foaic_aic_guarded_supervisor(const struct FoaicAicGuardedState *state,
+                                               struct FoaicSupervisor *out);
 
 // Groups three constructed `FoaicAic` controllers (copied) into the three-axis controller
 // `out`, in axis order x, y, z (each axis keeps its own coefficients).
@@ -1560,6 +1640,16 @@ struct FoaicError foaic_aic_guarded_cartesian3_missed(const struct FoaicAicGuard
                                                       struct FoaicAicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
 
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_aic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicAicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_aic_guarded_cartesian3_supervisor(const struct FoaicAicGuardedCartesian3State *state,
+                                                          struct FoaicSupervisor *out);
+
 // Builds a VIC controller into `out` from `config`, checking every field as
 // the Rust constructor does.
 //
@@ -1658,6 +1748,18 @@ struct FoaicError foaic_vic_guarded_initial_command(const struct FoaicVicGuarded
 struct FoaicError foaic_vic_guarded_missed(const struct FoaicVicGuarded *controller,
                                            struct FoaicVicGuardedState *state,
                                            struct FoaicCommand *command);
+
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+// once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicVicGuardedState`; `out` a writable `FoaicSupervisor`.
+// On error nothing is written.
+struct FoaicError foaic_vic_guarded_supervisor(const struct FoaicVicGuardedState *state,
+                                               struct FoaicSupervisor *out);
 
 // Groups three constructed `FoaicVic` controllers (copied) into the three-axis controller
 // `out`, in axis order x, y, z (each axis keeps its own coefficients).
@@ -1759,6 +1861,16 @@ struct FoaicError foaic_vic_guarded_cartesian3_initial_command(const struct Foai
 struct FoaicError foaic_vic_guarded_cartesian3_missed(const struct FoaicVicGuardedCartesian3 *controller,
                                                       struct FoaicVicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
+
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_vic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicVicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_vic_guarded_cartesian3_supervisor(const struct FoaicVicGuardedCartesian3State *state,
+                                                          struct FoaicSupervisor *out);
 
 // Builds a FOAIC with N = 5 controller into `out` from `config`, checking every field as
 // the Rust constructor does.
@@ -1896,6 +2008,18 @@ struct FoaicError foaic_foaic_guarded_missed(const struct FoaicFoaicGuarded *con
                                              struct FoaicFoaicGuardedState *state,
                                              struct FoaicCommand *command);
 
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+// once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicFoaicGuardedState`; `out` a writable `FoaicSupervisor`.
+// On error nothing is written.
+struct FoaicError foaic_foaic_guarded_supervisor(const struct FoaicFoaicGuardedState *state,
+                                                 struct FoaicSupervisor *out);
+
 // Builds the guarded controller into `out` from precomputed coefficients and the guard's
 // limits (see `foaic_foaic_from_coefficients`).
 //
@@ -1908,12 +2032,12 @@ struct FoaicError foaic_foaic_guarded_from_coefficients(struct FoaicFoaicGuarded
                                                         const struct FoaicFoaicCoefficients *coefficients,
                                                         const struct FoaicGuardConfig *guard);
 
-// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`); the
-// guard's own state (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits
-// apply from the next step. `last_df` (N, finite) is the force error the inner FOAIC last
-// saw: `f_r − f_e` of the last accepted sample, with `f_r` after the shaping's ramp and
-// `f_e` after the tare and the low-pass when those are on (the core's `Guarded::retune`
-// takes it from the guard's state, which the C objects do not expose).
+// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`), as the
+// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
+// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
+// before the first) comes from the guard's state, not from the caller. The guard's own state
+// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
+// step.
 //
 // # Safety
 //
@@ -1921,8 +2045,7 @@ struct FoaicError foaic_foaic_guarded_from_coefficients(struct FoaicFoaicGuarded
 // constructed `FoaicFoaicGuardedState`. On error the state is unchanged.
 struct FoaicError foaic_foaic_guarded_retune(const struct FoaicFoaicGuarded *current,
                                              const struct FoaicFoaicGuarded *next,
-                                             struct FoaicFoaicGuardedState *state,
-                                             float last_df);
+                                             struct FoaicFoaicGuardedState *state);
 
 // Groups three constructed `FoaicFoaic` controllers (copied) into the three-axis controller
 // `out`, in axis order x, y, z (each axis keeps its own coefficients).
@@ -2024,6 +2147,16 @@ struct FoaicError foaic_foaic_guarded_cartesian3_initial_command(const struct Fo
 struct FoaicError foaic_foaic_guarded_cartesian3_missed(const struct FoaicFoaicGuardedCartesian3 *controller,
                                                         struct FoaicFoaicGuardedCartesian3State *state,
                                                         struct FoaicCommand *commands);
+
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_foaic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicFoaicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_foaic_guarded_cartesian3_supervisor(const struct FoaicFoaicGuardedCartesian3State *state,
+                                                            struct FoaicSupervisor *out);
 
 // Builds a FOAIC with N = 5 and the derivative on the measured force (not in the paper) controller into `out` from `config`, checking every field as
 // the Rust constructor does.
@@ -2161,6 +2294,18 @@ struct FoaicError foaic_foaic_meas_guarded_missed(const struct FoaicFoaicMeasGua
                                                   struct FoaicFoaicMeasGuardedState *state,
                                                   struct FoaicCommand *command);
 
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+// once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicFoaicMeasGuardedState`; `out` a writable `FoaicSupervisor`.
+// On error nothing is written.
+struct FoaicError foaic_foaic_meas_guarded_supervisor(const struct FoaicFoaicMeasGuardedState *state,
+                                                      struct FoaicSupervisor *out);
+
 // Builds the guarded controller into `out` from precomputed coefficients and the guard's
 // limits (see `foaic_foaic_meas_from_coefficients`).
 //
@@ -2173,12 +2318,12 @@ struct FoaicError foaic_foaic_meas_guarded_from_coefficients(struct FoaicFoaicMe
                                                              const struct FoaicFoaicCoefficients *coefficients,
                                                              const struct FoaicGuardConfig *guard);
 
-// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`); the
-// guard's own state (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits
-// apply from the next step. `last_df` (N, finite) is the force error the inner FOAIC last
-// saw: `f_r − f_e` of the last accepted sample, with `f_r` after the shaping's ramp and
-// `f_e` after the tare and the low-pass when those are on (the core's `Guarded::retune`
-// takes it from the guard's state, which the C objects do not expose).
+// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`), as the
+// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
+// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
+// before the first) comes from the guard's state, not from the caller. The guard's own state
+// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
+// step.
 //
 // # Safety
 //
@@ -2186,8 +2331,7 @@ struct FoaicError foaic_foaic_meas_guarded_from_coefficients(struct FoaicFoaicMe
 // constructed `FoaicFoaicMeasGuardedState`. On error the state is unchanged.
 struct FoaicError foaic_foaic_meas_guarded_retune(const struct FoaicFoaicMeasGuarded *current,
                                                   const struct FoaicFoaicMeasGuarded *next,
-                                                  struct FoaicFoaicMeasGuardedState *state,
-                                                  float last_df);
+                                                  struct FoaicFoaicMeasGuardedState *state);
 
 // Groups three constructed `FoaicFoaicMeas` controllers (copied) into the three-axis controller
 // `out`, in axis order x, y, z (each axis keeps its own coefficients).
@@ -2289,6 +2433,16 @@ struct FoaicError foaic_foaic_meas_guarded_cartesian3_initial_command(const stru
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_missed(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
                                                              struct FoaicFoaicMeasGuardedCartesian3State *state,
                                                              struct FoaicCommand *commands);
+
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_foaic_meas_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicFoaicMeasGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_foaic_meas_guarded_cartesian3_supervisor(const struct FoaicFoaicMeasGuardedCartesian3State *state,
+                                                                 struct FoaicSupervisor *out);
 
 // A short static description of `code` (NUL-terminated, e.g. `"is not finite"`), to print
 // after the field name. An unknown code gives `"unknown error code"`. Never fails.

@@ -37,6 +37,8 @@ using FoaicConfig = FoaicFoaicConfig;
 using FoaicCoefficients = FoaicFoaicCoefficients;
 using Code = FoaicCode;
 using Mode = FoaicMode;
+using Fault = FoaicFault;
+using Supervisor = FoaicSupervisor;
 
 /// The error of a failed call: its code and the static name of the field concerned.
 class Error {
@@ -266,7 +268,8 @@ struct VicGuarded : Axis<FoaicVicGuarded> {
     }
 };
 
-/// Bumpless retuning of `state` from `current` to `next` with the last force error (N).
+/// Bumpless retuning of `state` from `current` to `next` with the last force error `f_r − f_e`
+/// (N) the controller saw.
 inline Error retune(const Axis<FoaicFoaic> &current, const Axis<FoaicFoaic> &next,
                     StateOf<FoaicFoaic> &state, float last_df) noexcept {
     return Error(foaic_foaic_retune(current.raw(), next.raw(), state.raw(), last_df));
@@ -275,14 +278,43 @@ inline Error retune(const Axis<FoaicFoaicMeas> &current, const Axis<FoaicFoaicMe
                     StateOf<FoaicFoaicMeas> &state, float last_df) noexcept {
     return Error(foaic_foaic_meas_retune(current.raw(), next.raw(), state.raw(), last_df));
 }
+/// Behind the guard, the force error comes from the guard's state (as `Guarded::retune`).
 inline Error retune(const Axis<FoaicFoaicGuarded> &current, const Axis<FoaicFoaicGuarded> &next,
-                    StateOf<FoaicFoaicGuarded> &state, float last_df) noexcept {
-    return Error(foaic_foaic_guarded_retune(current.raw(), next.raw(), state.raw(), last_df));
+                    StateOf<FoaicFoaicGuarded> &state) noexcept {
+    return Error(foaic_foaic_guarded_retune(current.raw(), next.raw(), state.raw()));
 }
 inline Error retune(const Axis<FoaicFoaicMeasGuarded> &current, const Axis<FoaicFoaicMeasGuarded> &next,
-                    StateOf<FoaicFoaicMeasGuarded> &state, float last_df) noexcept {
-    return Error(foaic_foaic_meas_guarded_retune(current.raw(), next.raw(), state.raw(), last_df));
+                    StateOf<FoaicFoaicMeasGuarded> &state) noexcept {
+    return Error(foaic_foaic_meas_guarded_retune(current.raw(), next.raw(), state.raw()));
 }
+
+/// The supervisor of a guarded controller's state: mode, fault (`FOAIC_FAULT_NONE` until it
+/// faulted), `safe_state`, and the tare's sensor bias (N). Cannot fail: the state is valid by
+/// construction. The Cartesian overloads give one per axis (x, y, z).
+#define FOAIC_HPP_SUPERVISOR(C, prefix)                                      \
+    inline Supervisor supervisor(const StateOf<C> &state) noexcept {         \
+        Supervisor s{};                                                      \
+        (void)prefix##_supervisor(state.raw(), &s);                          \
+        return s;                                                            \
+    }
+#define FOAIC_HPP_SUPERVISOR3(C, prefix)                                     \
+    inline std::array<Supervisor, 3> supervisor(const StateOf<C> &state) noexcept { \
+        std::array<Supervisor, 3> s{};                                       \
+        (void)prefix##_supervisor(state.raw(), s.data());                    \
+        return s;                                                            \
+    }
+FOAIC_HPP_SUPERVISOR(FoaicCicGuarded, foaic_cic_guarded)
+FOAIC_HPP_SUPERVISOR(FoaicAicGuarded, foaic_aic_guarded)
+FOAIC_HPP_SUPERVISOR(FoaicVicGuarded, foaic_vic_guarded)
+FOAIC_HPP_SUPERVISOR(FoaicFoaicGuarded, foaic_foaic_guarded)
+FOAIC_HPP_SUPERVISOR(FoaicFoaicMeasGuarded, foaic_foaic_meas_guarded)
+FOAIC_HPP_SUPERVISOR3(FoaicCicGuardedCartesian3, foaic_cic_guarded_cartesian3)
+FOAIC_HPP_SUPERVISOR3(FoaicAicGuardedCartesian3, foaic_aic_guarded_cartesian3)
+FOAIC_HPP_SUPERVISOR3(FoaicVicGuardedCartesian3, foaic_vic_guarded_cartesian3)
+FOAIC_HPP_SUPERVISOR3(FoaicFoaicGuardedCartesian3, foaic_foaic_guarded_cartesian3)
+FOAIC_HPP_SUPERVISOR3(FoaicFoaicMeasGuardedCartesian3, foaic_foaic_meas_guarded_cartesian3)
+#undef FOAIC_HPP_SUPERVISOR
+#undef FOAIC_HPP_SUPERVISOR3
 
 /// FOAIC (N = 5), the paper's controller; `FoaicMeas`: derivative on the measured force.
 struct Foaic : Axis<FoaicFoaic> {

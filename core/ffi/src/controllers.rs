@@ -17,6 +17,7 @@ use crate::guard::FoaicGuardConfig;
 use crate::objects::*;
 use crate::ops;
 use crate::sample::{FoaicCommand, FoaicSample};
+use crate::status::FoaicSupervisor;
 use crate::storage;
 use crate::via_export::{FoaicMeasViaExport, FoaicViaExport};
 use foaic::guard::Guarded;
@@ -183,6 +184,24 @@ pub unsafe extern "C" fn foaic_cic_guarded_missed(
     unsafe { ops::missed(controller, state, command) }
 }
 
+/// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+/// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+/// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+/// once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicCicGuardedState`; `out` a writable `FoaicSupervisor`.
+/// On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_cic_guarded_supervisor(
+    state: *const FoaicCicGuardedState,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::supervisor(state, out) }
+}
+
 /// Groups three constructed `FoaicCic` controllers (copied) into the three-axis controller
 /// `out`, in axis order x, y, z (each axis keeps its own coefficients).
 ///
@@ -336,6 +355,22 @@ pub unsafe extern "C" fn foaic_cic_guarded_cartesian3_missed(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::cartesian_missed(controller, state, commands) }
+}
+
+/// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+/// `foaic_cic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicCicGuardedCartesian3State`; `out` three writable
+/// `FoaicSupervisor`s. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_cic_guarded_cartesian3_supervisor(
+    state: *const FoaicCicGuardedCartesian3State,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_supervisor(state, out) }
 }
 
 /// Builds a AIC controller into `out` from `config`, checking every field as
@@ -502,6 +537,24 @@ pub unsafe extern "C" fn foaic_aic_guarded_missed(
     unsafe { ops::missed(controller, state, command) }
 }
 
+/// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+/// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+/// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+/// once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicAicGuardedState`; `out` a writable `FoaicSupervisor`.
+/// On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_aic_guarded_supervisor(
+    state: *const FoaicAicGuardedState,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::supervisor(state, out) }
+}
+
 /// Groups three constructed `FoaicAic` controllers (copied) into the three-axis controller
 /// `out`, in axis order x, y, z (each axis keeps its own coefficients).
 ///
@@ -655,6 +708,22 @@ pub unsafe extern "C" fn foaic_aic_guarded_cartesian3_missed(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::cartesian_missed(controller, state, commands) }
+}
+
+/// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+/// `foaic_aic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicAicGuardedCartesian3State`; `out` three writable
+/// `FoaicSupervisor`s. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_aic_guarded_cartesian3_supervisor(
+    state: *const FoaicAicGuardedCartesian3State,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_supervisor(state, out) }
 }
 
 /// Builds a VIC controller into `out` from `config`, checking every field as
@@ -821,6 +890,24 @@ pub unsafe extern "C" fn foaic_vic_guarded_missed(
     unsafe { ops::missed(controller, state, command) }
 }
 
+/// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+/// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+/// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+/// once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicVicGuardedState`; `out` a writable `FoaicSupervisor`.
+/// On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_vic_guarded_supervisor(
+    state: *const FoaicVicGuardedState,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::supervisor(state, out) }
+}
+
 /// Groups three constructed `FoaicVic` controllers (copied) into the three-axis controller
 /// `out`, in axis order x, y, z (each axis keeps its own coefficients).
 ///
@@ -974,6 +1061,22 @@ pub unsafe extern "C" fn foaic_vic_guarded_cartesian3_missed(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::cartesian_missed(controller, state, commands) }
+}
+
+/// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+/// `foaic_vic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicVicGuardedCartesian3State`; `out` three writable
+/// `FoaicSupervisor`s. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_vic_guarded_cartesian3_supervisor(
+    state: *const FoaicVicGuardedCartesian3State,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_supervisor(state, out) }
 }
 
 /// Builds a FOAIC with N = 5 controller into `out` from `config`, checking every field as
@@ -1220,6 +1323,24 @@ pub unsafe extern "C" fn foaic_foaic_guarded_missed(
     unsafe { ops::missed(controller, state, command) }
 }
 
+/// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+/// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+/// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+/// once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicFoaicGuardedState`; `out` a writable `FoaicSupervisor`.
+/// On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_guarded_supervisor(
+    state: *const FoaicFoaicGuardedState,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::supervisor(state, out) }
+}
+
 /// Builds the guarded controller into `out` from precomputed coefficients and the guard's
 /// limits (see `foaic_foaic_from_coefficients`).
 ///
@@ -1247,12 +1368,12 @@ pub unsafe extern "C" fn foaic_foaic_guarded_from_coefficients(
     }
 }
 
-/// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`); the
-/// guard's own state (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits
-/// apply from the next step. `last_df` (N, finite) is the force error the inner FOAIC last
-/// saw: `f_r − f_e` of the last accepted sample, with `f_r` after the shaping's ramp and
-/// `f_e` after the tare and the low-pass when those are on (the core's `Guarded::retune`
-/// takes it from the guard's state, which the C objects do not expose).
+/// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`), as the
+/// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
+/// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
+/// before the first) comes from the guard's state, not from the caller. The guard's own state
+/// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
+/// step.
 ///
 /// # Safety
 ///
@@ -1263,7 +1384,6 @@ pub unsafe extern "C" fn foaic_foaic_guarded_retune(
     current: *const FoaicFoaicGuarded,
     next: *const FoaicFoaicGuarded,
     state: *mut FoaicFoaicGuardedState,
-    last_df: f32,
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe {
@@ -1275,9 +1395,7 @@ pub unsafe extern "C" fn foaic_foaic_guarded_retune(
             (Ok(c), Ok(n), Ok(s)) => (c, n, s),
             (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return e,
         };
-        if !last_df.is_finite() {
-            return FoaicError::new(FoaicCode::NonFinite, "last_df");
-        }
+        let last_df = c.last_force_error(s);
         c.inner()
             .value
             .retune(&n.inner().value, &mut s.inner.value, last_df);
@@ -1438,6 +1556,22 @@ pub unsafe extern "C" fn foaic_foaic_guarded_cartesian3_missed(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::cartesian_missed(controller, state, commands) }
+}
+
+/// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+/// `foaic_foaic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicFoaicGuardedCartesian3State`; `out` three writable
+/// `FoaicSupervisor`s. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_guarded_cartesian3_supervisor(
+    state: *const FoaicFoaicGuardedCartesian3State,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_supervisor(state, out) }
 }
 
 /// Builds a FOAIC with N = 5 and the derivative on the measured force (not in the paper) controller into `out` from `config`, checking every field as
@@ -1688,6 +1822,24 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_missed(
     unsafe { ops::missed(controller, state, command) }
 }
 
+/// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
+/// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
+/// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
+/// once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicFoaicMeasGuardedState`; `out` a writable `FoaicSupervisor`.
+/// On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_meas_guarded_supervisor(
+    state: *const FoaicFoaicMeasGuardedState,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::supervisor(state, out) }
+}
+
 /// Builds the guarded controller into `out` from precomputed coefficients and the guard's
 /// limits (see `foaic_foaic_meas_from_coefficients`).
 ///
@@ -1717,12 +1869,12 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_from_coefficients(
     }
 }
 
-/// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`); the
-/// guard's own state (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits
-/// apply from the next step. `last_df` (N, finite) is the force error the inner FOAIC last
-/// saw: `f_r − f_e` of the last accepted sample, with `f_r` after the shaping's ramp and
-/// `f_e` after the tare and the low-pass when those are on (the core's `Guarded::retune`
-/// takes it from the guard's state, which the C objects do not expose).
+/// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`), as the
+/// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
+/// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
+/// before the first) comes from the guard's state, not from the caller. The guard's own state
+/// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
+/// step.
 ///
 /// # Safety
 ///
@@ -1733,7 +1885,6 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_retune(
     current: *const FoaicFoaicMeasGuarded,
     next: *const FoaicFoaicMeasGuarded,
     state: *mut FoaicFoaicMeasGuardedState,
-    last_df: f32,
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe {
@@ -1745,9 +1896,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_retune(
             (Ok(c), Ok(n), Ok(s)) => (c, n, s),
             (Err(e), _, _) | (_, Err(e), _) | (_, _, Err(e)) => return e,
         };
-        if !last_df.is_finite() {
-            return FoaicError::new(FoaicCode::NonFinite, "last_df");
-        }
+        let last_df = c.last_force_error(s);
         c.inner()
             .value
             .retune(&n.inner().value, &mut s.inner.value, last_df);
@@ -1908,4 +2057,20 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_cartesian3_missed(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::cartesian_missed(controller, state, commands) }
+}
+
+/// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+/// `foaic_foaic_meas_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+///
+/// # Safety
+///
+/// `state` a readable constructed `FoaicFoaicMeasGuardedCartesian3State`; `out` three writable
+/// `FoaicSupervisor`s. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_meas_guarded_cartesian3_supervisor(
+    state: *const FoaicFoaicMeasGuardedCartesian3State,
+    out: *mut FoaicSupervisor,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_supervisor(state, out) }
 }

@@ -5,6 +5,7 @@
 
 use crate::error::{FoaicCode, FoaicError};
 use crate::sample::{FoaicCommand, FoaicSample};
+use crate::status::FoaicSupervisor;
 use crate::storage::{self, Object};
 use foaic::cartesian::{Cartesian, CartesianState};
 use foaic::guard::{Guarded, GuardedState};
@@ -273,4 +274,49 @@ where
     }
     // SAFETY: forwarded contract.
     unsafe { storage::write(commands.cast::<[FoaicCommand; AXES]>(), "commands", out) }
+}
+
+/// The supervisor of the guarded state object `state` into `*out`.
+///
+/// # Safety
+/// `state` NULL or readable storage of its type; `out` NULL or a writable `FoaicSupervisor`.
+pub(crate) unsafe fn supervisor<St, I>(state: *const St, out: *mut FoaicSupervisor) -> FoaicError
+where
+    I: Default,
+    St: Object<Value = GuardedState<I>>,
+{
+    // SAFETY: forwarded contract.
+    match unsafe { storage::get(state, "state") } {
+        // SAFETY: forwarded contract.
+        Ok(s) => unsafe { storage::write(out, "out", s.into()) },
+        Err(e) => e,
+    }
+}
+
+/// The supervisors of the three axes of the guarded Cartesian state object `state` into
+/// `out[0..3]`.
+///
+/// # Safety
+/// `state` NULL or readable storage of its type; `out` NULL or three writable
+/// `FoaicSupervisor`s.
+pub(crate) unsafe fn cartesian_supervisor<St, I>(
+    state: *const St,
+    out: *mut FoaicSupervisor,
+) -> FoaicError
+where
+    I: Default,
+    St: Object<Value = CartesianState<GuardedState<I>, AXES>>,
+{
+    // SAFETY: forwarded contract.
+    match unsafe { storage::get(state, "state") } {
+        // SAFETY: forwarded contract.
+        Ok(s) => unsafe {
+            storage::write(
+                out.cast::<[FoaicSupervisor; AXES]>(),
+                "out",
+                s.axes.each_ref().map(FoaicSupervisor::from),
+            )
+        },
+        Err(e) => e,
+    }
 }

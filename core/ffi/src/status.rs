@@ -1,8 +1,10 @@
-//! The C mirror of `foaic::Status`, `foaic::Rejection` and the supervisor's
-//! `foaic::safety::Mode`: the only place in this crate that knows their fields (extend it here
-//! when the core's status grows).
+//! The C mirror of `foaic::Status`, `foaic::Rejection`, the supervisor's
+//! `foaic::safety::Mode` and `foaic::safety::Fault`, and of what `foaic::guard::GuardedState`
+//! tells about the supervisor between samples (`FoaicSupervisor`): the only place in this crate
+//! that knows their fields (extend it here when the core's status grows).
 
-use foaic::safety::Mode;
+use foaic::guard::GuardedState;
+use foaic::safety::{Fault, Mode};
 use foaic::{Rejection, Status};
 
 /// Why the input guard rejected a sample (`foaic::Rejection`; `FOAIC_REJECTION_NONE` when it
@@ -53,6 +55,76 @@ pub enum FoaicMode {
     Faulted = 6,
 }
 
+/// Why the supervisor faulted (`foaic::safety::Fault`); `FOAIC_FAULT_NONE` while it has not.
+/// Written by the library only.
+#[repr(u8)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum FoaicFault {
+    /// The supervisor has not faulted.
+    #[default]
+    None = 0,
+    /// `max_rejected` samples in a row were rejected as implausible.
+    RejectedSamples = 1,
+    /// `missed.retract_after` periods in a row brought no sample.
+    MissedSamples = 2,
+    /// The wrapped strategy produced a non-finite command (defence in depth: with the input
+    /// checks this cannot happen).
+    NonFiniteCommand = 3,
+    /// The tare's readings varied more than `tare.max_std` allows.
+    TareRefused = 4,
+    /// The protective retraction reached `retraction.max_distance` without a release.
+    RetractionExhausted = 5,
+}
+
+/// The supervisor of a guarded controller as its state holds it between samples
+/// (`foaic::guard::GuardedState`: `mode`, `fault`, `in_safe_state`, `bias`), for a firmware's
+/// safety layer: read it with `*_guarded_supervisor`.
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FoaicSupervisor {
+    /// The supervisor's mode (the one the last command's `status.mode` reported;
+    /// `FOAIC_MODE_APPROACH` after a reset).
+    pub mode: FoaicMode,
+    /// Why it faulted, once it has (`FOAIC_FAULT_NONE` otherwise). Latched until reset.
+    pub fault: FoaicFault,
+    /// In a protective mode (overload, retracting, released-holding, faulted): the strategy no
+    /// longer drives the command. Latched until reset.
+    pub safe_state: bool,
+    /// The sensor bias the tare found and removes from every reading, N (0 before the tare
+    /// completes or without one).
+    pub bias: f32,
+}
+
+impl<St: Default> From<&GuardedState<St>> for FoaicSupervisor {
+    fn from(s: &GuardedState<St>) -> Self {
+        FoaicSupervisor {
+            mode: mode_to(s.mode()),
+            fault: match s.fault() {
+                None => FoaicFault::None,
+                Some(Fault::RejectedSamples) => FoaicFault::RejectedSamples,
+                Some(Fault::MissedSamples) => FoaicFault::MissedSamples,
+                Some(Fault::NonFiniteCommand) => FoaicFault::NonFiniteCommand,
+                Some(Fault::TareRefused) => FoaicFault::TareRefused,
+                Some(Fault::RetractionExhausted) => FoaicFault::RetractionExhausted,
+            },
+            safe_state: s.in_safe_state(),
+            bias: s.bias(),
+        }
+    }
+}
+
+#[inline(always)]
+fn mode_to(m: Mode) -> FoaicMode {
+    match m {
+        Mode::Approach => FoaicMode::Approach,
+        Mode::Contact => FoaicMode::Contact,
+        Mode::Overload => FoaicMode::Overload,
+        Mode::Retracting => FoaicMode::Retracting,
+        Mode::ReleasedHolding => FoaicMode::ReleasedHolding,
+        Mode::Faulted => FoaicMode::Faulted,
+    }
+}
+
 /// Flags of one sample (`foaic::Status`). All zero is a normal sample out of contact.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
@@ -86,15 +158,7 @@ impl From<Status> for FoaicStatus {
                 Some(Rejection::ReferenceOutOfRange) => FoaicRejection::ReferenceOutOfRange,
                 Some(Rejection::Missed) => FoaicRejection::Missed,
             },
-            mode: match s.mode {
-                None => FoaicMode::Unguarded,
-                Some(Mode::Approach) => FoaicMode::Approach,
-                Some(Mode::Contact) => FoaicMode::Contact,
-                Some(Mode::Overload) => FoaicMode::Overload,
-                Some(Mode::Retracting) => FoaicMode::Retracting,
-                Some(Mode::ReleasedHolding) => FoaicMode::ReleasedHolding,
-                Some(Mode::Faulted) => FoaicMode::Faulted,
-            },
+            mode: s.mode.map_or(FoaicMode::Unguarded, mode_to),
         }
     }
 }

@@ -121,6 +121,37 @@ DEFINE_RUN(foaic_meas_guarded, FoaicFoaicMeasGuarded)
 DEFINE_RETUNED_RUN(foaic, FoaicFoaic)
 DEFINE_RETUNED_RUN(foaic_meas, FoaicFoaicMeas)
 
+/* The same behind the guard: the guarded retune takes the force error from the guard's state
+ * (after the shaping's ramp), as the core's Guarded::retune does. */
+#define DEFINE_GUARDED_RETUNED_RUN(fn, T)                                                   \
+    static uint64_t run_retuned_##fn(const T *first, const T *then, const LoopScenario *s) {  \
+        static T##State st;                                                                   \
+        FoaicCommand cmd;                                                                     \
+        if (!ok(foaic_##fn##_reset(&st), #fn "_reset") ||                                     \
+            !ok(foaic_##fn##_initial_command(first, s->f_r, &cmd), #fn "_initial_command")) { \
+            return 0;                                                                         \
+        }                                                                                     \
+        float x = cmd.x_d;                                                                    \
+        LoopChecksum sum = loop_checksum_new();                                               \
+        for (uint32_t k = 0; k < LOOP_STEPS; k++) {                                           \
+            float f_e = loop_force(s, k, x);                                                  \
+            loop_checksum_push(&sum, f_e);                                                    \
+            if (k == LOOP_STEPS / 2 && !ok(foaic_##fn##_retune(first, then, &st), #fn "_retune")) { \
+                return 0;                                                                     \
+            }                                                                                 \
+            FoaicSample sample = {f_e, x, s->f_r};                                            \
+            if (!ok(foaic_##fn##_step(k < LOOP_STEPS / 2 ? first : then, &st, sample, &cmd),  \
+                    #fn "_step")) {                                                           \
+                return 0;                                                                     \
+            }                                                                                 \
+            x = cmd.x_d;                                                                      \
+        }                                                                                     \
+        return sum.value;                                                                     \
+    }
+
+DEFINE_GUARDED_RETUNED_RUN(foaic_guarded, FoaicFoaicGuarded)
+DEFINE_GUARDED_RETUNED_RUN(foaic_meas_guarded, FoaicFoaicMeasGuarded)
+
 /* Three axes at once, axis i on scenario axes[i]: one checksum per axis. */
 #define DEFINE_CARTESIAN_RUN(fn, T)                                                         \
     static void run_##fn(const T *c, const LoopScenario *const axes[3], uint64_t out[3]) {    \
@@ -182,9 +213,9 @@ unsigned cases_run_all(void) {
     static FoaicVic vic;
     static FoaicVicGuarded vic_g;
     static FoaicFoaic foaic, foaic_other, foaic_pre, foaic_plane, foaic_sine;
-    static FoaicFoaicGuarded foaic_g, foaic_g_plane, foaic_g_sine, foaic_sup;
+    static FoaicFoaicGuarded foaic_g, foaic_g_plane, foaic_g_sine, foaic_sup, foaic_sup_other;
     static FoaicFoaicMeas meas, meas_other, meas_plane, meas_sine;
-    static FoaicFoaicMeasGuarded meas_g;
+    static FoaicFoaicMeasGuarded meas_g, meas_sup, meas_sup_other;
     const FoaicCicConfig cic_config = foaic_paper_cic();
     const FoaicAicConfig aic_config = foaic_paper_aic();
     const FoaicVicConfig vic_config = foaic_paper_vic();
@@ -212,7 +243,11 @@ unsigned cases_run_all(void) {
             !ok(foaic_foaic_guarded_new(&foaic_sup, &own, &supervised), "foaic_guarded_new supervised") ||
             !ok(foaic_foaic_meas_new(&meas, &own), "foaic_meas_new") ||
             !ok(foaic_foaic_meas_new(&meas_other, &other), "foaic_meas_new") ||
-            !ok(foaic_foaic_meas_guarded_new(&meas_g, &own, &guard), "foaic_meas_guarded_new")) {
+            !ok(foaic_foaic_guarded_new(&foaic_sup_other, &other, &supervised), "foaic_guarded_new supervised") ||
+            !ok(foaic_foaic_meas_guarded_new(&meas_g, &own, &guard), "foaic_meas_guarded_new") ||
+            !ok(foaic_foaic_meas_guarded_new(&meas_sup, &own, &supervised), "foaic_meas_guarded_new supervised") ||
+            !ok(foaic_foaic_meas_guarded_new(&meas_sup_other, &other, &supervised),
+                "foaic_meas_guarded_new supervised")) {
             return failures;
         }
         CASE("cic", s, run_cic(&cic, s));
@@ -228,6 +263,8 @@ unsigned cases_run_all(void) {
         CASE("foaic-meas-guarded", s, run_foaic_meas_guarded(&meas_g, s));
         CASE("foaic-retuned", s, run_retuned_foaic(&foaic_other, &foaic, s));
         CASE("foaic-meas-retuned", s, run_retuned_foaic_meas(&meas_other, &meas, s));
+        CASE("foaic-supervised-retuned", s, run_retuned_foaic_guarded(&foaic_sup_other, &foaic_sup, s));
+        CASE("foaic-meas-supervised-retuned", s, run_retuned_foaic_meas_guarded(&meas_sup_other, &meas_sup, s));
         /* The design-off-target path: the same controller from precomputed coefficients. */
         const FoaicFoaicCoefficients *pre = cases_precomputed(s->gains);
         if (pre == NULL) {

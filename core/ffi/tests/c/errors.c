@@ -129,13 +129,15 @@ static void pointers(void) {
     EXPECT(foaic_foaic_retune(&c, &c2, &st, NAN), FOAIC_CODE_NON_FINITE, "last_df");
     EXPECT_OK(foaic_foaic_retune(&c, &c2, &st, 0.5f));
     static FoaicFoaicGuardedState gst;
+    static FoaicFoaicGuarded never_g; /* zero-initialised: never constructed */
     EXPECT_OK(foaic_foaic_guarded_reset(&gst));
-    EXPECT(foaic_foaic_guarded_retune(&g, &g, &gst, INFINITY), FOAIC_CODE_NON_FINITE, "last_df");
-    EXPECT(foaic_foaic_guarded_retune(&g, NULL, &gst, 0.0f), FOAIC_CODE_NULL_POINTER, "next");
-    EXPECT_OK(foaic_foaic_guarded_retune(&g, &g, &gst, 0.0f));
+    EXPECT(foaic_foaic_guarded_retune(NULL, &g, &gst), FOAIC_CODE_NULL_POINTER, "current");
+    EXPECT(foaic_foaic_guarded_retune(&g, NULL, &gst), FOAIC_CODE_NULL_POINTER, "next");
+    EXPECT(foaic_foaic_guarded_retune(&g, &g, NULL), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT(foaic_foaic_guarded_retune(&never_g, &g, &gst), FOAIC_CODE_NOT_CONSTRUCTED, "current");
+    EXPECT_OK(foaic_foaic_guarded_retune(&g, &g, &gst));
 
     /* The missed-sample call. */
-    static FoaicFoaicGuarded never_g;
     static FoaicFoaicGuardedState never_gst;
     EXPECT(foaic_foaic_guarded_missed(NULL, &gst, &cmd), FOAIC_CODE_NULL_POINTER, "controller");
     EXPECT(foaic_foaic_guarded_missed(&never_g, &gst, &cmd), FOAIC_CODE_NOT_CONSTRUCTED, "controller");
@@ -408,6 +410,10 @@ static void guard_status(void) {
     FoaicSample bad_ref = {1.0f, 0.3f, -1.0f};
     EXPECT_OK(foaic_foaic_guarded_step(&g, &st, bad_ref, &cmd));
     CHECK(cmd.status.safe_state && cmd.status.mode == FOAIC_MODE_FAULTED && cmd.u == 0.0f);
+    FoaicSupervisor sup;
+    EXPECT_OK(foaic_foaic_guarded_supervisor(&st, &sup));
+    CHECK(sup.mode == FOAIC_MODE_FAULTED && sup.fault == FOAIC_FAULT_REJECTED_SAMPLES && sup.safe_state &&
+          sup.bias == 0.0f);
     EXPECT_OK(foaic_foaic_guarded_step(&g, &st, SAMPLE, &cmd)); /* latched */
     CHECK(cmd.status.mode == FOAIC_MODE_FAULTED);
     EXPECT_OK(foaic_foaic_guarded_reset(&st));
@@ -438,6 +444,8 @@ static void guard_status(void) {
     CHECK(held_at > 100 && cmd.x_d < x0 && x0 - cmd.x_d <= foaic_paper_retraction().max_distance);
     EXPECT_OK(foaic_foaic_guarded_step(&g, &st, SAMPLE, &cmd));
     CHECK(cmd.status.mode == FOAIC_MODE_RELEASED_HOLDING && cmd.status.safe_state);
+    EXPECT_OK(foaic_foaic_guarded_supervisor(&st, &sup));
+    CHECK(sup.mode == FOAIC_MODE_RELEASED_HOLDING && sup.fault == FOAIC_FAULT_NONE && sup.safe_state);
 
     /* Missed samples: the paper's rule coasts 4, holds from the 5th, faults at the 100th. */
     EXPECT_OK(foaic_foaic_guarded_reset(&st));
@@ -457,6 +465,8 @@ static void guard_status(void) {
     CHECK(cmd.x_d == last.x_d && cmd.status.mode == FOAIC_MODE_CONTACT); /* holding */
     EXPECT_OK(foaic_foaic_guarded_missed(&g, &st, &cmd));
     CHECK(cmd.status.mode == FOAIC_MODE_FAULTED && cmd.status.safe_state && cmd.u == 0.0f);
+    EXPECT_OK(foaic_foaic_guarded_supervisor(&st, &sup));
+    CHECK(sup.mode == FOAIC_MODE_FAULTED && sup.fault == FOAIC_FAULT_MISSED_SAMPLES && sup.safe_state);
     /* A sample in between clears the count. */
     EXPECT_OK(foaic_foaic_guarded_reset(&st));
     for (unsigned i = 0; i < 3u * m.retract_after; i++) {
@@ -506,6 +516,104 @@ static void guard_status(void) {
     CHECK(isfinite(cmd.x_d) && isfinite(cmd.u) && cmd.status.mode == FOAIC_MODE_UNGUARDED);
 }
 
+/* The supervisor queries (`*_guarded_supervisor`): their error paths, the tare's bias and
+ * refusal, and the same on every guarded type and on three axes. */
+static void supervisor_queries(void) {
+    static FoaicFoaicGuarded g;
+    static FoaicFoaicGuardedState st, never_st;
+    FoaicFoaicConfig cfg;
+    FoaicGuardConfig guard = foaic_paper_guard();
+    guard.tare_enabled = 1;
+    guard.tare = foaic_paper_tare();
+    guard.tare.samples = 4;
+    EXPECT_OK(foaic_paper_foaic(FOAIC_PAPER_PLANE, &cfg));
+    EXPECT_OK(foaic_foaic_guarded_new(&g, &cfg, &guard));
+    FoaicSupervisor sup, sups[4];
+    EXPECT(foaic_foaic_guarded_supervisor(NULL, &sup), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT(foaic_foaic_guarded_supervisor(&never_st, &sup), FOAIC_CODE_NOT_CONSTRUCTED, "state");
+    EXPECT(foaic_foaic_guarded_supervisor(MISALIGNED(FoaicFoaicGuardedState, &st), &sup), FOAIC_CODE_MISALIGNED,
+           "state");
+    EXPECT_OK(foaic_foaic_guarded_reset(&st));
+    EXPECT(foaic_foaic_guarded_supervisor(&st, NULL), FOAIC_CODE_NULL_POINTER, "out");
+    EXPECT(foaic_foaic_guarded_supervisor(&st, MISALIGNED(FoaicSupervisor, &sups[0])), FOAIC_CODE_MISALIGNED, "out");
+    EXPECT_OK(foaic_foaic_guarded_supervisor(&st, &sup));
+    CHECK(sup.mode == FOAIC_MODE_APPROACH && sup.fault == FOAIC_FAULT_NONE && !sup.safe_state && sup.bias == 0.0f);
+    /* Four free-space readings 0.5, 0.7, 0.5, 0.7 N: the tare's bias is their mean. */
+    FoaicCommand cmd;
+    for (int i = 0; i < 4; i++) {
+        FoaicSample s = {i % 2 ? 0.7f : 0.5f, 0.3f, 12.0f};
+        EXPECT_OK(foaic_foaic_guarded_step(&g, &st, s, &cmd));
+    }
+    EXPECT_OK(foaic_foaic_guarded_supervisor(&st, &sup));
+    CHECK(fabsf(sup.bias - 0.6f) <= 1e-6f && sup.fault == FOAIC_FAULT_NONE && !sup.safe_state);
+    /* Readings 0, 10, 0, 10 N vary more than tare.max_std = 0.5 N: refused, a fault. */
+    EXPECT_OK(foaic_foaic_guarded_reset(&st));
+    for (int i = 0; i < 4; i++) {
+        FoaicSample s = {i % 2 ? 10.0f : 0.0f, 0.3f, 12.0f};
+        EXPECT_OK(foaic_foaic_guarded_step(&g, &st, s, &cmd));
+    }
+    EXPECT_OK(foaic_foaic_guarded_supervisor(&st, &sup));
+    CHECK(sup.mode == FOAIC_MODE_FAULTED && sup.fault == FOAIC_FAULT_TARE_REFUSED && sup.safe_state &&
+          sup.bias == 0.0f);
+    CHECK(cmd.status.mode == FOAIC_MODE_FAULTED);
+
+    /* Every guarded type has the query. */
+    static FoaicCicGuardedState cs;
+    static FoaicAicGuardedState as;
+    static FoaicVicGuardedState vs;
+    static FoaicFoaicMeasGuardedState ms;
+    EXPECT(foaic_cic_guarded_supervisor(&cs, &sup), FOAIC_CODE_NOT_CONSTRUCTED, "state");
+    EXPECT_OK(foaic_cic_guarded_reset(&cs));
+    EXPECT_OK(foaic_cic_guarded_supervisor(&cs, &sup));
+    EXPECT(foaic_aic_guarded_supervisor(NULL, &sup), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT_OK(foaic_aic_guarded_reset(&as));
+    EXPECT_OK(foaic_aic_guarded_supervisor(&as, &sup));
+    EXPECT_OK(foaic_vic_guarded_reset(&vs));
+    EXPECT(foaic_vic_guarded_supervisor(&vs, NULL), FOAIC_CODE_NULL_POINTER, "out");
+    EXPECT_OK(foaic_vic_guarded_supervisor(&vs, &sup));
+    EXPECT_OK(foaic_foaic_meas_guarded_reset(&ms));
+    EXPECT_OK(foaic_foaic_meas_guarded_supervisor(&ms, &sup));
+    CHECK(sup.mode == FOAIC_MODE_APPROACH && sup.fault == FOAIC_FAULT_NONE);
+
+    /* Three axes: one supervisor per axis. */
+    static FoaicFoaicGuardedCartesian3 g3;
+    static FoaicFoaicGuardedCartesian3State st3, never_st3;
+    EXPECT_OK(foaic_foaic_guarded_cartesian3_new(&g3, &g, &g, &g));
+    EXPECT(foaic_foaic_guarded_cartesian3_supervisor(NULL, sups), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT(foaic_foaic_guarded_cartesian3_supervisor(&never_st3, sups), FOAIC_CODE_NOT_CONSTRUCTED, "state");
+    EXPECT_OK(foaic_foaic_guarded_cartesian3_reset(&st3));
+    EXPECT(foaic_foaic_guarded_cartesian3_supervisor(&st3, NULL), FOAIC_CODE_NULL_POINTER, "out");
+    EXPECT(foaic_foaic_guarded_cartesian3_supervisor(&st3, MISALIGNED(FoaicSupervisor, &sups[0])),
+           FOAIC_CODE_MISALIGNED, "out");
+    FoaicSample samples[3];
+    FoaicCommand cmds[3];
+    for (int i = 0; i < 4; i++) {
+        samples[0] = (FoaicSample){0.25f, 0.3f, 12.0f};                   /* x: tared, bias 0.25 N */
+        samples[1] = (FoaicSample){i % 2 ? 10.0f : 0.0f, 0.3f, 12.0f};    /* y: refused */
+        samples[2] = (FoaicSample){i % 2 ? 0.7f : 0.5f, 0.3f, 12.0f};     /* z: tared, bias 0.6 N */
+        EXPECT_OK(foaic_foaic_guarded_cartesian3_step(&g3, &st3, samples, cmds));
+    }
+    EXPECT_OK(foaic_foaic_guarded_cartesian3_supervisor(&st3, sups));
+    CHECK(sups[0].bias == 0.25f && sups[0].fault == FOAIC_FAULT_NONE && !sups[0].safe_state);
+    CHECK(sups[1].fault == FOAIC_FAULT_TARE_REFUSED && sups[1].mode == FOAIC_MODE_FAULTED);
+    CHECK(fabsf(sups[2].bias - 0.6f) <= 1e-6f && sups[2].fault == FOAIC_FAULT_NONE);
+    static FoaicCicGuardedCartesian3State cs3;
+    static FoaicAicGuardedCartesian3State as3;
+    static FoaicVicGuardedCartesian3State vs3;
+    static FoaicFoaicMeasGuardedCartesian3State ms3;
+    EXPECT_OK(foaic_cic_guarded_cartesian3_reset(&cs3));
+    EXPECT_OK(foaic_cic_guarded_cartesian3_supervisor(&cs3, sups));
+    EXPECT_OK(foaic_aic_guarded_cartesian3_reset(&as3));
+    EXPECT_OK(foaic_aic_guarded_cartesian3_supervisor(&as3, sups));
+    EXPECT(foaic_vic_guarded_cartesian3_supervisor(&vs3, sups), FOAIC_CODE_NOT_CONSTRUCTED, "state");
+    EXPECT_OK(foaic_vic_guarded_cartesian3_reset(&vs3));
+    EXPECT_OK(foaic_vic_guarded_cartesian3_supervisor(&vs3, sups));
+    EXPECT_OK(foaic_foaic_meas_guarded_cartesian3_reset(&ms3));
+    EXPECT(foaic_foaic_meas_guarded_cartesian3_supervisor(&ms3, NULL), FOAIC_CODE_NULL_POINTER, "out");
+    EXPECT_OK(foaic_foaic_meas_guarded_cartesian3_supervisor(&ms3, sups));
+    CHECK(sups[2].mode == FOAIC_MODE_APPROACH);
+}
+
 static void messages(void) {
     for (int code = 0; code <= 9; code++) {
         const char *m = foaic_code_message(code);
@@ -520,6 +628,7 @@ int errors_run_all(void) {
     configurations();
     coefficients();
     guard_status();
+    supervisor_queries();
     messages();
     printf("errors: %u checks, %u failed\n", checks, misses);
     return misses == 0 ? 0 : 1;

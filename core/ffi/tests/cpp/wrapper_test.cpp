@@ -50,6 +50,15 @@ uint64_t loop(const Controller &first, const LoopScenario &s, const Controller *
                 }
                 active = then;
             }
+        } else if constexpr (std::is_same<Controller, foaic::Axis<FoaicFoaicGuarded>>::value ||
+                             std::is_same<Controller, foaic::Axis<FoaicFoaicMeasGuarded>>::value) {
+            if (then != nullptr && k == LOOP_STEPS / 2) {
+                if (foaic::Error e = foaic::retune(first, *then, state)) {
+                    std::printf("FAIL guarded retune: %s\n", e.message());
+                    failures++;
+                }
+                active = then;
+            }
         }
         foaic::Sample sample{f_e, x, s.f_r};
         x = active->step(state, sample).x_d;
@@ -123,11 +132,18 @@ void errors() {
         ok = ok && c.status.rejection == FOAIC_REJECTION_MISSED && c.status.mode == FOAIC_MODE_CONTACT;
         for (unsigned i = 1; i < foaic::paper::missed().retract_after; i++) c = foaic::missed(*guarded, st);
         ok = ok && c.status.mode == FOAIC_MODE_FAULTED && c.status.safe_state;
+        foaic::Supervisor sup = foaic::supervisor(st);
+        ok = ok && sup.mode == FOAIC_MODE_FAULTED && sup.fault == FOAIC_FAULT_MISSED_SAMPLES && sup.safe_state &&
+             sup.bias == 0.0f;
+        st.reset();
+        ok = ok && foaic::supervisor(st).fault == FOAIC_FAULT_NONE && !foaic::supervisor(st).safe_state;
         auto three = foaic::FoaicGuardedCartesian3::create(*guarded, *guarded, *guarded);
         if (three) {
             foaic::StateOf<FoaicFoaicGuardedCartesian3> st3;
             auto cs = foaic::missed(*three, st3);
             ok = ok && cs[1].status.rejection == FOAIC_REJECTION_MISSED;
+            std::array<foaic::Supervisor, 3> sups = foaic::supervisor(st3);
+            ok = ok && sups[0].mode == FOAIC_MODE_APPROACH && sups[2].fault == FOAIC_FAULT_NONE;
         } else {
             ok = false;
         }
@@ -158,6 +174,14 @@ int main() {
         auto meas = foaic::FoaicMeas::create(*own);
         auto meas_other = foaic::FoaicMeas::create(*other);
         auto meas_g = foaic::FoaicMeasGuarded::create(*own, guard);
+        // The supervised case of tests/loop1d: the paper's supervision with set-point shaping.
+        foaic::GuardConfig supervised = guard;
+        supervised.shaping_enabled = 1;
+        supervised.shaping = foaic::paper::shaping();
+        auto sup = foaic::FoaicGuarded::create(*own, supervised);
+        auto sup_other = foaic::FoaicGuarded::create(*other, supervised);
+        auto meas_sup = foaic::FoaicMeasGuarded::create(*own, supervised);
+        auto meas_sup_other = foaic::FoaicMeasGuarded::create(*other, supervised);
         if (check(cic, "cic")) result("cic", s, run(*cic, s));
         if (check(cic_g, "cic-guarded")) result("cic-guarded", s, run(*cic_g, s));
         if (check(aic, "aic")) result("aic", s, run(*aic, s));
@@ -170,6 +194,12 @@ int main() {
         if (check(meas_g, "foaic-meas-guarded")) result("foaic-meas-guarded", s, run(*meas_g, s));
         if (check(foaic_other, "foaic other")) result("foaic-retuned", s, run_retuned(*foaic_other, s, *foaic_));
         if (check(meas_other, "meas other")) result("foaic-meas-retuned", s, run_retuned(*meas_other, s, *meas));
+        if (check(sup, "supervised") && check(sup_other, "supervised other")) {
+            result("foaic-supervised-retuned", s, run_retuned(*sup_other, s, *sup));
+        }
+        if (check(meas_sup, "meas supervised") && check(meas_sup_other, "meas supervised other")) {
+            result("foaic-meas-supervised-retuned", s, run_retuned(*meas_sup_other, s, *meas_sup));
+        }
         auto pre = foaic::Foaic::from_coefficients(foaic::Foaic::coefficients(*foaic_));
         if (check(pre, "foaic-precomputed")) result("foaic-precomputed", s, run(*pre, s));
     }
