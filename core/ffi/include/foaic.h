@@ -1206,38 +1206,38 @@ typedef uint8_t FoaicPaperSurface;
 extern "C" {
 #endif // __cplusplus
 
-// Builds a CIC controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// Builds CIC (traditional impedance control, Section 3.1) into `out` from `config`, checking every
+// field as the Rust constructor does.
 //
 // # Safety
 //
-// `out` writable `FoaicCic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicCicConfig`. On error `out` is marked unconstructed and the error names the field.
+// `out` writable `FoaicCic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicCicConfig`. On error `out` is marked unconstructed and the error names the field.
 struct FoaicError foaic_cic_new(struct FoaicCic *out, const struct FoaicCicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicCicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_reset(struct FoaicCicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicCic`; `state` a writable constructed
-// `FoaicCicState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `controller` a readable constructed `FoaicCic`; `state` a writable constructed `FoaicCicState`;
+// `command` a writable `FoaicCommand`; none overlapping. On error nothing is written and the state
+// is unchanged.
 struct FoaicError foaic_cic_step(const struct FoaicCic *controller,
                                  struct FoaicCicState *state,
                                  struct FoaicSample sample,
                                  struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1246,8 +1246,9 @@ struct FoaicError foaic_cic_initial_command(const struct FoaicCic *controller,
                                             float f_r,
                                             struct FoaicCommand *command);
 
-// Builds a CIC controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds CIC (traditional impedance control, Section 3.1) behind the input guard into `out` from
+// `config` and the guard's configuration `guard`, checking every field as `Guarded::new` does
+// (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
@@ -1257,29 +1258,31 @@ struct FoaicError foaic_cic_guarded_new(struct FoaicCicGuarded *out,
                                         const struct FoaicCicConfig *config,
                                         const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicCicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_guarded_reset(struct FoaicCicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicCicGuarded`; `state` a writable constructed
-// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_cic_guarded_step(const struct FoaicCicGuarded *controller,
                                          struct FoaicCicGuardedState *state,
                                          struct FoaicSample sample,
                                          struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1288,37 +1291,37 @@ struct FoaicError foaic_cic_guarded_initial_command(const struct FoaicCicGuarded
                                                     float f_r,
                                                     struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_cic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// No new sample arrived in this period: call this instead of `foaic_cic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicCicGuarded`; `state` a writable constructed
-// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
-// nothing is written and the state is unchanged.
+// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_cic_guarded_missed(const struct FoaicCicGuarded *controller,
                                            struct FoaicCicGuardedState *state,
                                            struct FoaicCommand *command);
 
-// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
-// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
-// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
-// once the pointers are valid; reads only.
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
-// `state` a readable constructed `FoaicCicGuardedState`; `out` a writable `FoaicSupervisor`.
-// On error nothing is written.
+// `state` a readable constructed `FoaicCicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
 struct FoaicError foaic_cic_guarded_supervisor(const struct FoaicCicGuardedState *state,
                                                struct FoaicSupervisor *out);
 
-// Groups three constructed `FoaicCic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds CIC (traditional impedance control, Section 3.1), as three decoupled Cartesian axes (eq.
+// 2 diagonal) into `out` from three constructed `FoaicCic` controllers (copied), in axis order x,
+// y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1329,8 +1332,8 @@ struct FoaicError foaic_cic_cartesian3_new(struct FoaicCicCartesian3 *out,
                                            const struct FoaicCic *axis_y,
                                            const struct FoaicCic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1350,8 +1353,8 @@ struct FoaicError foaic_cic_cartesian3_step(const struct FoaicCicCartesian3 *con
                                             const struct FoaicSample *samples,
                                             struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1361,8 +1364,9 @@ struct FoaicError foaic_cic_cartesian3_initial_command(const struct FoaicCicCart
                                                        const float *f_r,
                                                        struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicCicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds CIC (traditional impedance control, Section 3.1) behind the input guard, as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicCicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1373,8 +1377,9 @@ struct FoaicError foaic_cic_guarded_cartesian3_new(struct FoaicCicGuardedCartesi
                                                    const struct FoaicCicGuarded *axis_y,
                                                    const struct FoaicCicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1387,15 +1392,16 @@ struct FoaicError foaic_cic_guarded_cartesian3_reset(struct FoaicCicGuardedCarte
 // # Safety
 //
 // `controller` a readable constructed `FoaicCicGuardedCartesian3`; `state` a writable constructed
-// `FoaicCicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicCicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_cic_guarded_cartesian3_step(const struct FoaicCicGuardedCartesian3 *controller,
                                                     struct FoaicCicGuardedCartesian3State *state,
                                                     const struct FoaicSample *samples,
                                                     struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1406,14 +1412,14 @@ struct FoaicError foaic_cic_guarded_cartesian3_initial_command(const struct Foai
                                                                struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_cic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_cic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicCicGuardedCartesian3`; `state` a writable
-// constructed `FoaicCicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicCicGuardedCartesian3`; `state` a writable constructed
+// `FoaicCicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none overlapping.
+// On error nothing is written and the state is unchanged.
 struct FoaicError foaic_cic_guarded_cartesian3_missed(const struct FoaicCicGuardedCartesian3 *controller,
                                                       struct FoaicCicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
@@ -1428,38 +1434,38 @@ struct FoaicError foaic_cic_guarded_cartesian3_missed(const struct FoaicCicGuard
 struct FoaicError foaic_cic_guarded_cartesian3_supervisor(const struct FoaicCicGuardedCartesian3State *state,
                                                           struct FoaicSupervisor *out);
 
-// Builds a AIC controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// Builds AIC (adaptive impedance control with plain impedance) into `out` from `config`, checking
+// every field as the Rust constructor does.
 //
 // # Safety
 //
-// `out` writable `FoaicAic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicAicConfig`. On error `out` is marked unconstructed and the error names the field.
+// `out` writable `FoaicAic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicAicConfig`. On error `out` is marked unconstructed and the error names the field.
 struct FoaicError foaic_aic_new(struct FoaicAic *out, const struct FoaicAicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicAicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_reset(struct FoaicAicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicAic`; `state` a writable constructed
-// `FoaicAicState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `controller` a readable constructed `FoaicAic`; `state` a writable constructed `FoaicAicState`;
+// `command` a writable `FoaicCommand`; none overlapping. On error nothing is written and the state
+// is unchanged.
 struct FoaicError foaic_aic_step(const struct FoaicAic *controller,
                                  struct FoaicAicState *state,
                                  struct FoaicSample sample,
                                  struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1468,8 +1474,9 @@ struct FoaicError foaic_aic_initial_command(const struct FoaicAic *controller,
                                             float f_r,
                                             struct FoaicCommand *command);
 
-// Builds a AIC controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds AIC (adaptive impedance control with plain impedance) behind the input guard into `out`
+// from `config` and the guard's configuration `guard`, checking every field as `Guarded::new` does
+// (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
@@ -1479,29 +1486,31 @@ struct FoaicError foaic_aic_guarded_new(struct FoaicAicGuarded *out,
                                         const struct FoaicAicConfig *config,
                                         const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicAicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_guarded_reset(struct FoaicAicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicAicGuarded`; `state` a writable constructed
-// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_aic_guarded_step(const struct FoaicAicGuarded *controller,
                                          struct FoaicAicGuardedState *state,
                                          struct FoaicSample sample,
                                          struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1510,37 +1519,37 @@ struct FoaicError foaic_aic_guarded_initial_command(const struct FoaicAicGuarded
                                                     float f_r,
                                                     struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_aic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// No new sample arrived in this period: call this instead of `foaic_aic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicAicGuarded`; `state` a writable constructed
-// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
-// nothing is written and the state is unchanged.
+// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_aic_guarded_missed(const struct FoaicAicGuarded *controller,
                                            struct FoaicAicGuardedState *state,
                                            struct FoaicCommand *command);
 
-// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
-// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
-// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
-// once the pointers are valid; reads only.
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
-// `state` a readable constructed `FoaicAicGuardedState`; `out` a writable `FoaicSupervisor`.
-// On error nothing is written.
+// `state` a readable constructed `FoaicAicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
 struct FoaicError foaic_aic_guarded_supervisor(const struct FoaicAicGuardedState *state,
                                                struct FoaicSupervisor *out);
 
-// Groups three constructed `FoaicAic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds AIC (adaptive impedance control with plain impedance), as three decoupled Cartesian axes
+// (eq. 2 diagonal) into `out` from three constructed `FoaicAic` controllers (copied), in axis
+// order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1551,8 +1560,8 @@ struct FoaicError foaic_aic_cartesian3_new(struct FoaicAicCartesian3 *out,
                                            const struct FoaicAic *axis_y,
                                            const struct FoaicAic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1572,8 +1581,8 @@ struct FoaicError foaic_aic_cartesian3_step(const struct FoaicAicCartesian3 *con
                                             const struct FoaicSample *samples,
                                             struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1583,8 +1592,9 @@ struct FoaicError foaic_aic_cartesian3_initial_command(const struct FoaicAicCart
                                                        const float *f_r,
                                                        struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicAicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds AIC (adaptive impedance control with plain impedance) behind the input guard, as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicAicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1595,8 +1605,9 @@ struct FoaicError foaic_aic_guarded_cartesian3_new(struct FoaicAicGuardedCartesi
                                                    const struct FoaicAicGuarded *axis_y,
                                                    const struct FoaicAicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1609,15 +1620,16 @@ struct FoaicError foaic_aic_guarded_cartesian3_reset(struct FoaicAicGuardedCarte
 // # Safety
 //
 // `controller` a readable constructed `FoaicAicGuardedCartesian3`; `state` a writable constructed
-// `FoaicAicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicAicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_aic_guarded_cartesian3_step(const struct FoaicAicGuardedCartesian3 *controller,
                                                     struct FoaicAicGuardedCartesian3State *state,
                                                     const struct FoaicSample *samples,
                                                     struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1628,14 +1640,14 @@ struct FoaicError foaic_aic_guarded_cartesian3_initial_command(const struct Foai
                                                                struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_aic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_aic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicAicGuardedCartesian3`; `state` a writable
-// constructed `FoaicAicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicAicGuardedCartesian3`; `state` a writable constructed
+// `FoaicAicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none overlapping.
+// On error nothing is written and the state is unchanged.
 struct FoaicError foaic_aic_guarded_cartesian3_missed(const struct FoaicAicGuardedCartesian3 *controller,
                                                       struct FoaicAicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
@@ -1650,38 +1662,38 @@ struct FoaicError foaic_aic_guarded_cartesian3_missed(const struct FoaicAicGuard
 struct FoaicError foaic_aic_guarded_cartesian3_supervisor(const struct FoaicAicGuardedCartesian3State *state,
                                                           struct FoaicSupervisor *out);
 
-// Builds a VIC controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// Builds VIC (adaptive variable-damping impedance control) into `out` from `config`, checking
+// every field as the Rust constructor does.
 //
 // # Safety
 //
-// `out` writable `FoaicVic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicVicConfig`. On error `out` is marked unconstructed and the error names the field.
+// `out` writable `FoaicVic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicVicConfig`. On error `out` is marked unconstructed and the error names the field.
 struct FoaicError foaic_vic_new(struct FoaicVic *out, const struct FoaicVicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicVicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_reset(struct FoaicVicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicVic`; `state` a writable constructed
-// `FoaicVicState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `controller` a readable constructed `FoaicVic`; `state` a writable constructed `FoaicVicState`;
+// `command` a writable `FoaicCommand`; none overlapping. On error nothing is written and the state
+// is unchanged.
 struct FoaicError foaic_vic_step(const struct FoaicVic *controller,
                                  struct FoaicVicState *state,
                                  struct FoaicSample sample,
                                  struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1690,8 +1702,9 @@ struct FoaicError foaic_vic_initial_command(const struct FoaicVic *controller,
                                             float f_r,
                                             struct FoaicCommand *command);
 
-// Builds a VIC controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds VIC (adaptive variable-damping impedance control) behind the input guard into `out` from
+// `config` and the guard's configuration `guard`, checking every field as `Guarded::new` does
+// (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
@@ -1701,29 +1714,31 @@ struct FoaicError foaic_vic_guarded_new(struct FoaicVicGuarded *out,
                                         const struct FoaicVicConfig *config,
                                         const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicVicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_guarded_reset(struct FoaicVicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicVicGuarded`; `state` a writable constructed
-// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_vic_guarded_step(const struct FoaicVicGuarded *controller,
                                          struct FoaicVicGuardedState *state,
                                          struct FoaicSample sample,
                                          struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1732,37 +1747,37 @@ struct FoaicError foaic_vic_guarded_initial_command(const struct FoaicVicGuarded
                                                     float f_r,
                                                     struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_vic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// No new sample arrived in this period: call this instead of `foaic_vic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicVicGuarded`; `state` a writable constructed
-// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
-// nothing is written and the state is unchanged.
+// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_vic_guarded_missed(const struct FoaicVicGuarded *controller,
                                            struct FoaicVicGuardedState *state,
                                            struct FoaicCommand *command);
 
-// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
-// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
-// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
-// once the pointers are valid; reads only.
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
-// `state` a readable constructed `FoaicVicGuardedState`; `out` a writable `FoaicSupervisor`.
-// On error nothing is written.
+// `state` a readable constructed `FoaicVicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
 struct FoaicError foaic_vic_guarded_supervisor(const struct FoaicVicGuardedState *state,
                                                struct FoaicSupervisor *out);
 
-// Groups three constructed `FoaicVic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds VIC (adaptive variable-damping impedance control), as three decoupled Cartesian axes (eq.
+// 2 diagonal) into `out` from three constructed `FoaicVic` controllers (copied), in axis order x,
+// y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1773,8 +1788,8 @@ struct FoaicError foaic_vic_cartesian3_new(struct FoaicVicCartesian3 *out,
                                            const struct FoaicVic *axis_y,
                                            const struct FoaicVic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1794,8 +1809,8 @@ struct FoaicError foaic_vic_cartesian3_step(const struct FoaicVicCartesian3 *con
                                             const struct FoaicSample *samples,
                                             struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1805,8 +1820,9 @@ struct FoaicError foaic_vic_cartesian3_initial_command(const struct FoaicVicCart
                                                        const float *f_r,
                                                        struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicVicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds VIC (adaptive variable-damping impedance control) behind the input guard, as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicVicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1817,8 +1833,9 @@ struct FoaicError foaic_vic_guarded_cartesian3_new(struct FoaicVicGuardedCartesi
                                                    const struct FoaicVicGuarded *axis_y,
                                                    const struct FoaicVicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1831,15 +1848,16 @@ struct FoaicError foaic_vic_guarded_cartesian3_reset(struct FoaicVicGuardedCarte
 // # Safety
 //
 // `controller` a readable constructed `FoaicVicGuardedCartesian3`; `state` a writable constructed
-// `FoaicVicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicVicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_vic_guarded_cartesian3_step(const struct FoaicVicGuardedCartesian3 *controller,
                                                     struct FoaicVicGuardedCartesian3State *state,
                                                     const struct FoaicSample *samples,
                                                     struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1850,14 +1868,14 @@ struct FoaicError foaic_vic_guarded_cartesian3_initial_command(const struct Foai
                                                                struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_vic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_vic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicVicGuardedCartesian3`; `state` a writable
-// constructed `FoaicVicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicVicGuardedCartesian3`; `state` a writable constructed
+// `FoaicVicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none overlapping.
+// On error nothing is written and the state is unchanged.
 struct FoaicError foaic_vic_guarded_cartesian3_missed(const struct FoaicVicGuardedCartesian3 *controller,
                                                       struct FoaicVicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
@@ -1872,26 +1890,25 @@ struct FoaicError foaic_vic_guarded_cartesian3_missed(const struct FoaicVicGuard
 struct FoaicError foaic_vic_guarded_cartesian3_supervisor(const struct FoaicVicGuardedCartesian3State *state,
                                                           struct FoaicSupervisor *out);
 
-// Builds a FOAIC with N = 5 controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// Builds FOAIC with N = 5 (the paper's controller) into `out` from `config`, checking every field
+// as the Rust constructor does.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the field.
-struct FoaicError foaic_foaic_new(struct FoaicFoaic *out,
-                                  const struct FoaicFoaicConfig *config);
+// `out` writable `FoaicFoaic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the field.
+struct FoaicError foaic_foaic_new(struct FoaicFoaic *out, const struct FoaicFoaicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_reset(struct FoaicFoaicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
@@ -1903,8 +1920,8 @@ struct FoaicError foaic_foaic_step(const struct FoaicFoaic *controller,
                                    struct FoaicSample sample,
                                    struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1913,76 +1930,79 @@ struct FoaicError foaic_foaic_initial_command(const struct FoaicFoaic *controlle
                                               float f_r,
                                               struct FoaicCommand *command);
 
-// Builds the controller into `out` from precomputed coefficients (the design-off-target
-// path: no f64 design maths is linked), checked in f32 as `Foaic::from_coefficients` does;
-// errors name the field. `foaic_foaic_from_coefficients` of `foaic_foaic_coefficients` of a controller
-// rebuilds it exactly.
+// Builds the controller into `out` from precomputed coefficients (the design-off-target path: no
+// f64 design maths is linked). The struct is read in place as the core's type: its flag and tag
+// bytes are checked here (`OUT_OF_RANGE` naming the field), every number as
+// `Foaic::from_coefficients` checks it. `foaic_foaic_from_coefficients` of
+// `foaic_foaic_coefficients` of a controller rebuilds it exactly.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaic` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`. On error `out` is marked unconstructed.
+// `out` writable `FoaicFoaic` storage; `coefficients` NULL or a readable `FoaicFoaicCoefficients`,
+// not written during the call. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_from_coefficients(struct FoaicFoaic *out,
                                                 const struct FoaicFoaicCoefficients *coefficients);
 
-// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the
-// result in the firmware, build there with `foaic_foaic_from_coefficients`).
+// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the result
+// in the firmware, build there with `foaic_foaic_from_coefficients`).
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaic`; `out` a writable
-// `FoaicFoaicCoefficients`.
+// `controller` a readable constructed `FoaicFoaic`; `out` a writable `FoaicFoaicCoefficients`.
 struct FoaicError foaic_foaic_coefficients(const struct FoaicFoaic *controller,
                                            struct FoaicFoaicCoefficients *out);
 
-// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the
-// next command does not jump; step with `next` from then on. `last_df` is the last force
-// error f_r − f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator
-// states carry over; the FOPID state is adjusted (`Foaic::retune`).
+// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the next
+// command does not jump; step with `next` from then on. `last_df` is the last force error f_r −
+// f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator states carry over;
+// the FOPID state is adjusted (`Foaic::retune`).
 //
 // # Safety
 //
-// `current`, `next` readable constructed `FoaicFoaic`s; `state` a writable
-// constructed `FoaicFoaicState`. On error the state is unchanged.
+// `current`, `next` readable constructed `FoaicFoaic`s; `state` a writable constructed
+// `FoaicFoaicState`. On error the state is unchanged.
 struct FoaicError foaic_foaic_retune(const struct FoaicFoaic *current,
                                      const struct FoaicFoaic *next,
                                      struct FoaicFoaicState *state,
                                      float last_df);
 
-// Builds a FOAIC with N = 5 controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds FOAIC with N = 5 (the paper's controller) behind the input guard into `out` from `config`
+// and the guard's configuration `guard`, checking every field as `Guarded::new` does (errors name
+// it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`; `guard`
-// NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
+// `out` writable `FoaicFoaicGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`;
+// `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_guarded_new(struct FoaicFoaicGuarded *out,
                                           const struct FoaicFoaicConfig *config,
                                           const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_guarded_reset(struct FoaicFoaicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicGuarded`; `state` a writable constructed
-// `FoaicFoaicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicFoaicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
+// nothing is written and the state is unchanged.
 struct FoaicError foaic_foaic_guarded_step(const struct FoaicFoaicGuarded *controller,
                                            struct FoaicFoaicGuardedState *state,
                                            struct FoaicSample sample,
                                            struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1991,13 +2011,38 @@ struct FoaicError foaic_foaic_guarded_initial_command(const struct FoaicFoaicGua
                                                       float f_r,
                                                       struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_foaic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// Builds the guarded controller into `out` from precomputed coefficients and the guard's
+// configuration (see `foaic_foaic_from_coefficients`).
+//
+// # Safety
+//
+// `out` writable `FoaicFoaicGuarded` storage; `coefficients` NULL or a readable
+// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is
+// marked unconstructed.
+struct FoaicError foaic_foaic_guarded_from_coefficients(struct FoaicFoaicGuarded *out,
+                                                        const struct FoaicFoaicCoefficients *coefficients,
+                                                        const struct FoaicGuardConfig *guard);
+
+// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`), as the
+// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
+// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0 before
+// the first) comes from the guard's state, not from the caller. The guard's own state (mode,
+// shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next step.
+//
+// # Safety
+//
+// `current`, `next` readable constructed `FoaicFoaicGuarded`s; `state` a writable constructed
+// `FoaicFoaicGuardedState`. On error the state is unchanged.
+struct FoaicError foaic_foaic_guarded_retune(const struct FoaicFoaicGuarded *current,
+                                             const struct FoaicFoaicGuarded *next,
+                                             struct FoaicFoaicGuardedState *state);
+
+// No new sample arrived in this period: call this instead of `foaic_foaic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
@@ -2008,47 +2053,21 @@ struct FoaicError foaic_foaic_guarded_missed(const struct FoaicFoaicGuarded *con
                                              struct FoaicFoaicGuardedState *state,
                                              struct FoaicCommand *command);
 
-// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
-// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
-// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
-// once the pointers are valid; reads only.
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
-// `state` a readable constructed `FoaicFoaicGuardedState`; `out` a writable `FoaicSupervisor`.
-// On error nothing is written.
+// `state` a readable constructed `FoaicFoaicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
 struct FoaicError foaic_foaic_guarded_supervisor(const struct FoaicFoaicGuardedState *state,
                                                  struct FoaicSupervisor *out);
 
-// Builds the guarded controller into `out` from precomputed coefficients and the guard's
-// limits (see `foaic_foaic_from_coefficients`).
-//
-// # Safety
-//
-// `out` writable `FoaicFoaicGuarded` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out`
-// is marked unconstructed.
-struct FoaicError foaic_foaic_guarded_from_coefficients(struct FoaicFoaicGuarded *out,
-                                                        const struct FoaicFoaicCoefficients *coefficients,
-                                                        const struct FoaicGuardConfig *guard);
-
-// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`), as the
-// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
-// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
-// before the first) comes from the guard's state, not from the caller. The guard's own state
-// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
-// step.
-//
-// # Safety
-//
-// `current`, `next` readable constructed `FoaicFoaicGuarded`s; `state` a writable
-// constructed `FoaicFoaicGuardedState`. On error the state is unchanged.
-struct FoaicError foaic_foaic_guarded_retune(const struct FoaicFoaicGuarded *current,
-                                             const struct FoaicFoaicGuarded *next,
-                                             struct FoaicFoaicGuardedState *state);
-
-// Groups three constructed `FoaicFoaic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 (the paper's controller), as three decoupled Cartesian axes (eq. 2
+// diagonal) into `out` from three constructed `FoaicFoaic` controllers (copied), in axis order x,
+// y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -2059,8 +2078,8 @@ struct FoaicError foaic_foaic_cartesian3_new(struct FoaicFoaicCartesian3 *out,
                                              const struct FoaicFoaic *axis_y,
                                              const struct FoaicFoaic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -2080,8 +2099,8 @@ struct FoaicError foaic_foaic_cartesian3_step(const struct FoaicFoaicCartesian3 
                                               const struct FoaicSample *samples,
                                               struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -2091,20 +2110,23 @@ struct FoaicError foaic_foaic_cartesian3_initial_command(const struct FoaicFoaic
                                                          const float *f_r,
                                                          struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicFoaicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 (the paper's controller) behind the input guard, as three decoupled
+// Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicFoaicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicGuardedCartesian3` storage; each `axis_*` NULL or a readable constructed
-// `FoaicFoaicGuarded`. On error `out` is marked unconstructed and the error names the axis.
+// `out` writable `FoaicFoaicGuardedCartesian3` storage; each `axis_*` NULL or a readable
+// constructed `FoaicFoaicGuarded`. On error `out` is marked unconstructed and the error names the
+// axis.
 struct FoaicError foaic_foaic_guarded_cartesian3_new(struct FoaicFoaicGuardedCartesian3 *out,
                                                      const struct FoaicFoaicGuarded *axis_x,
                                                      const struct FoaicFoaicGuarded *axis_y,
                                                      const struct FoaicFoaicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -2116,16 +2138,17 @@ struct FoaicError foaic_foaic_guarded_cartesian3_reset(struct FoaicFoaicGuardedC
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `state` a writable constructed
-// `FoaicFoaicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `state` a writable
+// constructed `FoaicFoaicGuardedCartesian3State`; `samples` three readable `FoaicSample`s;
+// `commands` three writable `FoaicCommand`s; none overlapping. On error nothing is written and the
+// state is unchanged.
 struct FoaicError foaic_foaic_guarded_cartesian3_step(const struct FoaicFoaicGuardedCartesian3 *controller,
                                                       struct FoaicFoaicGuardedCartesian3State *state,
                                                       const struct FoaicSample *samples,
                                                       struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -2136,14 +2159,14 @@ struct FoaicError foaic_foaic_guarded_cartesian3_initial_command(const struct Fo
                                                                  struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_foaic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_foaic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `state` a writable
-// constructed `FoaicFoaicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// constructed `FoaicFoaicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none
+// overlapping. On error nothing is written and the state is unchanged.
 struct FoaicError foaic_foaic_guarded_cartesian3_missed(const struct FoaicFoaicGuardedCartesian3 *controller,
                                                         struct FoaicFoaicGuardedCartesian3State *state,
                                                         struct FoaicCommand *commands);
@@ -2158,39 +2181,40 @@ struct FoaicError foaic_foaic_guarded_cartesian3_missed(const struct FoaicFoaicG
 struct FoaicError foaic_foaic_guarded_cartesian3_supervisor(const struct FoaicFoaicGuardedCartesian3State *state,
                                                             struct FoaicSupervisor *out);
 
-// Builds a FOAIC with N = 5 and the derivative on the measured force (not in the paper) controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper) into `out`
+// from `config`, checking every field as the Rust constructor does.
 //
 // # Safety
 //
 // `out` writable `FoaicFoaicMeas` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the field.
+// readable `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the
+// field.
 struct FoaicError foaic_foaic_meas_new(struct FoaicFoaicMeas *out,
                                        const struct FoaicFoaicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_reset(struct FoaicFoaicMeasState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicMeas`; `state` a writable constructed
-// `FoaicFoaicMeasState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicFoaicMeasState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_foaic_meas_step(const struct FoaicFoaicMeas *controller,
                                         struct FoaicFoaicMeasState *state,
                                         struct FoaicSample sample,
                                         struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -2199,91 +2223,121 @@ struct FoaicError foaic_foaic_meas_initial_command(const struct FoaicFoaicMeas *
                                                    float f_r,
                                                    struct FoaicCommand *command);
 
-// Builds the controller into `out` from precomputed coefficients (the design-off-target
-// path: no f64 design maths is linked), checked in f32 as `Foaic::from_coefficients` does;
-// errors name the field. `foaic_foaic_meas_from_coefficients` of `foaic_foaic_meas_coefficients` of a controller
-// rebuilds it exactly.
+// Builds the controller into `out` from precomputed coefficients (the design-off-target path: no
+// f64 design maths is linked). The struct is read in place as the core's type: its flag and tag
+// bytes are checked here (`OUT_OF_RANGE` naming the field), every number as
+// `Foaic::from_coefficients` checks it. `foaic_foaic_meas_from_coefficients` of
+// `foaic_foaic_meas_coefficients` of a controller rebuilds it exactly.
 //
 // # Safety
 //
 // `out` writable `FoaicFoaicMeas` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`. On error `out` is marked unconstructed.
+// `FoaicFoaicCoefficients`, not written during the call. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_meas_from_coefficients(struct FoaicFoaicMeas *out,
                                                      const struct FoaicFoaicCoefficients *coefficients);
 
-// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the
-// result in the firmware, build there with `foaic_foaic_meas_from_coefficients`).
+// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the result
+// in the firmware, build there with `foaic_foaic_meas_from_coefficients`).
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeas`; `out` a writable
-// `FoaicFoaicCoefficients`.
+// `controller` a readable constructed `FoaicFoaicMeas`; `out` a writable `FoaicFoaicCoefficients`.
 struct FoaicError foaic_foaic_meas_coefficients(const struct FoaicFoaicMeas *controller,
                                                 struct FoaicFoaicCoefficients *out);
 
-// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the
-// next command does not jump; step with `next` from then on. `last_df` is the last force
-// error f_r − f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator
-// states carry over; the FOPID state is adjusted (`Foaic::retune`).
+// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the next
+// command does not jump; step with `next` from then on. `last_df` is the last force error f_r −
+// f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator states carry over;
+// the FOPID state is adjusted (`Foaic::retune`).
 //
 // # Safety
 //
-// `current`, `next` readable constructed `FoaicFoaicMeas`s; `state` a writable
-// constructed `FoaicFoaicMeasState`. On error the state is unchanged.
+// `current`, `next` readable constructed `FoaicFoaicMeas`s; `state` a writable constructed
+// `FoaicFoaicMeasState`. On error the state is unchanged.
 struct FoaicError foaic_foaic_meas_retune(const struct FoaicFoaicMeas *current,
                                           const struct FoaicFoaicMeas *next,
                                           struct FoaicFoaicMeasState *state,
                                           float last_df);
 
-// Builds a FOAIC with N = 5 and the derivative on the measured force (not in the paper) controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper) behind the
+// input guard into `out` from `config` and the guard's configuration `guard`, checking every field
+// as `Guarded::new` does (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicMeasGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`; `guard`
-// NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
+// `out` writable `FoaicFoaicMeasGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`;
+// `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_meas_guarded_new(struct FoaicFoaicMeasGuarded *out,
                                                const struct FoaicFoaicConfig *config,
                                                const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_guarded_reset(struct FoaicFoaicMeasGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicMeasGuarded`; `state` a writable constructed
-// `FoaicFoaicMeasGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicFoaicMeasGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
+// nothing is written and the state is unchanged.
 struct FoaicError foaic_foaic_meas_guarded_step(const struct FoaicFoaicMeasGuarded *controller,
                                                 struct FoaicFoaicMeasGuardedState *state,
                                                 struct FoaicSample sample,
                                                 struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeasGuarded`; `command` a writable `FoaicCommand`.
+// `controller` a readable constructed `FoaicFoaicMeasGuarded`; `command` a writable
+// `FoaicCommand`.
 struct FoaicError foaic_foaic_meas_guarded_initial_command(const struct FoaicFoaicMeasGuarded *controller,
                                                            float f_r,
                                                            struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_foaic_meas_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// Builds the guarded controller into `out` from precomputed coefficients and the guard's
+// configuration (see `foaic_foaic_meas_from_coefficients`).
+//
+// # Safety
+//
+// `out` writable `FoaicFoaicMeasGuarded` storage; `coefficients` NULL or a readable
+// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is
+// marked unconstructed.
+struct FoaicError foaic_foaic_meas_guarded_from_coefficients(struct FoaicFoaicMeasGuarded *out,
+                                                             const struct FoaicFoaicCoefficients *coefficients,
+                                                             const struct FoaicGuardConfig *guard);
+
+// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`), as
+// the core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the
+// last accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
+// before the first) comes from the guard's state, not from the caller. The guard's own state
+// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
+// step.
+//
+// # Safety
+//
+// `current`, `next` readable constructed `FoaicFoaicMeasGuarded`s; `state` a writable constructed
+// `FoaicFoaicMeasGuardedState`. On error the state is unchanged.
+struct FoaicError foaic_foaic_meas_guarded_retune(const struct FoaicFoaicMeasGuarded *current,
+                                                  const struct FoaicFoaicMeasGuarded *next,
+                                                  struct FoaicFoaicMeasGuardedState *state);
+
+// No new sample arrived in this period: call this instead of `foaic_foaic_meas_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
@@ -2294,10 +2348,10 @@ struct FoaicError foaic_foaic_meas_guarded_missed(const struct FoaicFoaicMeasGua
                                                   struct FoaicFoaicMeasGuardedState *state,
                                                   struct FoaicCommand *command);
 
-// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until
-// it has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before
-// the tare or without one): what a firmware's safety layer needs between samples. Cannot fail
-// once the pointers are valid; reads only.
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
@@ -2306,35 +2360,9 @@ struct FoaicError foaic_foaic_meas_guarded_missed(const struct FoaicFoaicMeasGua
 struct FoaicError foaic_foaic_meas_guarded_supervisor(const struct FoaicFoaicMeasGuardedState *state,
                                                       struct FoaicSupervisor *out);
 
-// Builds the guarded controller into `out` from precomputed coefficients and the guard's
-// limits (see `foaic_foaic_meas_from_coefficients`).
-//
-// # Safety
-//
-// `out` writable `FoaicFoaicMeasGuarded` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out`
-// is marked unconstructed.
-struct FoaicError foaic_foaic_meas_guarded_from_coefficients(struct FoaicFoaicMeasGuarded *out,
-                                                             const struct FoaicFoaicCoefficients *coefficients,
-                                                             const struct FoaicGuardConfig *guard);
-
-// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`), as the
-// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
-// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
-// before the first) comes from the guard's state, not from the caller. The guard's own state
-// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
-// step.
-//
-// # Safety
-//
-// `current`, `next` readable constructed `FoaicFoaicMeasGuarded`s; `state` a writable
-// constructed `FoaicFoaicMeasGuardedState`. On error the state is unchanged.
-struct FoaicError foaic_foaic_meas_guarded_retune(const struct FoaicFoaicMeasGuarded *current,
-                                                  const struct FoaicFoaicMeasGuarded *next,
-                                                  struct FoaicFoaicMeasGuardedState *state);
-
-// Groups three constructed `FoaicFoaicMeas` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper), as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicFoaicMeas`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -2345,8 +2373,8 @@ struct FoaicError foaic_foaic_meas_cartesian3_new(struct FoaicFoaicMeasCartesian
                                                   const struct FoaicFoaicMeas *axis_y,
                                                   const struct FoaicFoaicMeas *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -2359,15 +2387,16 @@ struct FoaicError foaic_foaic_meas_cartesian3_reset(struct FoaicFoaicMeasCartesi
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicMeasCartesian3`; `state` a writable constructed
-// `FoaicFoaicMeasCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicFoaicMeasCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_foaic_meas_cartesian3_step(const struct FoaicFoaicMeasCartesian3 *controller,
                                                    struct FoaicFoaicMeasCartesian3State *state,
                                                    const struct FoaicSample *samples,
                                                    struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -2377,20 +2406,24 @@ struct FoaicError foaic_foaic_meas_cartesian3_initial_command(const struct Foaic
                                                               const float *f_r,
                                                               struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicFoaicMeasGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper) behind the
+// input guard, as three decoupled Cartesian axes (eq. 2 diagonal) into `out` from three
+// constructed `FoaicFoaicMeasGuarded` controllers (copied), in axis order x, y, z; each axis keeps
+// its own coefficients.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicMeasGuardedCartesian3` storage; each `axis_*` NULL or a readable constructed
-// `FoaicFoaicMeasGuarded`. On error `out` is marked unconstructed and the error names the axis.
+// `out` writable `FoaicFoaicMeasGuardedCartesian3` storage; each `axis_*` NULL or a readable
+// constructed `FoaicFoaicMeasGuarded`. On error `out` is marked unconstructed and the error names
+// the axis.
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_new(struct FoaicFoaicMeasGuardedCartesian3 *out,
                                                           const struct FoaicFoaicMeasGuarded *axis_x,
                                                           const struct FoaicFoaicMeasGuarded *axis_y,
                                                           const struct FoaicFoaicMeasGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -2402,21 +2435,22 @@ struct FoaicError foaic_foaic_meas_guarded_cartesian3_reset(struct FoaicFoaicMea
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `state` a writable constructed
-// `FoaicFoaicMeasGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `state` a writable
+// constructed `FoaicFoaicMeasGuardedCartesian3State`; `samples` three readable `FoaicSample`s;
+// `commands` three writable `FoaicCommand`s; none overlapping. On error nothing is written and the
+// state is unchanged.
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_step(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
                                                            struct FoaicFoaicMeasGuardedCartesian3State *state,
                                                            const struct FoaicSample *samples,
                                                            struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `f_r` three readable floats;
-// `commands` three writable `FoaicCommand`s.
+// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `f_r` three readable
+// floats; `commands` three writable `FoaicCommand`s.
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_initial_command(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
                                                                       const float *f_r,
                                                                       struct FoaicCommand *commands);
