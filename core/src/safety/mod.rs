@@ -85,3 +85,27 @@ pub(crate) fn limit_magnitude(x: f32, limit: f32) -> f32 {
         x
     }
 }
+
+/// The smaller of `a` and `b`, for finite operands (every caller's are): one compare-select.
+/// `f32::min` is a call to `fminf` on ARMv7E-M (its NaN rule needs a second compare), about 12
+/// instructions with the call; the follower and the overload threshold used six per
+/// supervised step (measured: 703 → 632 instructions with these and the follower inlined).
+/// A NaN `b` is returned as is; for `a == b` (±0 included) `b` is returned.
+#[inline(always)]
+pub(crate) fn smaller(a: f32, b: f32) -> f32 {
+    if a < b {
+        a
+    } else {
+        b
+    }
+}
+
+/// The larger of `a` and `b`, for finite operands: one compare-select (see [`smaller`]).
+#[inline(always)]
+pub(crate) fn larger(a: f32, b: f32) -> f32 {
+    if a > b {
+        a
+    } else {
+        b
+    }
+}

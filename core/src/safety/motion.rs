@@ -29,6 +29,7 @@
 //! `w²/(2a)` with the error was tried first: near the goal, where a T² is a few ulps of the
 //! position, it settles into a limit cycle of ±0.5 µm or stalls short of the goal.)
 
+use super::{larger, smaller};
 use crate::error::{positive, ConfigError};
 
 /// Limits of a [`Follower`]: `v_max` (m/s) and `a_max` (m/s²), for sample period `T` (s).
@@ -104,14 +105,14 @@ impl Follower {
     }
 
     /// One sample toward `target` (m, finite): returns the new position.
-    #[inline]
+    #[inline(always)]
     pub fn step(&self, st: &mut FollowerState, target: f32) -> f32 {
         let v_r = super::limit_magnitude((target - st.target) * self.inv_t, self.v_max);
         st.target = target;
         let e = target - st.x;
         let v = st.v;
-        let hi = (v + self.dv).min(self.v_max.max(v - self.dv));
-        let lo = (v - self.dv).max((-self.v_max).min(v + self.dv));
+        let hi = smaller(v + self.dv, larger(self.v_max, v - self.dv));
+        let lo = larger(v - self.dv, smaller(-self.v_max, v + self.dv));
         let land = e * self.inv_t;
         if land >= lo && land <= hi && (land - v_r).abs() <= self.dv {
             st.x = target;
@@ -120,9 +121,12 @@ impl Follower {
         }
         let ahead = e - v_r * self.t;
         let d = ahead.abs();
-        let w = (sqrt_below(self.half_dv_sq + self.two_a * d) - self.half_dv).min(d * self.inv_t);
+        let w = smaller(
+            sqrt_below(self.half_dv_sq + self.two_a * d) - self.half_dv,
+            d * self.inv_t,
+        );
         let aim = if ahead >= 0.0 { v_r + w } else { v_r - w };
-        let c = aim.max(-self.v_max).min(self.v_max).max(lo).min(hi);
+        let c = smaller(larger(smaller(larger(aim, -self.v_max), self.v_max), lo), hi);
         st.v = c;
         st.x += c * self.t;
         st.x

@@ -48,7 +48,9 @@ impl OverloadConfig {
     /// The overload threshold for the desired force `f_r`, N.
     #[inline]
     pub fn threshold(&self, f_r: f32) -> f32 {
-        self.absolute
-            .min(self.relative * f_r.max(0.0) + self.margin)
+        super::smaller(
+            self.absolute,
+            self.relative * super::larger(f_r, 0.0) + self.margin,
+        )
     }
 }
