@@ -11,6 +11,7 @@ use crate::plot;
 use crate::scenario::Scenario;
 use anyhow::Result;
 use clap::{Parser, Subcommand};
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Host simulator of the foaic force controller: the paper's scenarios on an ideal position
@@ -164,8 +165,11 @@ pub enum ScenarioAction {
     },
 }
 
-/// Prints the metrics of a run as aligned `name value unit` lines.
-pub fn print_metrics(m: &Metrics) {
+/// Writes the metrics of a run as aligned `name value unit` lines.
+///
+/// # Errors
+/// `out` fails.
+pub fn write_metrics(out: &mut dyn Write, m: &Metrics) -> std::io::Result<()> {
     let rows = [
         ("overshoot", m.overshoot_pct, "%"),
         ("contact overshoot", m.contact_overshoot_pct, "%"),
@@ -178,18 +182,20 @@ pub fn print_metrics(m: &Metrics) {
         ("time to first contact", m.time_to_first_contact_s, "s"),
     ];
     for (name, v, unit) in rows {
-        outln!("  {name:<24} {v:>12.5} {unit}");
+        writeln!(out, "  {name:<24} {v:>12.5} {unit}")?;
     }
+    Ok(())
 }
 
-/// Runs the parsed command line.
-pub fn execute(cli: Cli) -> Result<()> {
+/// Runs the parsed command line, writing what it reports to `out` (the commands' library
+/// functions write there too; only this layer chooses stdout).
+pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<()> {
     match cli.command {
         Command::List => {
-            outln!("{:<22} description", "scenario");
+            writeln!(out, "{:<22} description", "scenario")?;
             for builtin in BuiltinScenario::ALL {
                 let s = builtin.load()?;
-                outln!("{:<22} {}", builtin.name(), s.file.description);
+                writeln!(out, "{:<22} {}", builtin.name(), s.file.description)?;
             }
             Ok(())
         }
@@ -197,7 +203,7 @@ pub fn execute(cli: Cli) -> Result<()> {
             scenario,
             strategy,
             plant,
-            out,
+            out: csv,
             plot: plot_path,
             set,
             controller,
@@ -218,13 +224,14 @@ pub fn execute(cli: Cli) -> Result<()> {
                     match result {
                         Ok(t) => t,
                         Err(e) => {
-                            crate::pil::command::keep_partial(&e, out.as_deref())?;
+                            crate::pil::command::keep_partial(&e, csv.as_deref())?;
                             return Err(e);
                         }
                     }
                 }
             };
-            outln!(
+            writeln!(
+                out,
                 "scenario {} ({}), strategy {}, plant {}: {} steps of {} s",
                 sc.name(),
                 sc.origin,
@@ -232,15 +239,15 @@ pub fn execute(cli: Cli) -> Result<()> {
                 plant.name(),
                 trace.rows.len().saturating_sub(1),
                 sc.file.sample_period
-            );
-            print_metrics(&trace.metrics());
-            if let Some(p) = out {
+            )?;
+            write_metrics(out, &trace.metrics())?;
+            if let Some(p) = csv {
                 trace.write_csv(&p)?;
-                outln!("trace written to {}", p.display());
+                writeln!(out, "trace written to {}", p.display())?;
             }
             if let Some(p) = plot_path {
                 plot::run_figure(&trace.decimated(plot::MAX_POINTS), &p)?;
-                outln!("figure written to {}", p.display());
+                writeln!(out, "figure written to {}", p.display())?;
             }
             Ok(())
         }
@@ -253,15 +260,31 @@ pub fn execute(cli: Cli) -> Result<()> {
                 Some(p) => vec![p],
                 None => vec![PlantKind::Ideal, PlantKind::TwoLink],
             };
-            compare::compare(&CompareOptions {
-                plants,
-                out_dir,
-                overrides: set,
-            })
+            compare::compare(
+                &CompareOptions {
+                    plants,
+                    out_dir,
+                    overrides: set,
+                },
+                out,
+            )
         }
-        Command::Report { out_dir } => crate::report::report(&crate::report::ReportOptions {
-            out_dir: out_dir.unwrap_or_else(crate::report::default_out_dir),
-        }),
+        Command::Report { out_dir } => {
+            let opts = crate::report::ReportOptions {
+                out_dir: out_dir.unwrap_or_else(crate::report::default_out_dir),
+            };
+            let r = crate::report::generate(&opts)?;
+            writeln!(
+                out,
+                "{} runs, {} figures in {:.1} s; wrote {} and {}",
+                r.runs,
+                r.figures.len(),
+                r.wall_s,
+                r.path.display(),
+                opts.out_dir.join(crate::report::FIGURE_DIR).display()
+            )?;
+            Ok(())
+        }
         Command::Operator {
             order,
             input,
@@ -270,58 +293,80 @@ pub fn execute(cli: Cli) -> Result<()> {
             wb,
             wh,
             n,
-            out,
-        } => operator::operator(&OperatorOptions {
-            order,
-            input,
-            dt,
-            duration,
-            wb,
-            wh,
-            n,
-            out,
-        }),
+            out: csv,
+        } => {
+            operator::operator(
+                &OperatorOptions {
+                    order,
+                    input,
+                    dt,
+                    duration,
+                    wb,
+                    wh,
+                    n,
+                    out: csv.clone(),
+                },
+                out,
+            )?;
+            // Stdout may be the CSV: where it went is said on stderr.
+            if let Some(p) = csv {
+                eprintln!("wrote {}", p.display());
+            }
+            Ok(())
+        }
         Command::Bode {
             order,
             dt,
             wb,
             wh,
             n,
-            out,
+            out: csv,
             plot: plot_path,
         } => {
             if let Some(p) = &plot_path {
                 plot::check_extension(p)?;
             }
-            operator::bode(&BodeOptions {
-                order,
-                dt,
-                wb,
-                wh,
-                n,
+            operator::bode(
+                &BodeOptions {
+                    order,
+                    dt,
+                    wb,
+                    wh,
+                    n,
+                    out: csv,
+                    plot: plot_path.clone(),
+                },
                 out,
-                plot: plot_path,
-            })
+            )?;
+            // Stdout may be the CSV: where the figure went is said on stderr.
+            if let Some(p) = plot_path {
+                eprintln!("figure written to {}", p.display());
+            }
+            Ok(())
         }
         Command::Pil(o) => crate::pil::command::pil_command(&o),
-        Command::Stability(o) => crate::stability::command::stability(&o),
-        Command::Tune(o) => crate::tune::command::tune_command(&o),
+        Command::Stability(o) => crate::stability::command::stability(&o, out),
+        Command::Tune(o) => crate::tune::command::tune_command(&o, out),
         Command::Scenario {
             action: ScenarioAction::Show { name },
         } => {
             let s = Scenario::load(&name)?;
-            // The text as it is, ending in one newline (outln! adds it).
-            outln!("{}", s.text.strip_suffix('\n').unwrap_or(&s.text));
+            // The text as it is, ending in one newline.
+            writeln!(out, "{}", s.text.strip_suffix('\n').unwrap_or(&s.text))?;
             Ok(())
         }
     }
 }
 
-/// Entry point of the binary: parses, runs, prints `error: …` and exits 1 on failure.
+/// Entry point of the binary: parses, runs with [`Stdout`] as the output, prints `error: …`
+/// and exits 1 on failure; exits 141 (128 + SIGPIPE) without a message when stdout was closed
+/// (`foaic-sim list | head -0`), as a Unix tool killed by SIGPIPE does.
 pub fn main() -> std::process::ExitCode {
     let cli = Cli::parse();
-    match execute(cli) {
+    let mut out = Stdout;
+    match execute(cli, &mut out).and_then(|()| out.flush().map_err(anyhow::Error::from)) {
         Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) if stdout_closed(&e) => std::process::ExitCode::from(141),
         Err(e) => {
             eprintln!("error: {e:#}");
             std::process::ExitCode::FAILURE
@@ -329,9 +374,55 @@ pub fn main() -> std::process::ExitCode {
     }
 }
 
-/// Writes one line to stdout (the body of `outln!`). A closed pipe ends the process with status
-/// 141 (128 + SIGPIPE) and no message, like a Unix tool killed by SIGPIPE; any other error is
-/// reported on stderr and ends it with status 1. Never panics, unlike `println!`.
+/// The payload of the `BrokenPipe` error [`Stdout`] returns when its reader is gone, so
+/// [`main`] can tell a closed stdout from any other broken pipe (a `--out` FIFO, the PIL link).
+#[derive(Debug)]
+pub struct StdoutClosed;
+
+impl std::fmt::Display for StdoutClosed {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str("stdout was closed")
+    }
+}
+
+impl std::error::Error for StdoutClosed {}
+
+/// The process's stdout as the commands' output: writes through `std::io::stdout()` (line
+/// buffered) and turns `BrokenPipe` into an error carrying [`StdoutClosed`]. Never panics,
+/// unlike `println!`, and never ends the process: the error returns to [`main`].
+#[derive(Debug, Clone, Copy, Default)]
+pub struct Stdout;
+
+fn mark_closed(e: std::io::Error) -> std::io::Error {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        std::io::Error::new(std::io::ErrorKind::BrokenPipe, StdoutClosed)
+    } else {
+        e
+    }
+}
+
+impl Write for Stdout {
+    fn write(&mut self, buf: &[u8]) -> std::io::Result<usize> {
+        std::io::stdout().write(buf).map_err(mark_closed)
+    }
+
+    fn flush(&mut self) -> std::io::Result<()> {
+        std::io::stdout().flush().map_err(mark_closed)
+    }
+}
+
+/// Whether `e` (or an error in its chain) is [`Stdout`]'s closed-pipe error.
+pub fn stdout_closed(e: &anyhow::Error) -> bool {
+    e.chain().any(|c| {
+        c.downcast_ref::<std::io::Error>()
+            .and_then(std::io::Error::get_ref)
+            .is_some_and(|inner| inner.is::<StdoutClosed>())
+    })
+}
+
+/// Writes one line to stdout (the body of `outln!`, which only `pil::command` still uses). A
+/// closed pipe ends the process with status 141 (128 + SIGPIPE) and no message; any other error
+/// is reported on stderr and ends it with status 1. Never panics, unlike `println!`.
 pub fn write_stdout(args: std::fmt::Arguments<'_>) {
     use std::io::Write;
     let mut out = std::io::stdout().lock();

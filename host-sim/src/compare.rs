@@ -254,8 +254,9 @@ pub fn trace_distance(a: &[f64], b: &[f64], sc: &Scenario) -> (f64, f64) {
     )
 }
 
-/// The `compare` command.
-pub fn compare(opts: &CompareOptions) -> Result<()> {
+/// The `compare` command: runs, figures and tables into `opts.out_dir`; a summary and the
+/// ideal plant's Tables 2–3 to `out`.
+pub fn compare(opts: &CompareOptions, out: &mut dyn std::io::Write) -> Result<()> {
     let start = Instant::now();
     let scenarios = Scenario::all_builtin()?
         .iter()
@@ -312,26 +313,31 @@ pub fn compare(opts: &CompareOptions) -> Result<()> {
     std::fs::write(&md_path, &md)
         .with_context(|| format!("cannot write `{}`", md_path.display()))?;
 
-    outln!(
+    writeln!(
+        out,
         "{} runs in {sim_s:.2} s, figures and tables done at {wall:.2} s; wrote {}, {} and {} figures (PNG + SVG) to {}",
         results.len(),
         csv_path.display(),
         md_path.display(),
         figs.len(),
         opts.out_dir.display()
-    );
+    )?;
     if opts.plants.contains(&PlantKind::Ideal) {
-        outln!("\nideal plant against the paper's Tables 2-3 (MAE / RMSE / MSE):");
+        writeln!(
+            out,
+            "\nideal plant against the paper's Tables 2-3 (MAE / RMSE / MSE):"
+        )?;
         for (sc, kind, mae, rmse, mse) in PAPER_TABLES {
             if let Some(r) = find(&results, &scenarios, PlantKind::Ideal, sc, kind) {
                 let m = &r.metrics;
-                outln!(
+                writeln!(
+                    out,
                     "  {sc:<17} {:<6} {:.4} / {:.4} / {:.4}   paper {mae} / {rmse} / {mse}",
                     kind.name(),
                     m.mae,
                     m.rmse,
                     m.mse
-                );
+                )?;
             }
         }
     }

@@ -13,12 +13,14 @@
 //! (`REPRODUCTION.md`), [`cli`], [`f64ref`] (the f64 references independent of the core:
 //! continuous-time strategies, exact fractional operators, fixtures).
 
-// Every write to stdout goes through `outln!`: `print!`/`println!` panic on a closed pipe.
+// Library functions write to a caller's `std::io::Write` and return; only the command layer
+// ([`cli`]) picks stdout (`cli::Stdout`). `print!`/`println!` panic on a closed pipe.
 #![cfg_attr(not(test), deny(clippy::print_stdout))]
 
-/// `println!` that never panics: when stdout is a closed pipe (`foaic-sim list | head`) the
-/// process ends quietly with status 141 (128 + SIGPIPE), as Unix tools do; any other write
-/// error is reported on stderr with status 1. See [`cli::write_stdout`].
+/// `println!` that never panics, for the PIL command (`pil::command`), which has not moved to a
+/// caller's writer yet: when stdout is a closed pipe the process ends quietly with status 141
+/// (128 + SIGPIPE), as Unix tools do; any other write error is reported on stderr with status
+/// 1. See [`cli::write_stdout`].
 macro_rules! outln {
     () => {
         $crate::cli::write_stdout(format_args!(""))

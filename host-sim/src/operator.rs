@@ -179,27 +179,25 @@ pub fn operator_response(opts: &OperatorOptions) -> Result<Vec<(f64, f64, f64)>>
     dispatch_n!(opts.n, response_n(&cfg, opts.input, steps as usize))
 }
 
-fn sink(out: &Option<PathBuf>) -> Result<Box<dyn Write>> {
+/// The file `out` names, or `stdout` when it names none.
+fn sink<'a>(out: &Option<PathBuf>, stdout: &'a mut dyn Write) -> Result<Box<dyn Write + 'a>> {
     Ok(match out {
         Some(p) => Box::new(std::io::BufWriter::new(
             std::fs::File::create(p).with_context(|| format!("cannot create `{}`", p.display()))?,
         )),
-        None => Box::new(std::io::BufWriter::new(std::io::stdout().lock())),
+        None => Box::new(std::io::BufWriter::new(stdout)),
     })
 }
 
-/// The `operator` command: CSV `t,u,y`.
-pub fn operator(opts: &OperatorOptions) -> Result<()> {
+/// The `operator` command: CSV `t,u,y` to `opts.out`, or to `stdout` when that is `None`.
+pub fn operator(opts: &OperatorOptions, stdout: &mut dyn Write) -> Result<()> {
     let rows = operator_response(opts)?;
-    let mut w = csv::Writer::from_writer(sink(&opts.out)?);
+    let mut w = csv::Writer::from_writer(sink(&opts.out, stdout)?);
     w.write_record(["t", "u", "y"])?;
     for (t, u, y) in rows {
         w.write_record([t.to_string(), u.to_string(), y.to_string()])?;
     }
     w.flush()?;
-    if let Some(p) = &opts.out {
-        eprintln!("wrote {}", p.display());
-    }
     Ok(())
 }
 
@@ -231,10 +229,11 @@ pub fn bode_points(opts: &BodeOptions) -> Result<Vec<BodePoint>> {
     dispatch_n!(opts.n, bode_n(&cfg))
 }
 
-/// The `bode` command: CSV and optional figure.
-pub fn bode(opts: &BodeOptions) -> Result<()> {
+/// The `bode` command: CSV to `opts.out` (or to `stdout` when that is `None`) and the figure
+/// `opts.plot` if asked.
+pub fn bode(opts: &BodeOptions, stdout: &mut dyn Write) -> Result<()> {
     let pts = bode_points(opts)?;
-    let mut w = csv::Writer::from_writer(sink(&opts.out)?);
+    let mut w = csv::Writer::from_writer(sink(&opts.out, stdout)?);
     w.write_record([
         "omega_rad_s",
         "mag_db",
@@ -298,7 +297,6 @@ pub fn bode(opts: &BodeOptions) -> Result<()> {
             opts.order, opts.n, opts.wb, opts.wh, opts.dt
         );
         plot::draw_figure(path, &title, &panels)?;
-        eprintln!("figure written to {}", path.display());
     }
     Ok(())
 }

@@ -4,23 +4,15 @@
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
+mod common;
+
+use common::{sim, sim_with_closed_stdout, stderr};
 use std::path::Path;
-use std::process::{Command, Output};
-
-fn sim(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
-        .args(args)
-        .output()
-        .expect("the binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
+use std::process::Output;
 
 /// Writes the built-in `plane-constant` with `edit` applied to a temporary file.
 fn edited(dir: &Path, name: &str, edit: impl Fn(String) -> String) -> String {
-    let base = sim(&["scenario", "show", "plane-constant"]);
+    let base = sim(["scenario", "show", "plane-constant"]);
     assert!(base.status.success());
     let text = edit(String::from_utf8(base.stdout).unwrap());
     let path = dir.join(name);
@@ -47,7 +39,7 @@ fn unknown_key_is_rejected_with_file_and_key() {
     let f = edited(dir.path(), "typo.toml", |t| {
         t.replace("stiffness = 5000.0", "stifness = 5000.0")
     });
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         &f,
@@ -58,7 +50,7 @@ fn unknown_key_is_rejected_with_file_and_key() {
     ]);
     assert_clean_failure(&o, &[&f, "stifness", "unknown field"]);
     let f = edited(dir.path(), "top.toml", |t| format!("colour = \"red\"\n{t}"));
-    let o = sim(&["run", "--scenario", &f, "--strategy", "cic"]);
+    let o = sim(["run", "--scenario", &f, "--strategy", "cic"]);
     assert_clean_failure(&o, &[&f, "colour"]);
 }
 
@@ -102,7 +94,7 @@ fn bad_values_name_the_key_and_the_problem() {
             assert!(t.contains(from), "{from} in plane-constant");
             t.replacen(from, to, 1)
         });
-        let o = sim(&[
+        let o = sim([
             "run",
             "--scenario",
             &f,
@@ -124,21 +116,21 @@ fn missing_key_and_bad_fault_are_reported() {
         t.replace("duration = 5.0\n", "")
     });
     assert_clean_failure(
-        &sim(&["run", "--scenario", &f, "--strategy", "aic"]),
+        &sim(["run", "--scenario", &f, "--strategy", "aic"]),
         &[&f, "missing field", "duration"],
     );
     let f = edited(dir.path(), "fault.toml", |t| {
         format!("{t}\n[[faults]]\nkind = \"nan-burst\"\nstart = 2.0\nduration = 0.0\n")
     });
     assert_clean_failure(
-        &sim(&["run", "--scenario", &f, "--strategy", "aic"]),
+        &sim(["run", "--scenario", &f, "--strategy", "aic"]),
         &[&f, "faults[0]", "duration"],
     );
 }
 
 #[test]
 fn missing_file_and_unknown_name_fail_cleanly() {
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         "/nonexistent/dir/s.toml",
@@ -146,13 +138,13 @@ fn missing_file_and_unknown_name_fail_cleanly() {
         "foaic",
     ]);
     assert_clean_failure(&o, &["/nonexistent/dir/s.toml", "not a built-in scenario"]);
-    let o = sim(&["scenario", "show", "plane-constnat"]);
+    let o = sim(["scenario", "show", "plane-constnat"]);
     assert_clean_failure(&o, &["plane-constnat", "foaic-sim list"]);
 }
 
 #[test]
 fn bad_plot_extension_and_operator_size_fail_before_work() {
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         "plane-constant",
@@ -162,19 +154,19 @@ fn bad_plot_extension_and_operator_size_fail_before_work() {
         "x.jpg",
     ]);
     assert_clean_failure(&o, &["x.jpg", ".png or .svg"]);
-    let o = sim(&["operator", "--order", "0.5", "--input", "step", "--n", "13"]);
+    let o = sim(["operator", "--order", "0.5", "--input", "step", "--n", "13"]);
     assert_clean_failure(&o, &["--n", "1..=12", "13"]);
-    let o = sim(&["bode", "--order", "0.5", "--wh", "20000"]);
+    let o = sim(["bode", "--order", "0.5", "--wh", "20000"]);
     assert_clean_failure(&o, &["--wh", "Nyquist"]);
     // clap's own errors (unknown strategy) exit with 2 and no panic.
-    let o = sim(&["run", "--scenario", "plane-constant", "--strategy", "pid"]);
+    let o = sim(["run", "--scenario", "plane-constant", "--strategy", "pid"]);
     assert_eq!(o.status.code(), Some(2));
     assert!(!stderr(&o).contains("panicked"));
 }
 
 #[test]
 fn list_names_every_issue_scenario() {
-    let o = sim(&["list"]);
+    let o = sim(["list"]);
     assert!(o.status.success());
     let out = String::from_utf8_lossy(&o.stdout);
     let mut names = vec!["stiffness-step", "position-step", "force-step"];
@@ -204,7 +196,7 @@ fn run_writes_the_trace_csv_and_figures() {
     let png = dir.path().join("trace.png");
     let svg = dir.path().join("trace.svg");
     for plot in [&png, &svg] {
-        let o = sim(&[
+        let o = sim([
             "run",
             "--scenario",
             "sine-constant",
@@ -243,7 +235,7 @@ fn run_writes_the_trace_csv_and_figures() {
 
 #[test]
 fn operator_and_bode_write_their_csv() {
-    let o = sim(&[
+    let o = sim([
         "operator",
         "--order",
         "-0.5",
@@ -259,7 +251,7 @@ fn operator_and_bode_write_their_csv() {
     assert_eq!(out.lines().next(), Some("t,u,y"));
     // 0.01 s at 0.2 ms: 51 samples (t = 0 included) plus the header.
     assert_eq!(out.lines().count(), 52);
-    let o = sim(&["bode", "--order", "0.8"]);
+    let o = sim(["bode", "--order", "0.8"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let out = String::from_utf8_lossy(&o.stdout);
     assert!(out.starts_with("omega_rad_s,mag_db,phase_deg,ideal_mag_db,ideal_phase_deg"));
@@ -267,7 +259,7 @@ fn operator_and_bode_write_their_csv() {
 
 #[test]
 fn set_overrides_keys_and_rejects_unknown_ones() {
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         "plane-constant",
@@ -281,7 +273,7 @@ fn set_overrides_keys_and_rejects_unknown_ones() {
     assert!(o.status.success(), "{}", stderr(&o));
     // 1.5 s at 0.2 ms.
     assert!(String::from_utf8_lossy(&o.stdout).contains("7500 steps"));
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         "plane-constant",
@@ -294,7 +286,7 @@ fn set_overrides_keys_and_rejects_unknown_ones() {
         &o,
         &["--set controller.omega_hh=100", "omega_hh", "unknown field"],
     );
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         "plane-constant",
@@ -310,37 +302,17 @@ fn set_overrides_keys_and_rejects_unknown_ones() {
 fn a_closed_stdout_ends_quietly_instead_of_panicking() {
     // `foaic-sim list | head -0`: stdout is a pipe whose reader is already gone. `println!` would
     // panic ("failed printing to stdout"); the CLI must exit 141 (128 + SIGPIPE) with no message.
-    use std::process::Stdio;
-    let (reader, writer) = std::io::pipe().expect("a pipe");
-    drop(reader); // the reader is gone before the child starts: every write gets EPIPE
-    let out = Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
-        .arg("list")
-        .stdout(writer)
-        .stderr(Stdio::piped())
-        .output()
-        .expect("the binary runs");
+    let out = sim_with_closed_stdout(["list"]);
     let err = stderr(&out);
     assert!(!err.contains("panicked"), "{err}");
     assert_eq!(out.status.code(), Some(141), "stderr: {err}");
 }
 
-/// Runs the binary with `args` and its stdout a pipe whose reader is already gone.
-fn closed_stdout(args: &[&str]) -> Output {
-    use std::process::Stdio;
-    let (reader, writer) = std::io::pipe().expect("a pipe");
-    drop(reader); // the reader is gone before the child starts: every write gets EPIPE
-    Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
-        .args(args)
-        .stdout(writer)
-        .stderr(Stdio::piped())
-        .output()
-        .expect("the binary runs")
-}
-
 #[test]
-fn scenario_show_and_tune_end_quietly_on_a_closed_stdout() {
-    // `scenario show` prints the whole file at once and `tune` its comparison table: both
-    // must go through the CLI's writer, which turns EPIPE into exit 141, not a panic.
+fn every_command_that_writes_to_stdout_ends_quietly_when_it_is_closed() {
+    // `scenario show` prints the whole file at once, `tune` its comparison table, `stability`
+    // its verdicts and `operator` its CSV (to stdout when no --out): all must go through the
+    // CLI's writer, whose EPIPE error returns to `main` and becomes exit 141, not a panic.
     let tune = [
         "tune",
         "--scenario",
@@ -355,8 +327,29 @@ fn scenario_show_and_tune_end_quietly_on_a_closed_stdout() {
         "0",
         "--quiet",
     ];
-    for args in [&["scenario", "show", "plane-constant"][..], &tune[..]] {
-        let out = closed_stdout(args);
+    let stability = [
+        "stability",
+        "--scenario",
+        "plane-constant",
+        "--samples",
+        "2",
+    ];
+    let operator = [
+        "operator",
+        "--order",
+        "0.5",
+        "--input",
+        "step",
+        "--duration",
+        "0.01",
+    ];
+    for args in [
+        &["scenario", "show", "plane-constant"][..],
+        &tune[..],
+        &stability[..],
+        &operator[..],
+    ] {
+        let out = sim_with_closed_stdout(args);
         let err = stderr(&out);
         assert!(!err.contains("panicked"), "{args:?}: {err}");
         assert_eq!(out.status.code(), Some(141), "{args:?}: stderr: {err}");
@@ -366,7 +359,7 @@ fn scenario_show_and_tune_end_quietly_on_a_closed_stdout() {
 #[test]
 fn scenario_show_prints_the_file_unchanged() {
     // The writer must not change what `show` prints: the built-in's text, byte for byte.
-    let o = sim(&["scenario", "show", "fault-spike"]);
+    let o = sim(["scenario", "show", "fault-spike"]);
     assert!(o.status.success(), "{}", stderr(&o));
     let builtin = foaic_sim::scenario::Scenario::load("fault-spike").unwrap();
     assert_eq!(String::from_utf8(o.stdout).unwrap(), builtin.text);
@@ -376,7 +369,7 @@ fn scenario_show_prints_the_file_unchanged() {
 fn compare_writes_the_summary_of_every_scenario_and_strategy() {
     let dir = tempfile::tempdir().unwrap();
     let out_dir = dir.path().join("compare");
-    let o = sim(&[
+    let o = sim([
         "compare",
         "--plant",
         "ideal",
@@ -419,7 +412,7 @@ fn an_unwritable_output_is_named_with_the_reason() {
     let dir = tempfile::tempdir().unwrap();
     let missing = dir.path().join("no-such-dir").join("trace.csv");
     let missing = missing.to_str().unwrap();
-    let o = sim(&[
+    let o = sim([
         "run",
         "--scenario",
         "plane-constant",
@@ -438,12 +431,12 @@ fn an_unwritable_output_is_named_with_the_reason() {
     std::fs::write(&file, "").unwrap();
     let below = file.join("compare");
     let below = below.to_str().unwrap();
-    let o = sim(&["compare", "--plant", "ideal", "--out-dir", below]);
+    let o = sim(["compare", "--plant", "ideal", "--out-dir", below]);
     assert_clean_failure(
         &o,
         &[below, "cannot create output directory", "Not a directory"],
     );
-    let o = sim(&[
+    let o = sim([
         "operator", "--order", "0.5", "--input", "step", "--out", missing,
     ]);
     assert_clean_failure(&o, &[missing, "cannot create", "No such file or directory"]);
@@ -451,8 +444,8 @@ fn an_unwritable_output_is_named_with_the_reason() {
 
 #[test]
 fn operator_order_and_bode_figure_errors_name_the_flag_and_the_problem() {
-    let o = sim(&["operator", "--order", "1.5", "--input", "step"]);
+    let o = sim(["operator", "--order", "1.5", "--input", "step"]);
     assert_clean_failure(&o, &["--order", "must lie in [-1, 1]", "1.5"]);
-    let o = sim(&["bode", "--order", "0.5", "--plot", "x.jpg"]);
+    let o = sim(["bode", "--order", "0.5", "--plot", "x.jpg"]);
     assert_clean_failure(&o, &["x.jpg", ".png or .svg"]);
 }

@@ -10,6 +10,8 @@
     clippy::panic
 )] // a failing test is meant to panic
 
+mod common;
+
 use foaic_sim::compare;
 use foaic_sim::experiment::StrategyKind;
 use foaic_sim::paper_results::PAPER_TABLES;
@@ -159,12 +161,12 @@ fn cli_report_with_an_unusable_out_dir_fails_cleanly() {
     let dir = tempfile::tempdir().expect("temp dir");
     let file = dir.path().join("not-a-dir");
     std::fs::write(&file, "x").expect("write");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
-        .args(["report", "--out-dir"])
-        .arg(&file)
-        .output()
-        .expect("run foaic-sim");
-    let stderr = String::from_utf8_lossy(&out.stderr);
+    let out = common::sim([
+        std::ffi::OsStr::new("report"),
+        "--out-dir".as_ref(),
+        file.as_os_str(),
+    ]);
+    let stderr = common::stderr(&out);
     assert!(!out.status.success(), "must exit non-zero");
     assert!(stderr.contains("not-a-dir"), "names the path: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");

@@ -5,8 +5,9 @@
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
 use foaic::stability::{matignon, routh_hurwitz, LoopParameters};
+use foaic_sim::experiment::StiffnessRange;
 use foaic_sim::stability::map::parse_axes;
-use foaic_sim::stability::{check_range, critical_ki, MapAxis, StabilityMap, StiffnessRange};
+use foaic_sim::stability::{check_range, critical_ki, MapAxis, StabilityMap};
 
 /// The paper's plane loop (Section 5.2.2) at k_e = 5000 N/m, bare derivative (eq. 40–43).
 fn plane() -> LoopParameters {

@@ -214,17 +214,3 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
         wall_s: start.elapsed().as_secs_f64(),
     })
 }
-
-/// The `report` command: [`generate`] and a one-line summary on stdout.
-pub fn report(opts: &ReportOptions) -> Result<()> {
-    let r = generate(opts)?;
-    outln!(
-        "{} runs, {} figures in {:.1} s; wrote {} and {}",
-        r.runs,
-        r.figures.len(),
-        r.wall_s,
-        r.path.display(),
-        opts.out_dir.join(FIGURE_DIR).display()
-    );
-    Ok(())
-}

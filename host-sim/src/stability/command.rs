@@ -4,13 +4,15 @@
 
 use crate::experiment::builtin::{surface_name, PAPER_SURFACES};
 use crate::experiment::gains::{loop_of, Gains, LoopModel};
+use crate::experiment::StiffnessRange;
 use crate::scenario::Scenario;
 use crate::stability::boundary::critical_ki;
 use crate::stability::map::{parse_axes, MapAxis, StabilityMap};
 use crate::stability::plot::{draw_map, Marker};
-use crate::stability::range::{check_range, StiffnessRange};
+use crate::stability::range::check_range;
 use anyhow::{anyhow, Result};
 use foaic::stability::LoopParameters;
+use std::io::Write;
 use std::path::PathBuf;
 
 /// Options of the `stability` command; also its command line (clap, flattened into
@@ -55,8 +57,8 @@ fn verdict(stable: bool) -> &'static str {
     }
 }
 
-/// Runs the command: prints the table, draws the map if asked.
-pub fn stability(o: &StabilityOptions) -> Result<()> {
+/// Runs the command: writes the table to `out`, draws the map if asked.
+pub fn stability(o: &StabilityOptions, out: &mut dyn Write) -> Result<()> {
     let sc = Scenario::load(&o.scenario)?;
     let gains = sc.file.controller.fopid;
     let range = match o.ke_range {
@@ -67,31 +69,32 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
     let p = loop_of(&sc, &gains);
     let report = check_range(&p, range, o.samples)
         .map_err(|e| anyhow!("scenario `{}`: stability check: {e}", sc.origin))?;
-    outln!("scenario {} ({}): {gains}", sc.name(), sc.origin);
-    outln!(
+    writeln!(out, "scenario {} ({}): {gains}", sc.name(), sc.origin)?;
+    writeln!(
+        out,
         "impedance m = {} kg, b = {} N s/m, k = {} N/m; k_e over [{}, {}] N/m",
-        p.m,
-        p.b,
-        p.k,
-        range.lo,
-        range.hi
-    );
-    outln!(
+        p.m, p.b, p.k, range.lo, range.hi
+    )?;
+    writeln!(
+        out,
         "derivative checked: {} (the scenario's FOAIC)",
         model.derivative_description()
-    );
+    )?;
     match model.derivative_rolloff {
-        None => outln!(
+        None => writeln!(
+            out,
             "eq. 43 = Routh-Hurwitz on eq. 42 (integer orders, lambda = mu = 1), relative margin \
              1 - m ki k_e / ((b + kd k_e)(k + kp k_e));"
-        ),
-        Some(_) => outln!(
+        )?,
+        Some(_) => writeln!(
+            out,
             "eq. 43 = Routh-Hurwitz on the integer-order loop (lambda = mu = 1) with the roll-off: \
              the quartic a4 s^4 + a3 s^3 + a2 s^2 + a1 s + a0, relative margin \
              1 - a4 a1/(a3 a2) - a3 a0/(a2 a1);"
-        ),
+        )?,
     }
-    outln!(
+    writeln!(
+        out,
         "Matignon = Lemma 1 on the characteristic equation (eq. 40{}) with lambda = {}, mu = {}, \
          margin min|arg w| - q pi/2 (rad).",
         if model.derivative_rolloff.is_some() {
@@ -101,54 +104,56 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
         },
         gains.lambda,
         gains.mu
-    );
-    outln!(
+    )?;
+    writeln!(
+        out,
         "{:>12}  {:>9} {:>12}  {:>9} {:>12}",
-        "k_e [N/m]",
-        "eq. 43",
-        "rel. margin",
-        "Matignon",
-        "margin [rad]"
-    );
+        "k_e [N/m]", "eq. 43", "rel. margin", "Matignon", "margin [rad]"
+    )?;
     for s in &report.samples {
-        outln!(
+        writeln!(
+            out,
             "{:>12.1}  {:>9} {:>12.6}  {:>9} {:>12.6}",
             s.k_e,
             verdict(s.routh_hurwitz.stable),
             s.routh_hurwitz_relative,
             verdict(s.matignon.stable),
             s.matignon.margin
-        );
+        )?;
     }
     let rw = &report.routh_hurwitz_worst;
     let mw = &report.matignon_worst;
-    outln!(
+    writeln!(
+        out,
         "worst case eq. 43 (over the interval): {} at k_e = {:.1} N/m, relative margin {:.6}",
         verdict(rw.routh_hurwitz.stable),
         rw.k_e,
         rw.routh_hurwitz_relative
-    );
-    outln!(
+    )?;
+    writeln!(
+        out,
         "worst case Matignon (over the samples): {} at k_e = {:.1} N/m, margin {:.6} rad",
         verdict(mw.matignon.stable),
         mw.k_e,
         mw.matignon.margin
-    );
+    )?;
     if let Some(c) = critical_ki(&LoopParameters { k_e: mw.k_e, ..p }) {
-        outln!(
+        writeln!(
+            out,
             "boundary in ki at k_e = {:.1} N/m (D-decomposition, derivative as checked): ki = {:.4} ({:.3e} x the scenario's), \
              crossing at {:.1} rad/s",
             mw.k_e,
             c.ki,
             c.ki / gains.ki,
             c.omega
-        );
+        )?;
     }
-    outln!(
+    writeln!(
+        out,
         "overall: {} by Matignon, {} by eq. 43",
         verdict(report.matignon_stable()),
         verdict(report.routh_hurwitz_stable())
-    );
+    )?;
     if let Some(spec) = &o.map {
         let (xa, ya) = parse_axes(spec).map_err(|e| anyhow!("--map: {e}"))?;
         let path = o
@@ -196,7 +201,8 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
             others.join(", ")
         );
         draw_map(&map, &markers, &title, &path)?;
-        outln!(
+        writeln!(
+            out,
             "map {}:{} ({} x {} cells, {:.1} % stable) written to {}",
             xa.name(),
             ya.name(),
@@ -204,7 +210,7 @@ pub fn stability(o: &StabilityOptions) -> Result<()> {
             map.ys.len(),
             100.0 * map.stable_fraction(),
             path.display()
-        );
+        )?;
     }
     Ok(())
 }

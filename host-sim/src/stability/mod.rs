@@ -18,4 +18,4 @@ pub mod range;
 
 pub use boundary::{critical_ki, Crossing};
 pub use map::{MapAxis, StabilityMap};
-pub use range::{check_range, RangeReport, StiffnessRange, StiffnessVerdict};
+pub use range::{check_range, RangeReport, StiffnessVerdict};

@@ -1,5 +1,5 @@
 //! The `foaic-sim tune` command: builds the cases (scenarios × stiffness samples on one plant),
-//! runs [`tune`] with a progress bar, prints the comparison against each case's hand-tuned gains
+//! runs [`tune`] with a progress bar, writes the comparison against each case's hand-tuned gains
 //! (the paper's, for the built-in scenarios), and writes the tuned gains as a scenario TOML that
 //! every other command accepts.
 //!
@@ -7,9 +7,9 @@
 //! worst (default) or the mean of the per-case scores, each divided by that case's hand-tuned
 //! score, and Matignon's criterion is checked at 8 stiffnesses across the range as well.
 
+use crate::experiment::StiffnessRange;
 use crate::plant::PlantKind;
 use crate::scenario::Scenario;
-use crate::stability::StiffnessRange;
 use crate::tune::constraints::Constraints;
 use crate::tune::gains::SearchBox;
 use crate::tune::objective::{Aggregate, Objective};
@@ -133,8 +133,9 @@ pub fn comparison_table(r: &TuneReport, objective: Objective) -> String {
     s
 }
 
-/// Runs the command.
-pub fn tune_command(o: &TuneOptions) -> Result<()> {
+/// Runs the command, writing the settings, the best gains and the comparison table to `out`
+/// (the progress bar goes to stderr).
+pub fn tune_command(o: &TuneOptions, out: &mut dyn std::io::Write) -> Result<()> {
     if o.scenarios.is_empty() {
         return Err(anyhow!("tune: give at least one --scenario"));
     }
@@ -186,7 +187,8 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         starts: o.starts,
     };
     let n_cases = cases.cases.len();
-    outln!(
+    writeln!(
+        out,
         "tuning kp, ki, kd, lambda, mu for {} case(s) on the {} plant: objective {}, {} over cases, \
          {} overshoot <= {}, limits active <= {}; {} swarm(s) of {} x {} generations (seed {}) + {} \
          Nelder-Mead iterations, {} threads",
@@ -203,8 +205,8 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         o.seed,
         o.polish,
         rayon::current_num_threads()
-    );
-    outln!("search box: {}", search_box.to_args());
+    )?;
+    writeln!(out, "search box: {}", search_box.to_args())?;
     let bar = if o.quiet {
         None
     } else {
@@ -217,9 +219,9 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
         Some(b)
     };
     let r = tune(&cases, &settings, bar)?;
-    outln!("best: {}", r.best);
+    writeln!(out, "best: {}", r.best)?;
     let table = comparison_table(&r, o.objective);
-    outln!("{}", table.strip_suffix('\n').unwrap_or(&table));
+    writeln!(out, "{}", table.strip_suffix('\n').unwrap_or(&table))?;
     if let Some(path) = &o.out {
         let first = scenarios
             .first()
@@ -259,7 +261,7 @@ pub fn tune_command(o: &TuneOptions) -> Result<()> {
             .map_err(|e| anyhow!("the tuned scenario does not validate: {e}"))?;
         std::fs::write(path, text)
             .with_context(|| format!("cannot write the tuned scenario `{}`", path.display()))?;
-        outln!("tuned scenario written to {}", path.display());
+        writeln!(out, "tuned scenario written to {}", path.display())?;
     }
     Ok(())
 }

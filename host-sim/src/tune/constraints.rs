@@ -13,8 +13,7 @@
 //! so that the swarm is still pulled towards the acceptable region: a small overshoot excess is
 //! better than saturation, which is better than divergence, which is better than instability.
 
-use crate::experiment::{Gains, LoopModel};
-use crate::stability::StiffnessRange;
+use crate::experiment::{Gains, LoopModel, StiffnessRange};
 use crate::tune::objective::Outcome;
 use foaic::stability::matignon;
 use std::fmt;
