@@ -3,7 +3,7 @@
 //! side, and how far the two-link traces are from the ideal-plant ones) and one figure per
 //! scenario and plant in the style of the paper's Figs. 8–12, as PNG and SVG.
 
-use crate::experiment::{self, StrategyKind, Trace};
+use crate::experiment::{self, BuiltinScenario, StrategyKind, Trace};
 use crate::metrics::Metrics;
 use crate::paper_results::PAPER_TABLES;
 use crate::plant::PlantKind;
@@ -118,20 +118,29 @@ pub fn write_summary_csv(
     std::fs::write(path, out).with_context(|| format!("cannot write `{}`", path.display()))
 }
 
+/// The run of `kind` on the scenario at `index` of the scenario list, on `plant`.
+fn find_at(
+    results: &[RunResult],
+    plant: PlantKind,
+    index: usize,
+    kind: StrategyKind,
+) -> Option<&RunResult> {
+    results
+        .iter()
+        .find(|r| r.plant == plant && r.strategy == kind && r.scenario == index)
+}
+
+/// The run of `kind` on the built-in `scenario` (possibly with `--set` overrides, which keep
+/// its name), on `plant`.
 fn find<'a>(
     results: &'a [RunResult],
     scenarios: &[Scenario],
     plant: PlantKind,
-    scenario: &str,
+    scenario: BuiltinScenario,
     kind: StrategyKind,
 ) -> Option<&'a RunResult> {
-    results.iter().find(|r| {
-        r.plant == plant
-            && r.strategy == kind
-            && scenarios
-                .get(r.scenario)
-                .is_some_and(|s| s.name() == scenario)
-    })
+    let index = scenarios.iter().position(|s| s.name() == scenario.name())?;
+    find_at(results, plant, index, kind)
 }
 
 /// The markdown summary.
@@ -184,12 +193,12 @@ pub fn summary_markdown(
             "## Two-link arm against the ideal plant\n\nmax |f_e(two-link) − f_e(ideal)| over the \
              run, and the same over the error window as RMS, N.\n\n| scenario | cic | aic | vic | foaic |\n|---|---|---|---|---|\n",
         );
-        for sc in scenarios {
+        for (index, sc) in scenarios.iter().enumerate() {
             let mut cells = Vec::new();
             for kind in StrategyKind::ALL {
                 let (Some(a), Some(b)) = (
-                    find(results, scenarios, PlantKind::Ideal, sc.name(), kind),
-                    find(results, scenarios, PlantKind::TwoLink, sc.name(), kind),
+                    find_at(results, PlantKind::Ideal, index, kind),
+                    find_at(results, PlantKind::TwoLink, index, kind),
                 ) else {
                     continue;
                 };
@@ -332,7 +341,8 @@ pub fn compare(opts: &CompareOptions, out: &mut dyn std::io::Write) -> Result<()
                 let m = &r.metrics;
                 writeln!(
                     out,
-                    "  {sc:<17} {:<6} {:.4} / {:.4} / {:.4}   paper {mae} / {rmse} / {mse}",
+                    "  {:<17} {:<6} {:.4} / {:.4} / {:.4}   paper {mae} / {rmse} / {mse}",
+                    sc.name(),
                     kind.name(),
                     m.mae,
                     m.rmse,

@@ -3,29 +3,47 @@
 //! and what its text says about them. Each constant cites where the paper states it; every
 //! other number in `compare`'s summary and `REPRODUCTION.md` comes from a run.
 
-use crate::experiment::{PaperFigure, StrategyKind};
+use crate::experiment::{BuiltinScenario, PaperFigure, StrategyKind};
 
 /// The paper's Tables 2 (sine) and 3 (complex): (scenario, strategy, MAE, RMSE, MSE).
-pub const PAPER_TABLES: [(&str, StrategyKind, f64, f64, f64); 6] = [
-    ("sine-constant", StrategyKind::Aic, 0.0891, 0.0963, 0.0093),
-    ("sine-constant", StrategyKind::Vic, 0.0994, 0.1094, 0.0120),
-    ("sine-constant", StrategyKind::Foaic, 0.0742, 0.0812, 0.0066),
+pub const PAPER_TABLES: [(BuiltinScenario, StrategyKind, f64, f64, f64); 6] = [
     (
-        "complex-constant",
+        BuiltinScenario::SineConstant,
+        StrategyKind::Aic,
+        0.0891,
+        0.0963,
+        0.0093,
+    ),
+    (
+        BuiltinScenario::SineConstant,
+        StrategyKind::Vic,
+        0.0994,
+        0.1094,
+        0.0120,
+    ),
+    (
+        BuiltinScenario::SineConstant,
+        StrategyKind::Foaic,
+        0.0742,
+        0.0812,
+        0.0066,
+    ),
+    (
+        BuiltinScenario::ComplexConstant,
         StrategyKind::Aic,
         0.2527,
         0.2848,
         0.0811,
     ),
     (
-        "complex-constant",
+        BuiltinScenario::ComplexConstant,
         StrategyKind::Vic,
         0.3041,
         0.3421,
         0.1170,
     ),
     (
-        "complex-constant",
+        BuiltinScenario::ComplexConstant,
         StrategyKind::Foaic,
         0.1963,
         0.2201,
@@ -35,17 +53,17 @@ pub const PAPER_TABLES: [(&str, StrategyKind, f64, f64, f64); 6] = [
 
 /// Overshoots quoted by the paper (Section 5.2.2, text after Figs. 10, 11 and 12):
 /// (scenario, AIC %, VIC %). FOAIC: "minimal" / "almost no" / "negligible" overshoot.
-pub const PAPER_OVERSHOOTS: [(&str, f64, f64); 3] = [
-    ("incline-constant", 34.5, 25.6),
-    ("sine-constant", 38.3, 33.4),
-    ("complex-constant", 43.6, 39.2),
+pub const PAPER_OVERSHOOTS: [(BuiltinScenario, f64, f64); 3] = [
+    (BuiltinScenario::InclineConstant, 34.5, 25.6),
+    (BuiltinScenario::SineConstant, 38.3, 33.4),
+    (BuiltinScenario::ComplexConstant, 43.6, 39.2),
 ];
 
 /// MSE improvements of FOAIC the paper's text claims (Section 5.2.2, after Tables 2 and 3):
 /// (scenario, over AIC %, over VIC %). The Conclusions quote 29 % (not 26 %) for the sine/AIC pair.
-pub const PAPER_IMPROVEMENTS: [(&str, f64, f64); 2] = [
-    ("sine-constant", 26.0, 45.0),
-    ("complex-constant", 40.3, 58.6),
+pub const PAPER_IMPROVEMENTS: [(BuiltinScenario, f64, f64); 2] = [
+    (BuiltinScenario::SineConstant, 26.0, 45.0),
+    (BuiltinScenario::ComplexConstant, 40.3, 58.6),
 ];
 
 /// The impedance damping the paper states for all four strategies (Section 5.2.2), N·s/m.
@@ -70,9 +88,23 @@ pub const fn figure_caption(figure: PaperFigure) -> &'static str {
 
 /// What the paper's text says about each constant-force figure (Section 5.2.2, after Figs.
 /// 9–12), quoted.
-pub const PAPER_FIGURE_CLAIMS: [(&str, &str); 4] = [
-    ("plane-constant", "\"all four algorithms exhibit good force tracking performance with minimal overshoot, yet FOAIC demonstrates the fastest response speed\""),
-    ("incline-constant", "\"CIC exhibits a force tracking error of about 2N\"; AIC 34.5 %, VIC 25.6 %; \"FOAIC demonstrates minimal overshoot\", \"shorter time to reach a steady state\""),
-    ("sine-constant", "\"CIC exhibits poor force tracking performance\"; AIC 38.3 %, VIC 33.4 %; \"FOAIC demonstrates almost no overshoot\""),
-    ("complex-constant", "\"CIC still fails\"; AIC 43.6 %, VIC 39.2 %; FOAIC \"negligible overshoot and a shorter settling time\""),
+pub const PAPER_FIGURE_CLAIMS: [(BuiltinScenario, &str); 4] = [
+    (BuiltinScenario::PlaneConstant, "\"all four algorithms exhibit good force tracking performance with minimal overshoot, yet FOAIC demonstrates the fastest response speed\""),
+    (BuiltinScenario::InclineConstant, "\"CIC exhibits a force tracking error of about 2N\"; AIC 34.5 %, VIC 25.6 %; \"FOAIC demonstrates minimal overshoot\", \"shorter time to reach a steady state\""),
+    (BuiltinScenario::SineConstant, "\"CIC exhibits poor force tracking performance\"; AIC 38.3 %, VIC 33.4 %; \"FOAIC demonstrates almost no overshoot\""),
+    (BuiltinScenario::ComplexConstant, "\"CIC still fails\"; AIC 43.6 %, VIC 39.2 %; FOAIC \"negligible overshoot and a shorter settling time\""),
 ];
+
+/// The paper's MAE, RMSE and MSE of `kind` on `scenario` ([`PAPER_TABLES`]); `None` when no
+/// table quotes that pair.
+pub fn paper_metrics(scenario: BuiltinScenario, kind: StrategyKind) -> Option<[f64; 3]> {
+    PAPER_TABLES
+        .iter()
+        .find(|r| r.0 == scenario && r.1 == kind)
+        .map(|r| [r.2, r.3, r.4])
+}
+
+/// The paper's MAE of `kind` on `scenario`, NaN when no table quotes it (a NaN prints as —).
+pub fn paper_mae(scenario: BuiltinScenario, kind: StrategyKind) -> f64 {
+    paper_metrics(scenario, kind).map_or(f64::NAN, |[mae, _, _]| mae)
+}

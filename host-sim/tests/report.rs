@@ -13,7 +13,7 @@
 mod common;
 
 use foaic_sim::compare;
-use foaic_sim::experiment::StrategyKind;
+use foaic_sim::experiment::{BuiltinScenario, StrategyKind};
 use foaic_sim::paper_results::PAPER_TABLES;
 use foaic_sim::plant::PlantKind;
 use foaic_sim::report::runs::{run_controller, variant, Controller};
@@ -60,6 +60,11 @@ fn report_runs_and_its_tables_are_compares_numbers() {
     let md =
         std::fs::read_to_string(dir.path().join(REPORT_FILE)).expect("REPRODUCTION.md written");
     assert_eq!(md, out.markdown);
+    // The prose's claims were checked against the numbers (`generate` fails on a false one):
+    // the AIC probe, the approach scan, CIC on the incline, eq. 25, the roll-off, σ and the
+    // summary each state some.
+    assert!(out.claims.len() >= 20, "claims checked: {}", out.claims.len());
+    assert!(out.claims.iter().all(|c| c.holds));
     assert!(
         md.contains(COMMAND),
         "the header names the generating command"
@@ -85,20 +90,20 @@ fn report_runs_and_its_tables_are_compares_numbers() {
     // Tables 2 and 3 against an independent `compare::run_all` of the same scenarios.
     let scenarios: Vec<Scenario> = sections::TABLE_SCENARIOS
         .iter()
-        .map(|n| builtin(n))
+        .map(|b| b.load().expect("built-in loads"))
         .collect();
     let results = compare::run_all(&scenarios, &sections::PLANTS, &ProgressBar::hidden())
         .expect("compare runs");
-    let metric = |sc: &str, kind: StrategyKind, plant: PlantKind| {
+    let metric = |sc: BuiltinScenario, kind: StrategyKind, plant: PlantKind| {
         results
             .iter()
-            .find(|r| r.plant == plant && r.strategy == kind && scenarios[r.scenario].name() == sc)
+            .find(|r| r.plant == plant && r.strategy == kind && scenarios[r.scenario].name() == sc.name())
             .map(|r| r.metrics)
             .expect("compare ran it")
     };
     let mut checked = 0;
     for sc in sections::TABLE_SCENARIOS {
-        let rows = table_rows(&md, sc);
+        let rows = table_rows(&md, sc.name());
         assert_eq!(rows.len(), 9, "{sc}: 3 strategies x 3 metrics");
         for (s, kind, mae, rmse, mse) in PAPER_TABLES {
             if s != sc {

@@ -247,6 +247,13 @@ impl BuiltinScenario {
     }
 }
 
+impl std::fmt::Display for BuiltinScenario {
+    /// The [`name`](Self::name).
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
 impl PaperFigure {
     /// Every figure, in the paper's order.
     pub const ALL: [Self; 5] = [

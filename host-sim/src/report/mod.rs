@@ -65,6 +65,9 @@ pub fn figure_name(stem: &str, plant: PlantKind) -> String {
 pub struct Report {
     /// The markdown written to `REPRODUCTION.md`.
     pub markdown: String,
+    /// The claims its prose makes, each checked against the numbers (all hold, or
+    /// [`generate`] fails).
+    pub claims: Vec<sections::Claim>,
     /// Path of `REPRODUCTION.md`.
     pub path: PathBuf,
     /// The figure files written.
@@ -82,50 +85,53 @@ fn load(builtins: &[BuiltinScenario]) -> Result<Vec<Scenario>> {
         .collect()
 }
 
+/// The base runs' plotted traces of `scenario` on `plant` (one per strategy); `scenarios` is
+/// the base runs' scenario list.
 fn traces(
     base: &[RunResult],
-    scenarios: &[Scenario],
-    name: &str,
+    scenarios: &[BuiltinScenario],
+    scenario: BuiltinScenario,
     plant: PlantKind,
 ) -> Vec<crate::experiment::Trace> {
     base.iter()
-        .filter(|r| r.plant == plant && scenarios.get(r.scenario).is_some_and(|s| s.name() == name))
+        .filter(|r| r.plant == plant && scenarios.get(r.scenario) == Some(&scenario))
         .map(|r| r.plot.clone())
         .collect()
 }
 
 /// One panel of a paper-layout figure: caption, scenario, quantity.
-type PanelSpec = (&'static str, &'static str, Quantity);
+type PanelSpec = (&'static str, BuiltinScenario, Quantity);
 
-/// One figure to draw: file, title, panels.
-type FigureJob = (PathBuf, String, Vec<PanelSpec>);
+/// One figure to draw: file, title, plant, panels.
+type FigureJob = (PathBuf, String, PlantKind, Vec<PanelSpec>);
 
 /// The panels of a redrawn figure, in the paper's layout: Fig. 8 the contact force of its
 /// three robustness runs; Figs. 9–12 (a) constant force, (b) variable force, (c) position under
 /// constant force.
 fn panels(figure: PaperFigure) -> Vec<PanelSpec> {
+    let captions: &[(&'static str, Quantity)] = match figure {
+        PaperFigure::Fig8 => &[
+            ("(a) stiffness shift: contact force", Quantity::Force),
+            ("(b) desired-force shift: contact force", Quantity::Force),
+            ("(c) surface-position shift: contact force", Quantity::Force),
+        ],
+        PaperFigure::Fig9 | PaperFigure::Fig10 | PaperFigure::Fig11 | PaperFigure::Fig12 => &[
+            ("(a) constant force", Quantity::Force),
+            ("(b) variable force", Quantity::Force),
+            ("(c) position, constant force", Quantity::Position),
+        ],
+    };
+    // Panels (a), (b), ... show the figure's scenarios in order; Figs. 9-12's (c) shows the
+    // position of (a)'s constant-force run.
     let shows = figure.scenarios();
-    let at = |i: usize| shows.get(i).map_or("", |s| s.name());
-    match figure {
-        PaperFigure::Fig8 => vec![
-            ("(a) stiffness shift: contact force", at(0), Quantity::Force),
-            (
-                "(b) desired-force shift: contact force",
-                at(1),
-                Quantity::Force,
-            ),
-            (
-                "(c) surface-position shift: contact force",
-                at(2),
-                Quantity::Force,
-            ),
-        ],
-        PaperFigure::Fig9 | PaperFigure::Fig10 | PaperFigure::Fig11 | PaperFigure::Fig12 => vec![
-            ("(a) constant force", at(0), Quantity::Force),
-            ("(b) variable force", at(1), Quantity::Force),
-            ("(c) position, constant force", at(0), Quantity::Position),
-        ],
-    }
+    captions
+        .iter()
+        .enumerate()
+        .filter_map(|(i, &(caption, q))| {
+            let scenario = shows.get(i).or_else(|| shows.first())?;
+            Some((caption, *scenario, q))
+        })
+        .collect()
 }
 
 fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
@@ -135,6 +141,7 @@ fn figure_jobs(fig_dir: &Path) -> Vec<FigureJob> {
             jobs.push((
                 fig_dir.join(figure_name(figure.stem(), plant)),
                 format!("{} (ours) — {} plant", figure.label(), plant.name()),
+                plant,
                 panels(figure),
             ));
         }
@@ -149,22 +156,19 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
     let fig_dir = opts.out_dir.join(FIGURE_DIR);
     std::fs::create_dir_all(&fig_dir)
         .with_context(|| format!("cannot create figure directory `{}`", fig_dir.display()))?;
-    let scenarios = load(&figure_scenarios())?;
+    let builtins = figure_scenarios();
+    let scenarios = load(&builtins)?;
     let base = compare::run_all(&scenarios, &sections::PLANTS, &ProgressBar::hidden())?;
     let jobs = sections::plan()?;
     let runs = runs::Runs::perform(&jobs)?;
 
     let mut figure_files: Vec<PathBuf> = figure_jobs(&fig_dir)
         .par_iter()
-        .map(|(path, title, panels)| {
-            let plant = if path.to_string_lossy().contains("two-link") {
-                PlantKind::TwoLink
-            } else {
-                PlantKind::Ideal
-            };
+        .map(|(path, title, plant, panels)| {
+            let plant = *plant;
             let loaded: Vec<(&str, Vec<crate::experiment::Trace>, Quantity)> = panels
                 .iter()
-                .map(|&(caption, sc, q)| (caption, traces(&base, &scenarios, sc, plant), q))
+                .map(|&(caption, sc, q)| (caption, traces(&base, &builtins, sc, plant), q))
                 .collect();
             let refs: Vec<(&str, &[crate::experiment::Trace], Quantity)> = loaded
                 .iter()
@@ -177,7 +181,7 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
     for sc in sections::EQ25_SCENARIOS {
         for plant in sections::PLANTS {
             let get = |c| -> Result<&crate::experiment::Trace> {
-                let k = runs::key("eq25", sc, c, plant);
+                let k = runs::key(sections::EQ25_VARIANT, sc, c, plant);
                 runs.get(&k)?
                     .trace
                     .as_ref()
@@ -197,8 +201,8 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
     }
 
     let run_count = base.len() + runs.len();
-    let markdown = sections::document(&sections::Inputs {
-        scenarios: &scenarios,
+    let sections::Document { markdown, claims } = sections::document(&sections::Inputs {
+        scenarios: &builtins,
         base: &base,
         runs: &runs,
         run_count,
@@ -208,6 +212,7 @@ pub fn generate(opts: &ReportOptions) -> Result<Report> {
         .with_context(|| format!("cannot write `{}`", path.display()))?;
     Ok(Report {
         markdown,
+        claims,
         path,
         figures: figure_files,
         runs: run_count,

@@ -3,11 +3,13 @@
 //! made by editing a built-in scenario's keys, and the parallel runner that keeps every run's
 //! metrics (and, when asked, its trace) under a key.
 //!
-//! Every run goes through the simulator's closed loop (`foaic_sim::experiment::simulate`, via
-//! `controllers::run` for the four strategies) and its metrics (`Trace::metrics`): no second
-//! loop, no second metric.
+//! Every run goes through the simulator's one builder and closed loop
+//! ([`crate::experiment::run_choice`]) and its metrics (`Trace::metrics`): no second loop, no
+//! second metric.
 
-use crate::experiment::{configs, run_choice, Choice, FoaicSections, StrategyKind, Trace};
+use crate::experiment::{
+    configs, run_choice, BuiltinScenario, Choice, FoaicSections, StrategyKind, Trace,
+};
 use crate::metrics::Metrics;
 use crate::plant::PlantKind;
 use crate::scenario::{Scenario, ScenarioFile};
@@ -76,11 +78,39 @@ pub fn variant(
         .with_context(|| format!("variant `{label}` of `{}`", base.name()))
 }
 
+/// What identifies a run: the variant label (`base` for the built-in itself), the built-in
+/// scenario it varies, what drives the plant and the plant. Shown as
+/// `variant|scenario|controller|plant`.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct RunKey {
+    /// The variant label ([`variant`]'s `label`, or `base`).
+    pub variant: String,
+    /// The built-in scenario the variant is made from.
+    pub scenario: BuiltinScenario,
+    /// What drives the plant.
+    pub controller: Controller,
+    /// The plant.
+    pub plant: PlantKind,
+}
+
+impl std::fmt::Display for RunKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(
+            f,
+            "{}|{}|{}|{}",
+            self.variant,
+            self.scenario.name(),
+            self.controller.name(),
+            self.plant.name()
+        )
+    }
+}
+
 /// One run to perform.
 #[derive(Debug, Clone)]
 pub struct Job {
     /// Key under which the outcome is stored (see [`key`]).
-    pub key: String,
+    pub key: RunKey,
     /// The scenario (built-in or a [`variant`]).
     pub scenario: Scenario,
     /// What drives the plant.
@@ -91,25 +121,32 @@ pub struct Job {
     pub keep_trace: bool,
 }
 
-/// The key of a run: `variant|scenario|controller|plant`.
-pub fn key(variant: &str, scenario: &str, controller: Controller, plant: PlantKind) -> String {
-    format!(
-        "{variant}|{scenario}|{}|{}",
-        controller.name(),
-        plant.name()
-    )
+/// The key of a run.
+pub fn key(
+    variant: &str,
+    scenario: BuiltinScenario,
+    controller: Controller,
+    plant: PlantKind,
+) -> RunKey {
+    RunKey {
+        variant: variant.to_owned(),
+        scenario,
+        controller,
+        plant,
+    }
 }
 
 impl Job {
-    /// A job keyed by `variant` and the scenario's, controller's and plant's names.
+    /// A job running `scenario` (`of` itself or a [`variant`] of it labelled `variant`).
     pub fn new(
         variant: &str,
+        of: BuiltinScenario,
         scenario: &Scenario,
         controller: Controller,
         plant: PlantKind,
     ) -> Self {
         Self {
-            key: key(variant, scenario.name(), controller, plant),
+            key: key(variant, of, controller, plant),
             scenario: scenario.clone(),
             controller,
             plant,
@@ -136,13 +173,13 @@ pub struct Outcome {
 /// Every outcome, by key.
 #[derive(Debug, Default)]
 pub struct Runs {
-    map: HashMap<String, Outcome>,
+    map: HashMap<RunKey, Outcome>,
 }
 
 impl Runs {
     /// Runs `jobs` in parallel (rayon). Fails on the first run that fails, naming it.
     pub fn perform(jobs: &[Job]) -> Result<Self> {
-        let done: Vec<(String, Outcome)> = jobs
+        let done: Vec<(RunKey, Outcome)> = jobs
             .par_iter()
             .map(|j| {
                 let trace = run_controller(j.controller, &j.scenario, j.plant)
@@ -173,14 +210,14 @@ impl Runs {
     }
 
     /// The outcome stored under `key`; `Err` naming the key if that run was not planned.
-    pub fn get(&self, key: &str) -> Result<&Outcome> {
+    pub fn get(&self, key: &RunKey) -> Result<&Outcome> {
         self.map
             .get(key)
             .with_context(|| format!("report: no run `{key}` was planned"))
     }
 
     /// The metrics stored under `key`.
-    pub fn metrics(&self, key: &str) -> Result<Metrics> {
+    pub fn metrics(&self, key: &RunKey) -> Result<Metrics> {
         self.get(key).map(|o| o.metrics)
     }
 }

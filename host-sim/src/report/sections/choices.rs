@@ -3,7 +3,7 @@
 use super::*;
 use std::fmt::Write as _;
 
-pub(super) fn write(md: &mut String) {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     let fopid = paper::fopid(paper::PaperSurface::Sine);
     let est = paper::estimator();
     let imp = paper::impedance();
@@ -129,4 +129,23 @@ pub(super) fn write(md: &mut String) {
         let _ = writeln!(md, "| {c} | {v} | {w} |");
     }
     md.push('\n');
+    // "this reading reproduces Table 3's AIC and FOAIC rows": every cell of both, both plants.
+    let complex = PaperTable::Table3.scenario();
+    let mut reproduced = true;
+    for kind in [StrategyKind::Aic, StrategyKind::Foaic] {
+        let paper = paper_metrics(complex, kind).unwrap_or([f64::NAN; 3]);
+        for plant in PLANTS {
+            let m = inp.metrics(BASE, complex, Controller::Strategy(kind), plant)?;
+            reproduced &= metric_values(&m)
+                .iter()
+                .zip(paper)
+                .all(|(&o, p)| agrees(o, p));
+        }
+    }
+    md.claim(
+        reproduced,
+        "the complex surface as read reproduces Table 3's AIC and FOAIC rows: every cell within \
+         AGREEMENT_PCT on both plants",
+    );
+    Ok(())
 }

@@ -4,7 +4,7 @@
 use super::*;
 use std::fmt::Write as _;
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Deviations over 10 % and their causes\n\n");
     md.push_str("Every table cell of ours more than 10 % from the paper (start at x_r(0)):\n\n");
     md.push_str("| table | strategy | plant | metric | paper | ours | Δ | cause (experiment below) |\n|---|---|---|---|---|---|---|---|\n");
@@ -21,7 +21,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
                     let cause = match kind {
                         StrategyKind::Vic => "[VIC law and σ](#vic-no-σ-reproduces-the-paper)",
                         StrategyKind::Aic => "[AIC on the sine surface](#aic-on-the-sine-surface)",
-                        _ => "[FOAIC and the derivative roll-off](#foaic-and-the-derivative-roll-off)",
+                        StrategyKind::Foaic | StrategyKind::Cic => "[FOAIC and the derivative roll-off](#foaic-and-the-derivative-roll-off)",
                     };
                     let _ = writeln!(
                         md,
@@ -68,6 +68,21 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             num(lost, 0)
         );
     }
+    let mut vic_better = true;
+    for (sc, _, _) in PAPER_IMPROVEMENTS {
+        for v in std::iter::once(BASE.to_owned()).chain(APPROACHES.map(approach_label)) {
+            for plant in PLANTS {
+                let m = |kind| inp.metrics(&v, sc, Controller::Strategy(kind), plant);
+                vic_better &=
+                    improvement(m(StrategyKind::Vic)?.mse, m(StrategyKind::Foaic)?.mse) < 0.0;
+            }
+        }
+    }
+    md.claim(
+        vic_better,
+        "every VIC row of the MSE improvements is negative: our VIC's MSE is below our FOAIC's \
+         for every start and plant",
+    );
     md.push_str(
         "\nThe VIC rows of the MSE improvements (above) are negative for the same reason as the \
          VIC table rows: our VIC tracks better than our FOAIC.\n\n",

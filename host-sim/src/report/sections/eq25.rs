@@ -7,7 +7,18 @@ use std::fmt::Write as _;
 pub const EQ25_TIMES: [f64; 6] = [0.05, 0.2, 0.5, 1.0, 2.0, 5.0];
 
 /// Scenarios of the eq. 25 comparison.
-pub const EQ25_SCENARIOS: [&str; 2] = ["plane-constant", "sine-constant"];
+pub const EQ25_SCENARIOS: [BuiltinScenario; 2] = [
+    BuiltinScenario::PlaneConstant,
+    BuiltinScenario::SineConstant,
+];
+
+/// Variant label of the eq. 25 runs (the built-in scenarios themselves, with traces).
+pub const EQ25_VARIANT: &str = "eq25";
+
+/// How close eq. 23's final force must come to f_r for the prose's "f_e → f_r" on the plane,
+/// relative: 1e-3, a hundredth of the report's agreement line, since the plane has no moving
+/// surface to lag behind.
+const CONVERGED: f64 = 1e-3;
 
 fn sample_at(tr: &crate::experiment::Trace, t: f64) -> Option<&crate::experiment::Row> {
     tr.rows
@@ -19,18 +30,18 @@ fn sample_at(tr: &crate::experiment::Trace, t: f64) -> Option<&crate::experiment
 /// traces.
 pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
     let aic = Controller::Strategy(StrategyKind::Aic);
-    for name in EQ25_SCENARIOS {
-        let sc = builtin(name)?;
+    for scenario in EQ25_SCENARIOS {
+        let sc = builtin(scenario)?;
         for plant in PLANTS {
             for c in [aic, Controller::AicEq25Printed] {
-                jobs.push(Job::new("eq25", &sc, c, plant).with_trace());
+                jobs.push(Job::new(EQ25_VARIANT, scenario, &sc, c, plant).with_trace());
             }
         }
     }
     Ok(())
 }
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Eq. 25's sign\n\n");
     md.push_str(
         "Eq. 23 (from the Lyapunov derivation, eqs. 19–22) gives x̂_e' = +(f̂_e − f_e)/k̂_e · (η1 x \
@@ -46,12 +57,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
                 Controller::Strategy(StrategyKind::Aic),
                 Controller::AicEq25Printed,
             ] {
-                let k = key("eq25", sc, c, plant);
-                let o = inp.runs.get(&k)?;
-                let tr = o
-                    .trace
-                    .as_ref()
-                    .with_context(|| format!("report: run `{k}` kept no trace"))?;
+                let tr = inp.trace(EQ25_VARIANT, sc, c, plant)?;
                 let law = if c == Controller::AicEq25Printed {
                     "eq. 25 as printed"
                 } else {
@@ -73,6 +79,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             }
         }
     }
+    let mut never_touches = true;
     md.push_str("\nWhole-run metrics (MAE over 1–5 s / final f_e):\n\n| scenario | plant | eq. 23 | eq. 25 as printed |\n|---|---|---|---|\n");
     for sc in EQ25_SCENARIOS {
         for plant in PLANTS {
@@ -81,8 +88,11 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
                 Controller::Strategy(StrategyKind::Aic),
                 Controller::AicEq25Printed,
             ] {
-                let k = key("eq25", sc, c, plant);
-                let o = inp.runs.get(&k)?;
+                let o = inp.runs.get(&key(EQ25_VARIANT, sc, c, plant))?;
+                if c == Controller::AicEq25Printed {
+                    never_touches &= !o.metrics.time_to_first_contact_s.is_finite()
+                        && o.metrics.peak_force == 0.0;
+                }
                 let last = o
                     .trace
                     .as_ref()
@@ -93,6 +103,11 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             let _ = writeln!(md, "| {sc} | {} | {} |", plant.name(), cells.join(" | "));
         }
     }
+    md.claim(
+        never_touches,
+        "eq. 25's printed sign never makes contact: no contact and peak force 0 on every eq. 25 \
+         scenario and plant",
+    );
     md.push('\n');
     for sc in EQ25_SCENARIOS {
         for plant in PLANTS {
@@ -104,18 +119,13 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             );
         }
     }
-    let trace_of = |sc: &str, c: Controller| -> Result<&crate::experiment::Trace> {
-        let k = key("eq25", sc, c, PlantKind::Ideal);
-        inp.runs
-            .get(&k)?
-            .trace
-            .as_ref()
-            .with_context(|| format!("report: run `{k}` kept no trace"))
-    };
+    let trace_of =
+        |sc: BuiltinScenario, c: Controller| inp.trace(EQ25_VARIANT, sc, c, PlantKind::Ideal);
+    let mut all_at_bound = true;
     for sc in EQ25_SCENARIOS {
         let tr = trace_of(sc, Controller::AicEq25Printed)?;
         let m = inp.runs.metrics(&key(
-            "eq25",
+            EQ25_VARIANT,
             sc,
             Controller::AicEq25Printed,
             PlantKind::Ideal,
@@ -126,6 +136,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             .iter()
             .find(|r| r.x_e_hat <= f64::from(bound) + 1e-6)
             .map_or(f64::NAN, |r| r.t);
+        all_at_bound &= at_bound.is_finite();
         let touch = if m.time_to_first_contact_s.is_finite() {
             format!(
                 "first contact at t = {} s, peak force {} N",
@@ -143,13 +154,35 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             num(tr.rows.last().map_or(f64::NAN, |r| r.k_e_hat), 0)
         );
     }
-    let plane = trace_of("plane-constant", Controller::Strategy(StrategyKind::Aic))?;
+    md.claim(
+        all_at_bound,
+        "with eq. 25's printed sign x̂_e reaches its projection bound on every eq. 25 scenario \
+         (ideal plant)",
+    );
+    let plane = trace_of(
+        BuiltinScenario::PlaneConstant,
+        Controller::Strategy(StrategyKind::Aic),
+    )?;
+    let (f_end, f_r) = plane
+        .rows
+        .last()
+        .map_or((f64::NAN, f64::NAN), |r| (r.f_e, r.f_r));
     let (x_r0, x_e0) = plane
         .rows
         .first()
         .map_or((f64::NAN, f64::NAN), |r| (r.x_r, r.x_e));
     let k_end = plane.rows.last().map_or(f64::NAN, |r| r.k_e_hat);
     let k_true = plane.rows.last().map_or(f64::NAN, |r| r.k_e);
+    md.claim(
+        (f_end - f_r).abs() <= CONVERGED * f_r && x_r0 < x_e0,
+        "the tool starts short of the surface and eq. 23's sign converges on the plane: final \
+         f_e within CONVERGED of f_r",
+    );
+    md.claim(
+        !agrees(k_end, k_true),
+        "on the plane k̂_e settles away from the true k_e (beyond AGREEMENT_PCT): not separately \
+         identifiable",
+    );
     let _ = writeln!(
         md,
         "\nThe tool starts at x_r(0) = x̂_e(0) + f_r/k̂_e(0) = {} mm, short of the surface at {} mm, \

@@ -4,7 +4,7 @@
 use super::*;
 use std::fmt::Write as _;
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Figures 8–12\n\n");
     md.push_str(
         "Redrawn from the base runs (the same as `foaic-sim compare`), in the paper's layout, \
@@ -63,7 +63,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
     for kind in StrategyKind::ALL {
         let m = inp.metrics(
             BASE,
-            "plane-constant",
+            BuiltinScenario::PlaneConstant,
             Controller::Strategy(kind),
             PlantKind::Ideal,
         )?;

@@ -28,7 +28,64 @@ fn table_agreement(
     Ok((ok, all))
 }
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+/// The summary's claims about AIC, VIC, CIC and eq. 25 that the sections below establish.
+fn summary_claims(md: &mut Doc, inp: &Inputs) -> Result<()> {
+    let [sine, complex] = TABLE_SCENARIOS;
+    let mut table3 = true;
+    let mut table2_not = false;
+    let mut vic_far_better = true;
+    for plant in PLANTS {
+        let (ok, all) = table_agreement_of(inp, plant, StrategyKind::Aic, complex)?;
+        table3 &= ok == all;
+        let (ok, all) = table_agreement_of(inp, plant, StrategyKind::Aic, sine)?;
+        table2_not |= ok < all;
+        for sc in TABLE_SCENARIOS {
+            let m = inp.metrics(BASE, sc, Controller::Strategy(StrategyKind::Vic), plant)?;
+            let paper = paper_metrics(sc, StrategyKind::Vic).unwrap_or([f64::NAN; 3]);
+            vic_far_better &= metric_values(&m)
+                .iter()
+                .zip(paper)
+                .all(|(&o, p)| o < p && !agrees(o, p));
+        }
+    }
+    let mut overshoots_not = true;
+    for (sc, p_aic, _) in PAPER_OVERSHOOTS {
+        for plant in PLANTS {
+            let m = inp.metrics(BASE, sc, Controller::Strategy(StrategyKind::Aic), plant)?;
+            overshoots_not &= !agrees(m.overshoot_pct, p_aic);
+        }
+    }
+    md.claim(
+        table3 && table2_not && overshoots_not,
+        "AIC: every Table 3 cell within AGREEMENT_PCT on both plants, some Table 2 cell and \
+         every quoted overshoot beyond it",
+    );
+    md.claim(
+        vic_far_better,
+        "VIC tracks far better than the paper's: every VIC cell of Tables 2-3 below the \
+         paper's by more than AGREEMENT_PCT, both plants",
+    );
+    Ok(())
+}
+
+/// [`table_agreement`] for one strategy on one table scenario.
+fn table_agreement_of(
+    inp: &Inputs,
+    plant: PlantKind,
+    kind: StrategyKind,
+    scenario: BuiltinScenario,
+) -> Result<(usize, usize)> {
+    let m = inp.metrics(BASE, scenario, Controller::Strategy(kind), plant)?;
+    let paper = paper_metrics(scenario, kind).unwrap_or([f64::NAN; 3]);
+    let ok = metric_values(&m)
+        .iter()
+        .zip(paper)
+        .filter(|(&o, p)| agrees(o, *p))
+        .count();
+    Ok((ok, paper.len()))
+}
+
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("# Reproduction of the paper's Section 5\n\n");
     let _ = writeln!(
         md,
@@ -74,16 +131,15 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
         .collect::<Result<Vec<f64>>>()?
         .into_iter()
         .fold(0.0, f64::max);
+    let sine = PaperTable::Table2.scenario();
     let bare_sine = inp.metrics(
         &super::rolloff::rolloff_label(None),
-        "sine-constant",
+        sine,
         Controller::Strategy(StrategyKind::Foaic),
         PlantKind::Ideal,
     )?;
-    let sine_paper_mae = PAPER_TABLES
-        .iter()
-        .find(|r| r.0 == "sine-constant" && r.1 == StrategyKind::Foaic)
-        .map_or(f64::NAN, |r| r.2);
+    let sine_paper_mae = paper_mae(sine, StrategyKind::Foaic);
+    summary_claims(md, inp)?;
     let mut foaic_os = 0.0_f64;
     for (sc, _, _) in PAPER_OVERSHOOTS {
         for plant in PLANTS {

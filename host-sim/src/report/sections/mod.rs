@@ -22,7 +22,7 @@ mod tables;
 pub use aic_probe::AicProbe;
 pub use approach_scan::{APPROACH_SCAN, OVERSHOOT_SCENARIOS};
 pub use cic_incline::CIC_DAMPING_SCAN;
-pub use eq25::{EQ25_SCENARIOS, EQ25_TIMES};
+pub use eq25::{EQ25_SCENARIOS, EQ25_TIMES, EQ25_VARIANT};
 pub use rolloff::ROLLOFF_SCAN;
 pub use sigma::{SIGMA_SCAN, SIGMA_SETTLED_MAX};
 
@@ -41,11 +41,9 @@ use foaic::paper;
 /// Both plants, in the order the tables show them.
 pub const PLANTS: [PlantKind; 2] = [PlantKind::Ideal, PlantKind::TwoLink];
 
-/// The scenarios of Tables 2 (sine) and 3 (complex), by name ([`PaperTable::scenario`]).
-pub const TABLE_SCENARIOS: [&str; 2] = [
-    PaperTable::Table2.scenario().name(),
-    PaperTable::Table3.scenario().name(),
-];
+/// The scenarios of Tables 2 (sine) and 3 (complex) ([`PaperTable::scenario`]).
+pub const TABLE_SCENARIOS: [BuiltinScenario; 2] =
+    [PaperTable::Table2.scenario(), PaperTable::Table3.scenario()];
 
 /// The three adaptive strategies of the tables.
 pub const ADAPTIVE: [StrategyKind; 3] = [StrategyKind::Aic, StrategyKind::Vic, StrategyKind::Foaic];
@@ -66,10 +64,8 @@ pub fn approach_label(d: f64) -> String {
     format!("approach-{}mm", mm(d))
 }
 
-fn builtin(name: &str) -> Result<Scenario> {
-    Scenario::builtin(name)
-        .with_context(|| format!("no built-in scenario `{name}`"))?
-        .map_err(anyhow::Error::from)
+fn builtin(scenario: BuiltinScenario) -> Result<Scenario> {
+    scenario.load().map_err(anyhow::Error::from)
 }
 
 /// Every run the document needs beyond the base runs (`compare::run_all` over the figure
@@ -89,7 +85,7 @@ pub fn plan() -> Result<Vec<Job>> {
 /// What the document is written from.
 pub struct Inputs<'a> {
     /// The figure scenarios, in `compare::run_all`'s index order.
-    pub scenarios: &'a [Scenario],
+    pub scenarios: &'a [BuiltinScenario],
     /// `compare::run_all` over `scenarios` on both plants.
     pub base: &'a [RunResult],
     /// The runs of [`plan`].
@@ -102,7 +98,7 @@ impl Inputs<'_> {
     /// The base run of `kind` on `scenario` and `plant`.
     pub fn base_run(
         &self,
-        scenario: &str,
+        scenario: BuiltinScenario,
         kind: StrategyKind,
         plant: PlantKind,
     ) -> Result<&RunResult> {
@@ -111,10 +107,7 @@ impl Inputs<'_> {
             .find(|r| {
                 r.plant == plant
                     && r.strategy == kind
-                    && self
-                        .scenarios
-                        .get(r.scenario)
-                        .is_some_and(|s| s.name() == scenario)
+                    && self.scenarios.get(r.scenario) == Some(&scenario)
             })
             .with_context(|| {
                 format!(
@@ -130,7 +123,7 @@ impl Inputs<'_> {
     pub fn metrics(
         &self,
         variant: &str,
-        scenario: &str,
+        scenario: BuiltinScenario,
         controller: Controller,
         plant: PlantKind,
     ) -> Result<Metrics> {
@@ -138,10 +131,26 @@ impl Inputs<'_> {
             Controller::Strategy(kind) if variant == BASE => {
                 self.base_run(scenario, kind, plant).map(|r| r.metrics)
             }
-            _ => self
+            Controller::Strategy(_) | Controller::FoaicN9 | Controller::AicEq25Printed => self
                 .runs
                 .metrics(&key(variant, scenario, controller, plant)),
         }
+    }
+
+    /// The trace of a planned run that kept one ([`Job::with_trace`]).
+    pub fn trace(
+        &self,
+        variant: &str,
+        scenario: BuiltinScenario,
+        controller: Controller,
+        plant: PlantKind,
+    ) -> Result<&crate::experiment::Trace> {
+        let k = key(variant, scenario, controller, plant);
+        self.runs
+            .get(&k)?
+            .trace
+            .as_ref()
+            .with_context(|| format!("report: run `{k}` kept no trace"))
     }
 }
 
@@ -180,22 +189,127 @@ fn metric_values(m: &Metrics) -> [f64; 3] {
 const METRIC_NAMES: [&str; 3] = ["MAE", "RMSE", "MSE"];
 
 /// The label of the paper table quoting `scenario` (`—` for a scenario no table quotes).
-fn table_name(scenario: &str) -> &'static str {
-    BuiltinScenario::from_name(scenario)
-        .and_then(BuiltinScenario::table)
-        .map_or("—", PaperTable::label)
+fn table_name(scenario: BuiltinScenario) -> &'static str {
+    scenario.table().map_or("—", PaperTable::label)
 }
 
-/// Writes the whole document.
-pub fn document(inp: &Inputs) -> Result<String> {
-    let mut md = String::new();
+/// A conclusion the prose states about the numbers, and whether the numbers bear it out.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Claim {
+    /// What the prose says, with the test applied to the numbers.
+    pub text: String,
+    /// The numbers bear it out.
+    pub holds: bool,
+}
+
+/// The document being written: its markdown and the claims its prose makes, each checked
+/// against the numbers the section computed ([`Doc::claim`]). `document` fails when one does
+/// not hold, so a change in the runs that makes a sentence false stops the report (and its
+/// test) instead of leaving the sentence in place.
+#[derive(Debug, Default)]
+pub struct Doc {
+    md: String,
+    claims: Vec<Claim>,
+}
+
+impl Doc {
+    /// Appends text.
+    pub fn push_str(&mut self, s: &str) {
+        self.md.push_str(s);
+    }
+
+    /// Appends a character.
+    pub fn push(&mut self, c: char) {
+        self.md.push(c);
+    }
+
+    /// Records that the prose states `text`, which the numbers bear out when `holds`.
+    pub fn claim(&mut self, holds: bool, text: impl Into<String>) {
+        self.claims.push(Claim {
+            text: text.into(),
+            holds,
+        });
+    }
+
+    /// The markdown and every claim; `Err` listing the claims that do not hold.
+    pub fn finish(self) -> Result<Document> {
+        let false_claims: Vec<&str> = self
+            .claims
+            .iter()
+            .filter(|c| !c.holds)
+            .map(|c| c.text.as_str())
+            .collect();
+        if !false_claims.is_empty() {
+            anyhow::bail!(
+                "report: the prose states what its numbers no longer bear out (rewrite the \
+                 sentence or find what changed): {}",
+                false_claims.join("; ")
+            );
+        }
+        Ok(Document {
+            markdown: self.md,
+            claims: self.claims,
+        })
+    }
+}
+
+impl std::fmt::Write for Doc {
+    fn write_str(&mut self, s: &str) -> std::fmt::Result {
+        self.md.push_str(s);
+        Ok(())
+    }
+}
+
+/// The written document.
+#[derive(Debug)]
+pub struct Document {
+    /// `REPRODUCTION.md`'s text.
+    pub markdown: String,
+    /// The claims its prose makes, every one of which holds.
+    pub claims: Vec<Claim>,
+}
+
+/// Relative difference within which one of our numbers "matches" or "reproduces" the paper's,
+/// %: the report's own line between agreement and a deviation (the Deviations section lists
+/// every cell beyond it).
+pub const AGREEMENT_PCT: f64 = 10.0;
+
+/// `ours` is within [`AGREEMENT_PCT`] of `paper`.
+pub fn agrees(ours: f64, paper: f64) -> bool {
+    rel(ours, paper).abs() <= AGREEMENT_PCT
+}
+
+/// Writes the whole document, checking every claim of its prose.
+pub fn document(inp: &Inputs) -> Result<Document> {
+    let mut md = Doc::default();
     header::write(&mut md, inp)?;
     tables::write(&mut md, inp)?;
     overshoots::write(&mut md, inp)?;
     figure_claims::write(&mut md, inp)?;
-    choices::write(&mut md);
+    choices::write(&mut md, inp)?;
     sensitivity::write(&mut md, inp)?;
     deviations::write(&mut md, inp)?;
     eq25::write(&mut md, inp)?;
-    Ok(md)
+    md.finish()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_claim_the_numbers_contradict_stops_the_document() {
+        let mut doc = Doc::default();
+        doc.push_str("ours 0.10 against the paper's 0.20: they agree.");
+        doc.claim(agrees(0.10, 0.20), "0.10 agrees with 0.20");
+        let err = doc
+            .finish()
+            .err()
+            .map(|e| e.to_string())
+            .unwrap_or_default();
+        assert!(err.contains("0.10 agrees with 0.20"), "{err}");
+        let mut doc = Doc::default();
+        doc.claim(agrees(0.105, 0.10), "0.105 agrees with 0.10");
+        assert!(doc.finish().is_ok_and(|d| d.claims.len() == 1));
+    }
 }

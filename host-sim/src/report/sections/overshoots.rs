@@ -4,7 +4,7 @@
 use super::*;
 use std::fmt::Write as _;
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Overshoots and MSE improvements\n\n");
     md.push_str(
         "Peak of (f_e − f_r)/f_r over the run, %, constant force. The paper quotes AIC and VIC \
@@ -14,19 +14,20 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
          On the ideal plant x = x_d, so the start only lasts one sample; on the two-link arm the \
          inner loop drives the tool onto the surface.",
     );
-    let k = key(
-        "eq25",
-        "plane-constant",
-        Controller::Strategy(StrategyKind::Aic),
-        PlantKind::Ideal,
-    );
     let first = inp
-        .runs
-        .get(&k)?
-        .trace
-        .as_ref()
-        .and_then(|t| t.rows.first())
-        .with_context(|| format!("report: run `{k}` kept no trace"))?;
+        .trace(
+            EQ25_VARIANT,
+            BuiltinScenario::PlaneConstant,
+            Controller::Strategy(StrategyKind::Aic),
+            PlantKind::Ideal,
+        )?
+        .rows
+        .first()
+        .context("report: the plane's AIC run has no rows")?;
+    md.claim(
+        first.x_r < first.x_e,
+        "x_r(0) lies short of the surface, so every start begins in free space",
+    );
     let _ = writeln!(
         md,
         " x_r(0) = x̂_e(0) + f_r/k̂_e(0) = {} mm lies {} mm short of the surface at t = 0 (x_e(0) = \
@@ -58,7 +59,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             let paper = match kind {
                 StrategyKind::Aic => format!("{p_aic}"),
                 StrategyKind::Vic => format!("{p_vic}"),
-                _ => "\"almost none\"".to_owned(),
+                StrategyKind::Cic | StrategyKind::Foaic => "\"almost none\"".to_owned(),
             };
             let _ = write!(md, "| {sc} | {} | {paper} |", kind.name().to_uppercase());
             for (v, _) in &starts {
@@ -86,12 +87,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
     }
     md.push('\n');
     for (sc, t_aic, t_vic) in PAPER_IMPROVEMENTS {
-        let paper_mse = |k: StrategyKind| {
-            PAPER_TABLES
-                .iter()
-                .find(|r| r.0 == sc && r.1 == k)
-                .map_or(f64::NAN, |r| r.4)
-        };
+        let paper_mse = |k: StrategyKind| paper_metrics(sc, k).map_or(f64::NAN, |[_, _, mse]| mse);
         for (other, text) in [(StrategyKind::Aic, t_aic), (StrategyKind::Vic, t_vic)] {
             let _ = write!(
                 md,

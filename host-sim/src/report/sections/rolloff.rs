@@ -15,6 +15,10 @@ pub const ROLLOFF_SCAN: [Option<f64>; 7] = [
     Some(1000.0),
 ];
 
+/// What "within about 1 %" means in the prose, %: 1.5, the 1 % the sentence names rounded to
+/// its one significant digit.
+const ABOUT_ONE_PCT: f64 = 1.5;
+
 pub(super) fn rolloff_label(w: Option<f64>) -> String {
     w.map_or_else(|| "rolloff-none".to_owned(), |w| format!("rolloff-{w}"))
 }
@@ -23,15 +27,15 @@ pub(super) fn rolloff_label(w: Option<f64>) -> String {
 /// roll-off, on both table scenarios and plants.
 pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
     let foaic = Controller::Strategy(StrategyKind::Foaic);
-    for name in TABLE_SCENARIOS {
-        let base = builtin(name)?;
+    for scenario in TABLE_SCENARIOS {
+        let base = builtin(scenario)?;
         for w in ROLLOFF_SCAN {
             let sc = variant(&base, &rolloff_label(w), |f| {
                 f.controller.derivative_rolloff =
                     Some(w.map_or_else(|| Rolloff::Off("none".into()), Rolloff::Corner));
             })?;
             for plant in PLANTS {
-                jobs.push(Job::new(&rolloff_label(w), &sc, foaic, plant));
+                jobs.push(Job::new(&rolloff_label(w), scenario, &sc, foaic, plant));
             }
         }
         let wh = variant(&base, "omega-h-100-no-rolloff", |f| {
@@ -39,13 +43,19 @@ pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
             f.controller.derivative_rolloff = Some(Rolloff::Off("none".into()));
         })?;
         for plant in PLANTS {
-            jobs.push(Job::new("omega-h-100-no-rolloff", &wh, foaic, plant));
+            jobs.push(Job::new(
+                "omega-h-100-no-rolloff",
+                scenario,
+                &wh,
+                foaic,
+                plant,
+            ));
         }
     }
     Ok(())
 }
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("### FOAIC and the derivative roll-off\n\n");
     md.push_str(
         "The paper's eq. 36 has no roll-off on k_d s^μ; over the band [1e-3, 1e3] rad/s its \
@@ -72,19 +82,23 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
     ));
     // Worst |Δ MAE| on the sine surface, ideal plant: with any bandwidth limit, and without.
     let (mut limited, mut bare) = (0.0_f64, f64::NAN);
-    let sine_paper = PAPER_TABLES
-        .iter()
-        .find(|r| r.0 == "sine-constant" && r.1 == StrategyKind::Foaic)
-        .map_or(f64::NAN, |r| r.2);
+    // Worst |Δ MAE| on the complex surface over every row, and whether every bandwidth-limited
+    // row agrees with the paper on both surfaces and plants.
+    let (mut complex_worst, mut all_fit) = (0.0_f64, true);
+    let [sine, complex] = TABLE_SCENARIOS;
+    let sine_paper = paper_mae(sine, StrategyKind::Foaic);
     for (v, label) in &variants {
         let _ = write!(md, "| {label} |");
         for sc in TABLE_SCENARIOS {
-            let paper = PAPER_TABLES
-                .iter()
-                .find(|r| r.0 == sc && r.1 == StrategyKind::Foaic)
-                .map_or(f64::NAN, |r| r.2);
+            let paper = paper_mae(sc, StrategyKind::Foaic);
             for plant in PLANTS {
                 let m = inp.metrics(v, sc, Controller::Strategy(StrategyKind::Foaic), plant)?;
+                if sc == complex {
+                    complex_worst = complex_worst.max(rel(m.mae, paper).abs());
+                }
+                if *v != rolloff_label(None) {
+                    all_fit &= agrees(m.mae, paper);
+                }
                 let _ = write!(
                     md,
                     " {} ({}) |",
@@ -96,7 +110,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
         md.push('\n');
         let m = inp.metrics(
             v,
-            "sine-constant",
+            sine,
             Controller::Strategy(StrategyKind::Foaic),
             PlantKind::Ideal,
         )?;
@@ -107,6 +121,29 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             limited = limited.max(d);
         }
     }
+    md.claim(
+        !agrees(
+            inp.metrics(
+                &rolloff_label(None),
+                sine,
+                Controller::Strategy(StrategyKind::Foaic),
+                PlantKind::Ideal,
+            )?
+            .mae,
+            sine_paper,
+        ) && limited < bare,
+        "without a bandwidth limit the sine FOAIC MAE is beyond AGREEMENT_PCT (ideal plant), and \
+         every limit brings it closer",
+    );
+    md.claim(
+        complex_worst <= ABOUT_ONE_PCT,
+        "the complex FOAIC MAE stays within about 1 % (ABOUT_ONE_PCT) of the paper's in every row",
+    );
+    md.claim(
+        all_fit,
+        "every bandwidth limit of the scan fits: sine and complex FOAIC MAE within AGREEMENT_PCT \
+         on both plants",
+    );
     let _ = writeln!(
         md,
         "\nWithout a bandwidth limit on D^μ the sine FOAIC MAE is {} % off (ideal plant); every \

@@ -8,8 +8,8 @@ use std::fmt::Write as _;
 /// table scenarios and plants.
 pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
     let foaic = Controller::Strategy(StrategyKind::Foaic);
-    for name in TABLE_SCENARIOS {
-        let base = builtin(name)?;
+    for scenario in TABLE_SCENARIOS {
+        let base = builtin(scenario)?;
         let band = variant(&base, "band-1e-4-1e4", |f| {
             f.controller.omega_b = 1e-4;
             f.controller.omega_h = 1e4;
@@ -18,10 +18,11 @@ pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
             f.controller.integral = Some(IntegralChoice::Literal);
         })?;
         for plant in PLANTS {
-            jobs.push(Job::new("band-1e-4-1e4", &band, foaic, plant));
-            jobs.push(Job::new(BASE, &base, Controller::FoaicN9, plant));
-            jobs.push(Job::new("band-1e-4-1e4", &band, Controller::FoaicN9, plant));
-            jobs.push(Job::new("literal", &literal, foaic, plant));
+            let n9 = Controller::FoaicN9;
+            jobs.push(Job::new("band-1e-4-1e4", scenario, &band, foaic, plant));
+            jobs.push(Job::new(BASE, scenario, &base, n9, plant));
+            jobs.push(Job::new("band-1e-4-1e4", scenario, &band, n9, plant));
+            jobs.push(Job::new("literal", scenario, &literal, foaic, plant));
         }
     }
     Ok(())
@@ -75,7 +76,7 @@ fn sensitivity_rows() -> Vec<(String, Controller, String)> {
     rows
 }
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Sensitivity to the unstated choices\n\n");
     md.push_str(
         "FOAIC, constant force; each cell is our value and, in brackets, its difference from the \
@@ -85,10 +86,7 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
          for N, `controllers::run` builds `Foaic<5>`.\n\n",
     );
     for sc in TABLE_SCENARIOS {
-        let paper = PAPER_TABLES
-            .iter()
-            .find(|r| r.0 == sc && r.1 == StrategyKind::Foaic)
-            .map_or([f64::NAN; 3], |r| [r.2, r.3, r.4]);
+        let paper = paper_metrics(sc, StrategyKind::Foaic).unwrap_or([f64::NAN; 3]);
         let _ = writeln!(
             md,
             "### FOAIC on `{sc}` ({}: {} / {} / {})\n",

@@ -18,13 +18,14 @@ fn sigma_label(s: f64) -> String {
 
 /// VIC with every σ of [`SIGMA_SCAN`] on both table scenarios and plants.
 pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
-    for name in TABLE_SCENARIOS {
-        let base = builtin(name)?;
+    for scenario in TABLE_SCENARIOS {
+        let base = builtin(scenario)?;
         for s in SIGMA_SCAN {
             let sc = variant(&base, &sigma_label(s), |f| f.controller.vic_sigma = Some(s))?;
             for plant in PLANTS {
                 jobs.push(Job::new(
                     &sigma_label(s),
+                    scenario,
                     &sc,
                     Controller::Strategy(StrategyKind::Vic),
                     plant,
@@ -35,7 +36,7 @@ pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
     Ok(())
 }
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("### VIC: no σ reproduces the paper\n\n");
     md.push_str(
         "Our VIC is a reconstruction (Duan et al. 2018, `foaic::strategy::Vic`): with σ = 0 it is \
@@ -67,13 +68,9 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
         md.push('\n');
     }
     md.push('\n');
+    let (mut no_sigma_by_margin, mut no_sigma_reproduces) = (true, true);
     for (sc, (mae, s)) in TABLE_SCENARIOS.into_iter().zip(worst_mae) {
-        let paper = |k: StrategyKind| {
-            PAPER_TABLES
-                .iter()
-                .find(|r| r.0 == sc && r.1 == k)
-                .map_or(f64::NAN, |r| r.2)
-        };
+        let paper = |k: StrategyKind| paper_mae(sc, k);
         let aic = inp.metrics(
             BASE,
             sc,
@@ -93,7 +90,20 @@ pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
             signed_pct(rel(paper(StrategyKind::Vic), paper(StrategyKind::Aic))),
             paper(StrategyKind::Aic),
         );
+        no_sigma_by_margin &=
+            rel(mae, aic.mae) < rel(paper(StrategyKind::Vic), paper(StrategyKind::Aic));
+        no_sigma_reproduces &= !agrees(mae, paper(StrategyKind::Vic));
     }
+    // The largest MAE over the settled σ is the closest any σ comes to the paper's (larger)
+    // VIC MAE, so these two checks cover every σ of the scan up to SIGMA_SETTLED_MAX.
+    md.claim(
+        no_sigma_by_margin,
+        "no settled σ makes our VIC worse than our AIC by the paper's margin, on either surface",
+    );
+    md.claim(
+        no_sigma_reproduces,
+        "no settled σ brings our VIC MAE within AGREEMENT_PCT of the paper's VIC row",
+    );
     let _ = writeln!(
         md,
         "\nAt σ = 0 our VIC is AIC with k = 0; small σ leaves it there, larger σ (integral action) \

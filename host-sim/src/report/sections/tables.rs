@@ -3,7 +3,7 @@
 use super::*;
 use std::fmt::Write as _;
 
-pub(super) fn write(md: &mut String, inp: &Inputs) -> Result<()> {
+pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Tables 2 and 3\n\n");
     md.push_str(
         "MAE (N), RMSE (N), MSE (N²) of f_e − f_r over 1–5 s, constant force f_r = 12 N. \"paper\" is \
