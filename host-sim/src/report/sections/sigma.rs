@@ -94,6 +94,7 @@ pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
             rel(mae, aic.mae) < rel(paper(StrategyKind::Vic), paper(StrategyKind::Aic));
         no_sigma_reproduces &= !agrees(mae, paper(StrategyKind::Vic));
     }
+    shape_claims(md, inp)?;
     // The largest MAE over the settled σ is the closest any σ comes to the paper's (larger)
     // VIC MAE, so these two checks cover every σ of the scan up to SIGMA_SETTLED_MAX.
     md.claim(
@@ -112,6 +113,66 @@ pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
          not the one we could reconstruct. Its overshoot, which σ does control, is matched instead \
          — by construction, since `foaic::paper::VIC_SIGMA` was chosen for it.\n",
         SIGMA_SCAN.last().copied().unwrap_or(f64::NAN)
+    );
+    Ok(())
+}
+
+/// The claims of the closing paragraph about the shape of the scan (ideal plant): the σ
+/// before the first one whose MAE leaves [`AGREEMENT_PCT`] of σ = 0's are the "small σ" that
+/// "leave it there"; from that one on, every settled σ lowers the MAE below σ = 0's; the last σ
+/// oscillates (MAE above half of f_r); and `foaic::paper::VIC_SIGMA` is the σ of the scan whose
+/// overshoots come closest to the paper's VIC overshoots on the table surfaces.
+fn shape_claims(md: &mut Doc, inp: &Inputs) -> Result<()> {
+    let vic = Controller::Strategy(StrategyKind::Vic);
+    let m = |s: f64, sc| inp.metrics(&sigma_label(s), sc, vic, PlantKind::Ideal);
+    let (mut larger_lowers, mut last_oscillates) = (true, true);
+    for sc in TABLE_SCENARIOS {
+        let zero = m(0.0, sc)?.mae;
+        let mut left_band = false;
+        for s in SIGMA_SCAN.into_iter().filter(|&s| s <= SIGMA_SETTLED_MAX) {
+            let mae = m(s, sc)?.mae;
+            left_band |= !agrees(mae, zero);
+            if left_band {
+                larger_lowers &= mae < zero;
+            }
+        }
+        larger_lowers &= left_band;
+        let f_r = builtin(sc)?.reference.at(0.0);
+        let last = SIGMA_SCAN.last().copied().unwrap_or(f64::NAN);
+        last_oscillates &= m(last, sc)?.mae > 0.5 * f_r;
+    }
+    md.claim(
+        larger_lowers && last_oscillates,
+        "from the first σ that moves VIC's MAE beyond AGREEMENT_PCT of σ = 0's, every settled σ \
+         lowers it, on both surfaces, and the last σ of the scan oscillates (MAE above f_r / 2)",
+    );
+    let distance = |s: f64| -> Result<f64> {
+        let mut d = 0.0;
+        for sc in TABLE_SCENARIOS {
+            let paper = PAPER_OVERSHOOTS
+                .iter()
+                .find(|r| r.0 == sc)
+                .map_or(f64::NAN, |r| r.2);
+            d += (m(s, sc)?.overshoot_pct - paper).abs();
+        }
+        Ok(d)
+    };
+    // The scan's σ that is the core's f32 VIC_SIGMA (1e-3 is not exact in f32).
+    #[allow(clippy::cast_possible_truncation)] // the comparison is in the core's f32
+    let in_scan = SIGMA_SCAN
+        .into_iter()
+        .find(|&s| s as f32 == paper::VIC_SIGMA);
+    let mut closest = in_scan.is_some();
+    if let Some(chosen) = in_scan {
+        let d = distance(chosen)?;
+        for s in SIGMA_SCAN {
+            closest &= distance(s)? >= d;
+        }
+    }
+    md.claim(
+        closest,
+        "VIC's overshoot is matched by construction: VIC_SIGMA is the σ of the scan whose sine \
+         and complex overshoots are closest to the paper's VIC overshoots (ideal plant)",
     );
     Ok(())
 }
