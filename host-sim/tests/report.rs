@@ -63,12 +63,32 @@ fn report_runs_and_its_tables_are_compares_numbers() {
     // The prose's claims were checked against the numbers (`generate` fails on a false one):
     // the AIC probe, the approach scan, CIC on the incline, eq. 25, the roll-off, σ and the
     // summary each state some.
-    assert!(out.claims.len() >= 20, "claims checked: {}", out.claims.len());
+    assert!(
+        out.claims.len() >= 20,
+        "claims checked: {}",
+        out.claims.len()
+    );
     assert!(out.claims.iter().all(|c| c.holds));
     assert!(
         md.contains(COMMAND),
         "the header names the generating command"
     );
+
+    // Every repository path the prose cites exists (item names are compiled: `sections::item!`).
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for prefix in ["host-sim/", "core/", "fixtures/", "tests/"] {
+        for (i, _) in md.match_indices(prefix) {
+            let path: String = md[i..]
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric() || "_./-".contains(*c))
+                .collect();
+            let path = path.trim_end_matches('.');
+            assert!(
+                root.join(path).exists(),
+                "REPRODUCTION.md cites `{path}`, which does not exist"
+            );
+        }
+    }
 
     // Every figure linked exists, is an SVG, and the set stays small.
     let mut total = 0u64;
@@ -97,7 +117,9 @@ fn report_runs_and_its_tables_are_compares_numbers() {
     let metric = |sc: BuiltinScenario, kind: StrategyKind, plant: PlantKind| {
         results
             .iter()
-            .find(|r| r.plant == plant && r.strategy == kind && scenarios[r.scenario].name() == sc.name())
+            .find(|r| {
+                r.plant == plant && r.strategy == kind && scenarios[r.scenario].name() == sc.name()
+            })
             .map(|r| r.metrics)
             .expect("compare ran it")
     };

@@ -24,7 +24,7 @@ pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
         ),
         (
             "Oustaloup order".into(),
-            format!("N = {} sections per operator (`controllers::FOAIC_SECTIONS`)", experiment::FOAIC_SECTIONS),
+            format!("N = {} sections per operator (`{}`)", experiment::FOAIC_SECTIONS, item!(experiment::FOAIC_SECTIONS)),
             "FOMCON's default; `foaic::paper`; N = 9 in [Sensitivity](#sensitivity-to-the-unstated-choices)".into(),
         ),
         (
@@ -94,7 +94,7 @@ pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
         (
             "Start position".into(),
             "at rest at x(0) = x_r(0) = x̂_e(0) + f_r(0)/k̂_e(0) (`approach_distance = 0`)".into(),
-            "`host-sim/src/sim.rs`; 5 mm / 1 cm short in [Overshoots](#overshoots-and-mse-improvements)".into(),
+            format!("`{}`; 5 mm / 1 cm short in [Overshoots](#overshoots-and-mse-improvements)", item!(experiment::run)),
         ),
         (
             "Sensor model".into(),

@@ -43,12 +43,15 @@ pub(super) fn plan(jobs: &mut Vec<Job>) -> Result<()> {
 
 pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Eq. 25's sign\n\n");
-    md.push_str(
+    let _ = writeln!(
+        md,
         "Eq. 23 (from the Lyapunov derivation, eqs. 19–22) gives x̂_e' = +(f̂_e − f_e)/k̂_e · (η1 x \
          x̂_e + η2); eq. 25 prints the integral with a minus sign. The core implements both \
          (`foaic::estimator::EstimatorLaw::Eq23`, the default, and `Eq25Printed`); the scenario \
          TOML has no key for the law, so these runs build the core's AIC with `Eq25Printed` from \
-         `controllers::configs` and run it through `foaic_sim::sim::simulate`. AIC, f_r = 12 N:\n\n",
+         `{}` and run it through `{}`. AIC, f_r = 12 N:\n",
+        item!(experiment::configs),
+        item!(experiment::run_choice)
     );
     md.push_str("| scenario | plant | law | t s | f_e N | x̂_e mm | x_e mm | k̂_e N/m |\n|---|---|---|---|---|---|---|---|\n");
     for sc in EQ25_SCENARIOS {

@@ -26,6 +26,18 @@ pub use eq25::{EQ25_SCENARIOS, EQ25_TIMES, EQ25_VARIANT};
 pub use rolloff::ROLLOFF_SCAN;
 pub use sigma::{SIGMA_SCAN, SIGMA_SETTLED_MAX};
 
+/// The name of a simulator item, as the prose cites it (`foaic_sim::PATH`): the path is
+/// compiled, so renaming or removing the item fails the build instead of leaving a stale name in
+/// the document.
+macro_rules! item {
+    ($($path:ident)::+) => {{
+        #[allow(unused_imports)]
+        use crate::$($path)::+ as _;
+        concat!("foaic_sim", $("::", stringify!($path)),+)
+    }};
+}
+use item;
+
 use super::runs::{key, variant, Controller, Job, Runs};
 use super::{figure_name, COMMAND, FIGURE_DIR};
 use crate::compare::RunResult;

@@ -78,12 +78,16 @@ fn sensitivity_rows() -> Vec<(String, Controller, String)> {
 
 pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
     md.push_str("## Sensitivity to the unstated choices\n\n");
-    md.push_str(
+    let _ = writeln!(
+        md,
         "FOAIC, constant force; each cell is our value and, in brackets, its difference from the \
          paper's table (overshoot: the paper says \"almost none\"). One change at a time from the \
          built-in scenario. N = 9 runs the core's `Foaic::<9>` through the simulator's loop \
-         (`foaic_sim::sim::simulate` with `controllers::configs`): the scenario TOML has no key \
-         for N, `controllers::run` builds `Foaic<5>`.\n\n",
+         (`{}` with `FoaicSections::Nine`, from the same `{}`): the scenario TOML has no key \
+         for N, `{}` builds `Foaic<5>`.\n",
+        item!(experiment::run_choice),
+        item!(experiment::configs),
+        item!(experiment::run_strategy)
     );
     for sc in TABLE_SCENARIOS {
         let paper = paper_metrics(sc, StrategyKind::Foaic).unwrap_or([f64::NAN; 3]);
