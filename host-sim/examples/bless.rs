@@ -9,7 +9,7 @@ fn main() -> ExitCode {
         .nth(1)
         .map_or_else(foaic_sim::f64ref::fixture::fixtures_dir, PathBuf::from);
     let start = std::time::Instant::now();
-    match foaic_sim::f64ref::bless::bless(&dir) {
+    match foaic_sim::f64ref::adapter::bless::bless(&dir) {
         Ok(summary) => {
             print!("{summary}");
             println!(

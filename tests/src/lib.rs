@@ -7,8 +7,9 @@ use foaic::paper::{self, PaperSurface};
 use foaic::strategy::{Aic, Cic, Foaic, Vic};
 use foaic::{Sample, Strategy};
 use foaic_sim::experiment::BuiltinScenario;
+use foaic_sim::experiment::StrategyKind;
+use foaic_sim::f64ref::adapter::catalog;
 use foaic_sim::f64ref::fixture::{self, Row};
-use foaic_sim::f64ref::scenarios::{self, StrategyKind};
 use foaic_sim::f64ref::tolerance::{Regression, Tolerances};
 use foaic_sim::f64ref::{deviation, Deviation, IntegralRealization, ReferenceProblem};
 
@@ -77,7 +78,7 @@ pub fn run_ideal_at<S: Strategy>(strategy: &S, problem: &ReferenceProblem, rate:
 /// # Errors
 /// A scenario without a reference (not in the paper) or a configuration the core rejects.
 pub fn run_core(kind: StrategyKind, scenario: BuiltinScenario) -> Result<Sampled> {
-    let problem = scenarios::problem(scenario, kind, IntegralRealization::Split)?;
+    let problem = catalog::problem(scenario, kind, IntegralRealization::Split)?;
     let bad = |e: foaic::ConfigError| anyhow!("core rejects the paper configuration: {e}");
     Ok(match kind {
         StrategyKind::Cic => run_ideal(&Cic::new(&paper::cic()).map_err(bad)?, &problem),

@@ -5,7 +5,8 @@
 use anyhow::{anyhow, Result};
 use foaic::strategy::Foaic;
 use foaic_sim::experiment::BuiltinScenario;
-use foaic_sim::f64ref::scenarios::{self, StrategyKind};
+use foaic_sim::experiment::StrategyKind;
+use foaic_sim::f64ref::adapter::catalog;
 use foaic_sim::f64ref::IntegralRealization;
 use foaic_tests::{
     compare, foaic_unbounded, ideal_fixture, judged_runs, loose_regressions, run_core, run_ideal,
@@ -30,7 +31,7 @@ fn table(
     );
     for scenario in BuiltinScenario::paper() {
         for kind in kinds {
-            let problem = scenarios::problem(scenario, *kind, IntegralRealization::Split)?;
+            let problem = catalog::problem(scenario, *kind, IntegralRealization::Split)?;
             let rows = ideal_fixture(scenario.name(), variant(*kind))?;
             let run = runner(*kind, scenario)?;
             let c = compare(&run, &rows, &problem, f_tol.settle, f_tol.switch_skip)?;
@@ -72,8 +73,7 @@ fn foaic_law_without_binding_safety_bounds_matches_the_reference() -> Result<()>
     let failures = table("ideal-unbounded", &[StrategyKind::Foaic], |_, scenario| {
         let strategy = Foaic::<5>::new(&foaic_unbounded(scenario.surface()))
             .map_err(|e| anyhow!("core rejects the configuration: {e}"))?;
-        let problem =
-            scenarios::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
+        let problem = catalog::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
         Ok(run_ideal(&strategy, &problem))
     })?;
     assert!(
@@ -108,8 +108,7 @@ fn foaic_post_step_transient_is_discretization() -> Result<()> {
         BuiltinScenario::ForceStep,
     ] {
         let name = scenario.name();
-        let problem =
-            scenarios::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
+        let problem = catalog::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
         let rows = ideal_fixture(name, "foaic")?;
         let mut maxima = Vec::new();
         for rate in [5000_u32, 20000] {
@@ -145,18 +144,18 @@ fn reference_restates_the_core_s_unstated_choices() {
     // The reference restates (not imports) the choices the paper leaves open; they must agree
     // with the core's, or the comparison would measure a different design.
     assert_eq!(
-        scenarios::VIC_SIGMA as f32,
+        catalog::VIC_SIGMA as f32,
         foaic::paper::VIC_SIGMA,
         "VIC sigma"
     );
-    assert_eq!(scenarios::VIC_PERIOD as f32, foaic::paper::SAMPLE_PERIOD);
+    assert_eq!(catalog::VIC_PERIOD as f32, foaic::paper::SAMPLE_PERIOD);
     assert_eq!(
         foaic::paper::cic().impedance.k,
         0.0,
         "CIC runs with k = 0 in both"
     );
     assert_eq!(
-        scenarios::FOAIC_DERIVATIVE_ROLLOFF as f32,
+        catalog::FOAIC_DERIVATIVE_ROLLOFF as f32,
         foaic::paper::FOAIC_DERIVATIVE_ROLLOFF,
         "FOAIC derivative roll-off"
     );

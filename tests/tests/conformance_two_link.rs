@@ -6,9 +6,9 @@
 use anyhow::{anyhow, Result};
 use foaic_sim::experiment;
 use foaic_sim::experiment::BuiltinScenario;
+use foaic_sim::experiment::StrategyKind;
 use foaic_sim::f64ref::adapter::from_scenario;
 use foaic_sim::f64ref::fixture::{self, plant_path};
-use foaic_sim::f64ref::scenarios::StrategyKind;
 use foaic_sim::plant::PlantKind;
 use foaic_tests::{
     compare, loose_regressions, run_name, tolerances, violations, Sampled, DECIMATION,

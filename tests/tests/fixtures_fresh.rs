@@ -10,9 +10,9 @@
 
 use anyhow::{anyhow, Context, Result};
 use foaic_sim::experiment::{BuiltinScenario, StrategyKind};
-use foaic_sim::f64ref::bless;
+use foaic_sim::f64ref::adapter::bless;
+use foaic_sim::f64ref::adapter::two_link;
 use foaic_sim::f64ref::fixture::{self, Row};
-use foaic_sim::f64ref::two_link;
 use foaic_tests::DECIMATION;
 use std::path::{Path, PathBuf};
 

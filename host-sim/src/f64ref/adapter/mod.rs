@@ -1,18 +1,34 @@
-//! The adapter from the simulator's scenario type ([`crate::scenario::Scenario`], a TOML file
-//! or a built-in) to this module's own [`ReferenceProblem`], so any scenario the simulator runs
-//! can be given its continuous f64 reference on the ideal plant.
+//! The half of [`crate::f64ref`] that knows the simulator: it maps the simulator's scenarios
+//! to the independent reference's own [`ReferenceProblem`] and runs what needs the simulator.
+//!
+//! - [`from_scenario`] (here): any [`crate::scenario::Scenario`] (a TOML file or a built-in)
+//!   as a reference problem on the ideal plant.
+//! - [`catalog`]: the paper's Section 5 scenarios restated from the paper in the reference's
+//!   types, keyed by [`crate::experiment::BuiltinScenario`]; the fixtures are computed from it.
+//!   A test here checks that it and [`from_scenario`] of each built-in TOML give the same run,
+//!   so the TOML files and the catalog, written independently, agree.
+//! - [`two_link`]: the f64 reference controller on the simulator's two-link arm
+//!   ([`crate::plant`]), for the two-link fixtures. The arm is shared with the f32 runs, so
+//!   those fixtures check the controller, not the arm; the arm has its own energy test
+//!   (`host-sim/tests/plant.rs`).
+//! - [`bless`]: regenerates every fixture file.
 
 use anyhow::{bail, Result};
 use std::sync::Arc;
 
-use super::oustaloup::OustaloupBand;
-use super::problem::{
+pub mod bless;
+pub mod catalog;
+pub mod two_link;
+
+use crate::experiment::StrategyKind;
+use crate::f64ref::oustaloup::OustaloupBand;
+use crate::f64ref::problem::{
     Estimator, FopidGains, Impedance, IntegralRealization, Law, ReferenceProblem,
 };
-use super::scenarios::{StrategyKind, FOAIC_DERIVATIVE_ROLLOFF, VIC_SIGMA};
-use super::signal::Signal;
+use crate::f64ref::signal::Signal;
 use crate::scenario::{DerivativeInputChoice, IntegralChoice, Rolloff, Scenario};
 use crate::surface::Schedule;
+use catalog::{FOAIC_DERIVATIVE_ROLLOFF, VIC_SIGMA};
 
 /// `Schedule` → (switch times, values before/after each switch).
 fn pieces(schedule: &Schedule) -> (Vec<f64>, Vec<f64>) {
@@ -128,7 +144,7 @@ pub fn from_scenario(scenario: &Scenario, kind: StrategyKind) -> Result<Referenc
 mod tests {
     use super::*;
     use crate::experiment::BuiltinScenario;
-    use crate::f64ref::scenarios;
+    use crate::f64ref::adapter::catalog;
     use crate::f64ref::solve::{solve, SolverSettings};
 
     #[test]
@@ -141,7 +157,7 @@ mod tests {
             let scenario = builtin.load().map_err(|e| anyhow::anyhow!("{e}"))?;
             for kind in StrategyKind::ALL {
                 let mut adapted = from_scenario(&scenario, kind)?;
-                let own = scenarios::problem(builtin, kind, IntegralRealization::Split)?;
+                let own = catalog::problem(builtin, kind, IntegralRealization::Split)?;
                 adapted.x0 = None;
                 adapted.duration = 1.0;
                 let mut own = own;

@@ -7,14 +7,14 @@ use anyhow::{Context, Result};
 use std::fmt::Write as _;
 use std::path::Path;
 
-use super::deviation::deviation;
-use super::fixture;
-use super::gl_loop;
-use super::problem::IntegralRealization;
-use super::scenarios::{self, StrategyKind};
-use super::solve::{solve, SolverSettings, Trace};
+use super::catalog;
 use super::two_link;
-use crate::experiment::BuiltinScenario;
+use crate::experiment::{BuiltinScenario, StrategyKind};
+use crate::f64ref::deviation::deviation;
+use crate::f64ref::fixture;
+use crate::f64ref::gl_loop;
+use crate::f64ref::problem::IntegralRealization;
+use crate::f64ref::solve::{solve, SolverSettings, Trace};
 
 /// The strategy variants that get a fixture, with their file-name suffix. `foaic` uses the
 /// split integral `(1/s)·s^(1−λ)` (FOMCON's, and the core's default). [`reference()`] also
@@ -49,7 +49,7 @@ pub fn reference(scenario: BuiltinScenario, variant: &str) -> Result<Trace> {
         .iter()
         .find(|(n, _, _)| *n == variant)
         .with_context(|| format!("unknown strategy variant `{variant}`"))?;
-    let problem = scenarios::problem(scenario, *kind, *integral)?;
+    let problem = catalog::problem(scenario, *kind, *integral)?;
     solve(&problem, SolverSettings::default())
         .with_context(|| format!("solving {}.{variant}", scenario.name()))
 }
@@ -77,7 +77,7 @@ pub const GL_STEPS: [f64; 2] = [2e-4, 1e-4];
 /// # Errors
 /// A solver failure.
 pub fn oustaloup_cost(scenario: BuiltinScenario) -> Result<OustaloupCost> {
-    let problem = scenarios::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
+    let problem = catalog::problem(scenario, StrategyKind::Foaic, IntegralRealization::Split)?;
     let oustaloup = solve(&problem, SolverSettings::default())?;
     let [h1, h2] = GL_STEPS;
     let coarse = gl_loop::run(&problem, h1, (1e-3 / h1).round() as usize)?;

@@ -7,15 +7,13 @@ use anyhow::{bail, Result};
 use foaic::paper::PaperSurface;
 use std::sync::Arc;
 
-use super::oustaloup::OustaloupBand;
-use super::problem::{
+use crate::f64ref::oustaloup::OustaloupBand;
+use crate::f64ref::problem::{
     Estimator, FopidGains, Impedance, IntegralRealization, Law, ReferenceProblem,
 };
-use super::signal::Signal;
+use crate::f64ref::signal::Signal;
 
-/// The four strategies compared in the paper: the simulator's own enum (one list of strategies
-/// and names for the simulator, the references and the fixtures).
-pub use crate::experiment::StrategyKind;
+use crate::experiment::StrategyKind;
 
 /// Common impedance of Section 5.2.2: `m = 0.15`, `b = 300`, `k = 80`.
 pub const IMPEDANCE: Impedance = Impedance {
@@ -187,4 +185,46 @@ pub fn problem(
         duration,
         x0: None,
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::f64ref::solve::{solve, SolverSettings};
+
+    #[test]
+    fn tolerance_is_converged() -> Result<()> {
+        // The solver's fixture tolerance (rtol 1e-10) against two decades tighter, on a moving
+        // surface with a contact event, for the plain and the fractional law (here rather than
+        // in `solve`, which knows no scenario).
+        for kind in [StrategyKind::Aic, StrategyKind::Foaic] {
+            let mut p = problem(
+                BuiltinScenario::SineConstant,
+                kind,
+                IntegralRealization::Split,
+            )?;
+            p.duration = 1.0;
+            let a = solve(&p, SolverSettings::default())?;
+            let tight = SolverSettings {
+                rtol: 1e-12,
+                atol: 1e-14,
+                ..SolverSettings::default()
+            };
+            let b = solve(&p, tight)?;
+            let worst = a
+                .f_e()
+                .iter()
+                .zip(b.f_e())
+                .map(|(x, y)| (x - y).abs())
+                .fold(0.0, f64::max);
+            println!(
+                "{}: max |f_e(1e-10) - f_e(1e-12)| = {worst:.2e} N",
+                kind.name()
+            );
+            // 1e-7 N is 1e-6 of the tightest tolerance of tolerances.toml (60 mN).
+            assert!(worst < 1e-7, "{}: {worst:e} N", kind.name());
+            assert_eq!(a.contact_events.len(), 1);
+        }
+        Ok(())
+    }
 }

@@ -3,10 +3,10 @@
 
 use anyhow::{anyhow, Result};
 
-use super::adapter::from_scenario;
-use super::controller::SampledReference;
-use super::fixture::Row;
-use super::scenarios::StrategyKind;
+use super::from_scenario;
+use crate::experiment::StrategyKind;
+use crate::f64ref::controller::SampledReference;
+use crate::f64ref::fixture::Row;
 use crate::plant::{Plant, PlantKind};
 use crate::scenario::Scenario;
 
