@@ -52,8 +52,8 @@
 //! with the same error returns the last output.
 
 use crate::error::{finite_f32, non_negative_f32, ordered_f32, positive_f32, ConfigError};
-use crate::fractional::oustaloup::{input_limit, Band, Oustaloup, OustaloupForm, OustaloupState};
-use crate::fractional::section::{Form, Section, SectionState};
+use crate::fractional::oustaloup::{chain_limit, Band, Oustaloup, OustaloupForm, OustaloupState};
+use crate::fractional::section::Section;
 use crate::fractional::{
     FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralState,
     IntegralRealization, OustaloupCoefficients, OustaloupConfig, SectionCoefficients,
@@ -162,8 +162,8 @@ pub struct Fopid<const S: usize> {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "[crate::fractional::SectionCoefficients; S]: serde::Serialize",
-        deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
+        serialize = "[crate::fractional::BranchCoefficients; S]: serde::Serialize",
+        deserialize = "[crate::fractional::BranchCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
 pub struct FopidCoefficients<const S: usize> {
@@ -192,7 +192,7 @@ pub struct FopidState<const S: usize> {
     integral: FractionalIntegralState<S>,
     derivative: OustaloupState<S>,
     /// Roll-off section state.
-    rolloff: SectionState,
+    rolloff: f32,
     /// Retuning offset of the literal integral, N.
     offset: f32,
     last_error: f32,
@@ -222,7 +222,7 @@ impl<const S: usize> FopidState<S> {
 /// The input limit of the derivative chain, Oustaloup of s^μ then the roll-off (in f32, the
 /// same in [`Fopid::new`] and [`Fopid::from_coefficients`]); 0 if its bound overflows.
 fn error_limit<const S: usize>(derivative: &Oustaloup<S>, rolloff: Option<&Section>) -> f32 {
-    input_limit(derivative.sections().iter().chain(rolloff).copied())
+    chain_limit(derivative.unit_bounds(), rolloff.copied())
 }
 
 impl<const S: usize> Fopid<S> {
@@ -297,7 +297,7 @@ impl<const S: usize> Fopid<S> {
         }
         let rolloff = match &c.rolloff {
             None => None,
-            Some(r) => Some(Section::from_coefficients(Form::LowPass, r, "rolloff")?),
+            Some(r) => Some(Section::from_coefficients(r, "rolloff")?),
         };
         let (lo, hi) = ordered_f32(c.output_limits.0, c.output_limits.1, "output_limits")?;
         let offset_decay = non_negative_f32(c.offset_decay, "offset_decay")
@@ -431,7 +431,7 @@ impl<const S: usize> Fopid<S> {
             * match &self.rolloff {
                 // Always in the low-pass form (its zero is at z = −1, d_z = 2); bounded by
                 // the error limit, like the derivative.
-                Some(sec) => sec.step_lowpass(&mut state.rolloff, raw_d),
+                Some(sec) => sec.step(&mut state.rolloff, raw_d),
                 None => raw_d,
             };
         // Room the limits leave for the integral term, given this sample's P and D.
@@ -545,14 +545,11 @@ impl<const S: usize> Fopid<S> {
         if new.rolloff != self.rolloff || new.derivative != self.derivative {
             let dc = new.derivative.dc_gain() * f64::from(d_in);
             state.rolloff = match &new.rolloff {
-                Some(sec) => {
-                    let x = sec.equilibrium(dc).1;
-                    [x[0] as f32, x[1] as f32]
-                }
-                None => [0.0; 2],
+                Some(sec) => sec.equilibrium(dc).1 as f32,
+                None => 0.0,
             };
-            if !state.rolloff.iter().all(|x| x.is_finite()) {
-                state.rolloff = [0.0; 2];
+            if !state.rolloff.is_finite() {
+                state.rolloff = 0.0;
             }
         }
         // Dry run of the new controller on the last error, then absorb the difference.

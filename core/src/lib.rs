@@ -45,9 +45,9 @@ pub mod strategy;
 pub use error::ConfigError;
 pub use fopid::{Fopid, FopidCoefficients, FopidConfig, FopidOutput, FopidState};
 pub use fractional::{
-    FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralConfig,
-    FractionalIntegralState, GrunwaldLetnikov, GrunwaldState, IntegralRealization, Oustaloup,
-    OustaloupCoefficients, OustaloupConfig, OustaloupForm, OustaloupState, OustaloupStateF64,
-    SectionCoefficients,
+    BranchCoefficients, FractionalIntegral, FractionalIntegralCoefficients,
+    FractionalIntegralConfig, FractionalIntegralState, GrunwaldLetnikov, GrunwaldState,
+    IntegralRealization, Oustaloup, OustaloupCoefficients, OustaloupConfig, OustaloupForm,
+    OustaloupState, OustaloupStateF64, SectionCoefficients,
 };
 pub use strategy::{Command, Rejection, Sample, Status, Strategy};

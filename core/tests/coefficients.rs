@@ -71,18 +71,23 @@ fn rejected(edit: impl Fn(&mut FoaicCoefficients<5>)) -> Option<ConfigError> {
 #[test]
 fn bad_coefficients_are_rejected_naming_the_field() {
     assert_eq!(rejected(|_| ()), None);
-    // An unstable section (pole at z = 1 or outside the unit circle) and a non-finite one.
+    // An unstable branch (pole at z = 1 or outside the unit circle), a non-finite weight and
+    // a non-finite direct term.
     assert_eq!(
-        rejected(|c| c.fopid.derivative.sections[2].pole_distance = 0.0),
-        Some(ConfigError::OutOfRange("sections"))
+        rejected(|c| c.fopid.derivative.branches[2].pole_distance = 0.0),
+        Some(ConfigError::OutOfRange("branches"))
     );
     assert_eq!(
-        rejected(|c| c.fopid.integral.filter.sections[0].pole_distance = 2.0),
-        Some(ConfigError::OutOfRange("sections"))
+        rejected(|c| c.fopid.integral.filter.branches[0].pole_distance = 2.0),
+        Some(ConfigError::OutOfRange("branches"))
     );
     assert_eq!(
-        rejected(|c| c.fopid.derivative.sections[4].a = f32::NAN),
-        Some(ConfigError::NonFinite("sections"))
+        rejected(|c| c.fopid.derivative.branches[4].weight = f32::NAN),
+        Some(ConfigError::NonFinite("branches"))
+    );
+    assert_eq!(
+        rejected(|c| c.fopid.derivative.direct = f32::INFINITY),
+        Some(ConfigError::NonFinite("direct"))
     );
     assert_eq!(
         rejected(|c| c.fopid.derivative.identity = true),

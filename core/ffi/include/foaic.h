@@ -261,145 +261,145 @@
 #define FOAIC_VIC_GUARDED_CARTESIAN3_STATE_ALIGN 4
 
 // Size of [`FoaicFoaic`] in bytes.
-#define FOAIC_FOAIC_SIZE 320
+#define FOAIC_FOAIC_SIZE 248
 
 // Size of [`FoaicFoaic`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_WORDS 80
+#define FOAIC_FOAIC_WORDS 62
 
 // Alignment of [`FoaicFoaic`] in bytes.
 #define FOAIC_FOAIC_ALIGN 4
 
 // Size of [`FoaicFoaicState`] in bytes.
-#define FOAIC_FOAIC_STATE_SIZE 152
+#define FOAIC_FOAIC_STATE_SIZE 156
 
 // Size of [`FoaicFoaicState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_STATE_WORDS 38
+#define FOAIC_FOAIC_STATE_WORDS 39
 
 // Alignment of [`FoaicFoaicState`] in bytes.
 #define FOAIC_FOAIC_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicGuarded`] in bytes.
-#define FOAIC_FOAIC_GUARDED_SIZE 520
+#define FOAIC_FOAIC_GUARDED_SIZE 448
 
 // Size of [`FoaicFoaicGuarded`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_GUARDED_WORDS 130
+#define FOAIC_FOAIC_GUARDED_WORDS 112
 
 // Alignment of [`FoaicFoaicGuarded`] in bytes.
 #define FOAIC_FOAIC_GUARDED_ALIGN 4
 
 // Size of [`FoaicFoaicGuardedState`] in bytes.
-#define FOAIC_FOAIC_GUARDED_STATE_SIZE 260
+#define FOAIC_FOAIC_GUARDED_STATE_SIZE 264
 
 // Size of [`FoaicFoaicGuardedState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_GUARDED_STATE_WORDS 65
+#define FOAIC_FOAIC_GUARDED_STATE_WORDS 66
 
 // Alignment of [`FoaicFoaicGuardedState`] in bytes.
 #define FOAIC_FOAIC_GUARDED_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicCartesian3`] in bytes.
-#define FOAIC_FOAIC_CARTESIAN3_SIZE 964
+#define FOAIC_FOAIC_CARTESIAN3_SIZE 748
 
 // Size of [`FoaicFoaicCartesian3`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_CARTESIAN3_WORDS 241
+#define FOAIC_FOAIC_CARTESIAN3_WORDS 187
 
 // Alignment of [`FoaicFoaicCartesian3`] in bytes.
 #define FOAIC_FOAIC_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicCartesian3State`] in bytes.
-#define FOAIC_FOAIC_CARTESIAN3_STATE_SIZE 460
+#define FOAIC_FOAIC_CARTESIAN3_STATE_SIZE 472
 
 // Size of [`FoaicFoaicCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_CARTESIAN3_STATE_WORDS 115
+#define FOAIC_FOAIC_CARTESIAN3_STATE_WORDS 118
 
 // Alignment of [`FoaicFoaicCartesian3State`] in bytes.
 #define FOAIC_FOAIC_CARTESIAN3_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicGuardedCartesian3`] in bytes.
-#define FOAIC_FOAIC_GUARDED_CARTESIAN3_SIZE 1552
+#define FOAIC_FOAIC_GUARDED_CARTESIAN3_SIZE 1336
 
 // Size of [`FoaicFoaicGuardedCartesian3`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_GUARDED_CARTESIAN3_WORDS 388
+#define FOAIC_FOAIC_GUARDED_CARTESIAN3_WORDS 334
 
 // Alignment of [`FoaicFoaicGuardedCartesian3`] in bytes.
 #define FOAIC_FOAIC_GUARDED_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicGuardedCartesian3State`] in bytes.
-#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE 772
+#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE 784
 
 // Size of [`FoaicFoaicGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS 193
+#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS 196
 
 // Alignment of [`FoaicFoaicGuardedCartesian3State`] in bytes.
 #define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicMeas`] in bytes.
-#define FOAIC_FOAIC_MEAS_SIZE 320
+#define FOAIC_FOAIC_MEAS_SIZE 248
 
 // Size of [`FoaicFoaicMeas`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_WORDS 80
+#define FOAIC_FOAIC_MEAS_WORDS 62
 
 // Alignment of [`FoaicFoaicMeas`] in bytes.
 #define FOAIC_FOAIC_MEAS_ALIGN 4
 
 // Size of [`FoaicFoaicMeasState`] in bytes.
-#define FOAIC_FOAIC_MEAS_STATE_SIZE 152
+#define FOAIC_FOAIC_MEAS_STATE_SIZE 156
 
 // Size of [`FoaicFoaicMeasState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_STATE_WORDS 38
+#define FOAIC_FOAIC_MEAS_STATE_WORDS 39
 
 // Alignment of [`FoaicFoaicMeasState`] in bytes.
 #define FOAIC_FOAIC_MEAS_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicMeasGuarded`] in bytes.
-#define FOAIC_FOAIC_MEAS_GUARDED_SIZE 520
+#define FOAIC_FOAIC_MEAS_GUARDED_SIZE 448
 
 // Size of [`FoaicFoaicMeasGuarded`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_GUARDED_WORDS 130
+#define FOAIC_FOAIC_MEAS_GUARDED_WORDS 112
 
 // Alignment of [`FoaicFoaicMeasGuarded`] in bytes.
 #define FOAIC_FOAIC_MEAS_GUARDED_ALIGN 4
 
 // Size of [`FoaicFoaicMeasGuardedState`] in bytes.
-#define FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE 260
+#define FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE 264
 
 // Size of [`FoaicFoaicMeasGuardedState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS 65
+#define FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS 66
 
 // Alignment of [`FoaicFoaicMeasGuardedState`] in bytes.
 #define FOAIC_FOAIC_MEAS_GUARDED_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicMeasCartesian3`] in bytes.
-#define FOAIC_FOAIC_MEAS_CARTESIAN3_SIZE 964
+#define FOAIC_FOAIC_MEAS_CARTESIAN3_SIZE 748
 
 // Size of [`FoaicFoaicMeasCartesian3`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_CARTESIAN3_WORDS 241
+#define FOAIC_FOAIC_MEAS_CARTESIAN3_WORDS 187
 
 // Alignment of [`FoaicFoaicMeasCartesian3`] in bytes.
 #define FOAIC_FOAIC_MEAS_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicMeasCartesian3State`] in bytes.
-#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE 460
+#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE 472
 
 // Size of [`FoaicFoaicMeasCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS 115
+#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS 118
 
 // Alignment of [`FoaicFoaicMeasCartesian3State`] in bytes.
 #define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_ALIGN 4
 
 // Size of [`FoaicFoaicMeasGuardedCartesian3`] in bytes.
-#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_SIZE 1552
+#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_SIZE 1336
 
 // Size of [`FoaicFoaicMeasGuardedCartesian3`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_WORDS 388
+#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_WORDS 334
 
 // Alignment of [`FoaicFoaicMeasGuardedCartesian3`] in bytes.
 #define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
-#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE 772
+#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE 784
 
 // Size of [`FoaicFoaicMeasGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS 193
+#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS 196
 
 // Alignment of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
 #define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_ALIGN 4
@@ -976,28 +976,29 @@ typedef struct FoaicEstimatorCoefficients {
   FoaicEstimatorLaw law;
 } FoaicEstimatorCoefficients;
 
-// One first-order section (`foaic::SectionCoefficients`): low-pass form
-// `y = a (u + s)`, `s ← s − d_p s + b u`, or high-pass form `s ← s − d_p s + (u − u_prev)`,
-// `y = a u + b s`, as its operator's `differentiating` flag says.
-typedef struct FoaicSectionCoefficients {
-  // `g` (low-pass form) or `c_0` (high-pass form), in the operator's gain unit.
-  float a;
-  // `e = d_z − d_p` (low-pass form) or `c_1` (high-pass form).
-  float b;
-  // Pole distance `d_p = 1 − p`, in (0, 2).
+// One branch of an Oustaloup operator's parallel form (`foaic::BranchCoefficients`).
+typedef struct FoaicBranchCoefficients {
+  // `c_k` (high-pass form) or `e_k` (low-pass form), in the operator's gain unit.
+  float weight;
+  // Pole distance `d_k = 1 − p_k`, in (0, 2).
   float pole_distance;
-} FoaicSectionCoefficients;
+} FoaicBranchCoefficients;
 
-// An Oustaloup cascade of `s^α` (eq. 32–33; `foaic::OustaloupCoefficients<5>`).
+// An Oustaloup operator of `s^α` in parallel form (eq. 32–33;
+// `foaic::OustaloupCoefficients<5>`): high-pass form `s_k ← s_k − d_k s_k + (u − u_prev)`,
+// `y = direct·u + Σ c_k s_k`, or low-pass form `y = direct·u + Σ s_k`,
+// `s_k ← s_k − d_k s_k + e_k u`, as `differentiating` says.
 typedef struct FoaicOustaloupCoefficients {
-  // 1: every section in the high-pass (α > 0) form; 0: the low-pass (α ≤ 0) form.
+  // 1: the high-pass (α > 0) form; 0: the low-pass (α ≤ 0) form.
   uint8_t differentiating;
-  // 1: α = 0, every section an exact pass-through; 0 otherwise.
+  // 1: α = 0 (direct term 1, every weight 0); 0 otherwise.
   uint8_t identity;
   // Sample period T, s (> 0).
   float sample_period;
-  // The sections in cascade order.
-  struct FoaicSectionCoefficients sections[FOAIC_SECTIONS];
+  // The direct term (`ω_b^α` in the high-pass form), gain unit.
+  float direct;
+  // The branches.
+  struct FoaicBranchCoefficients branches[FOAIC_SECTIONS];
 } FoaicOustaloupCoefficients;
 
 // The fractional integral `D^−λ` (`foaic::FractionalIntegralCoefficients<5>`).
@@ -1009,6 +1010,17 @@ typedef struct FoaicIntegralCoefficients {
   // T/2, s: half the filter's sample period.
   float half_period;
 } FoaicIntegralCoefficients;
+
+// One first-order low-pass section (`foaic::SectionCoefficients`, the derivative roll-off):
+// `y = a (u + s)`, `s ← s − d_p s + b u`.
+typedef struct FoaicSectionCoefficients {
+  // `g`, the high-frequency gain.
+  float a;
+  // `e = d_z − d_p`.
+  float b;
+  // Pole distance `d_p = 1 − p`, in (0, 2).
+  float pole_distance;
+} FoaicSectionCoefficients;
 
 // The fractional-order PID (`foaic::FopidCoefficients<5>`).
 typedef struct FoaicFopidCoefficients {

@@ -14,39 +14,54 @@ use foaic::estimator::EstimatorCoefficients;
 use foaic::impedance::ImpedanceCoefficients;
 use foaic::strategy::FoaicCoefficients;
 use foaic::{
-    FopidCoefficients, FractionalIntegralCoefficients, OustaloupCoefficients, SectionCoefficients,
+    BranchCoefficients, FopidCoefficients, FractionalIntegralCoefficients, OustaloupCoefficients,
+    SectionCoefficients,
 };
 
 /// Oustaloup sections per fractional operator of every FOAIC of the C API (the paper's N = 5,
 /// eq. 32).
 pub const FOAIC_SECTIONS: usize = 5;
 
-/// One first-order section (`foaic::SectionCoefficients`): low-pass form
-/// `y = a (u + s)`, `s ← s − d_p s + b u`, or high-pass form `s ← s − d_p s + (u − u_prev)`,
-/// `y = a u + b s`, as its operator's `differentiating` flag says.
+/// One first-order low-pass section (`foaic::SectionCoefficients`, the derivative roll-off):
+/// `y = a (u + s)`, `s ← s − d_p s + b u`.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FoaicSectionCoefficients {
-    /// `g` (low-pass form) or `c_0` (high-pass form), in the operator's gain unit.
+    /// `g`, the high-frequency gain.
     pub a: f32,
-    /// `e = d_z − d_p` (low-pass form) or `c_1` (high-pass form).
+    /// `e = d_z − d_p`.
     pub b: f32,
     /// Pole distance `d_p = 1 − p`, in (0, 2).
     pub pole_distance: f32,
 }
 
-/// An Oustaloup cascade of `s^α` (eq. 32–33; `foaic::OustaloupCoefficients<5>`).
+/// One branch of an Oustaloup operator's parallel form (`foaic::BranchCoefficients`).
+#[repr(C)]
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FoaicBranchCoefficients {
+    /// `c_k` (high-pass form) or `e_k` (low-pass form), in the operator's gain unit.
+    pub weight: f32,
+    /// Pole distance `d_k = 1 − p_k`, in (0, 2).
+    pub pole_distance: f32,
+}
+
+/// An Oustaloup operator of `s^α` in parallel form (eq. 32–33;
+/// `foaic::OustaloupCoefficients<5>`): high-pass form `s_k ← s_k − d_k s_k + (u − u_prev)`,
+/// `y = direct·u + Σ c_k s_k`, or low-pass form `y = direct·u + Σ s_k`,
+/// `s_k ← s_k − d_k s_k + e_k u`, as `differentiating` says.
 #[repr(C)]
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FoaicOustaloupCoefficients {
-    /// 1: every section in the high-pass (α > 0) form; 0: the low-pass (α ≤ 0) form.
+    /// 1: the high-pass (α > 0) form; 0: the low-pass (α ≤ 0) form.
     pub differentiating: u8,
-    /// 1: α = 0, every section an exact pass-through; 0 otherwise.
+    /// 1: α = 0 (direct term 1, every weight 0); 0 otherwise.
     pub identity: u8,
     /// Sample period T, s (> 0).
     pub sample_period: f32,
-    /// The sections in cascade order.
-    pub sections: [FoaicSectionCoefficients; FOAIC_SECTIONS],
+    /// The direct term (`ω_b^α` in the high-pass form), gain unit.
+    pub direct: f32,
+    /// The branches.
+    pub branches: [FoaicBranchCoefficients; FOAIC_SECTIONS],
 }
 
 /// The fractional integral `D^−λ` (`foaic::FractionalIntegralCoefficients<5>`).
@@ -159,7 +174,11 @@ fn oustaloup_from(
 ) -> Result<OustaloupCoefficients<FOAIC_SECTIONS>, FoaicError> {
     Ok(OustaloupCoefficients {
         differentiating: flag(c.differentiating, "differentiating")?,
-        sections: c.sections.map(|s| section_from(&s)),
+        direct: c.direct,
+        branches: c.branches.map(|b| BranchCoefficients {
+            weight: b.weight,
+            pole_distance: b.pole_distance,
+        }),
         identity: flag(c.identity, "identity")?,
         sample_period: c.sample_period,
     })
@@ -170,7 +189,11 @@ fn oustaloup_to(c: &OustaloupCoefficients<FOAIC_SECTIONS>) -> FoaicOustaloupCoef
         differentiating: u8::from(c.differentiating),
         identity: u8::from(c.identity),
         sample_period: c.sample_period,
-        sections: c.sections.map(|s| section_to(&s)),
+        direct: c.direct,
+        branches: c.branches.map(|b| FoaicBranchCoefficients {
+            weight: b.weight,
+            pole_distance: b.pole_distance,
+        }),
     }
 }
 

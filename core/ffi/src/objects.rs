@@ -524,9 +524,9 @@ const _: () = assert!(layout_matches::<FoaicVicGuardedCartesian3State>(
 ));
 
 /// Size of [`FoaicFoaic`] in bytes.
-pub const FOAIC_FOAIC_SIZE: usize = 320;
+pub const FOAIC_FOAIC_SIZE: usize = 248;
 /// Size of [`FoaicFoaic`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_WORDS: usize = 80;
+pub const FOAIC_FOAIC_WORDS: usize = 62;
 /// Alignment of [`FoaicFoaic`] in bytes.
 pub const FOAIC_FOAIC_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5, the paper's controller (Section 4, eq. 37). Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -545,9 +545,9 @@ const _: () = assert!(layout_matches::<FoaicFoaic>(
 ));
 
 /// Size of [`FoaicFoaicState`] in bytes.
-pub const FOAIC_FOAIC_STATE_SIZE: usize = 152;
+pub const FOAIC_FOAIC_STATE_SIZE: usize = 156;
 /// Size of [`FoaicFoaicState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_STATE_WORDS: usize = 38;
+pub const FOAIC_FOAIC_STATE_WORDS: usize = 39;
 /// Alignment of [`FoaicFoaicState`] in bytes.
 pub const FOAIC_FOAIC_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaic`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -566,9 +566,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicState>(
 ));
 
 /// Size of [`FoaicFoaicGuarded`] in bytes.
-pub const FOAIC_FOAIC_GUARDED_SIZE: usize = 520;
+pub const FOAIC_FOAIC_GUARDED_SIZE: usize = 448;
 /// Size of [`FoaicFoaicGuarded`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_GUARDED_WORDS: usize = 130;
+pub const FOAIC_FOAIC_GUARDED_WORDS: usize = 112;
 /// Alignment of [`FoaicFoaicGuarded`] in bytes.
 pub const FOAIC_FOAIC_GUARDED_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5, the paper's controller (Section 4, eq. 37) behind the input guard. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -587,9 +587,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicGuarded>(
 ));
 
 /// Size of [`FoaicFoaicGuardedState`] in bytes.
-pub const FOAIC_FOAIC_GUARDED_STATE_SIZE: usize = 260;
+pub const FOAIC_FOAIC_GUARDED_STATE_SIZE: usize = 264;
 /// Size of [`FoaicFoaicGuardedState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_GUARDED_STATE_WORDS: usize = 65;
+pub const FOAIC_FOAIC_GUARDED_STATE_WORDS: usize = 66;
 /// Alignment of [`FoaicFoaicGuardedState`] in bytes.
 pub const FOAIC_FOAIC_GUARDED_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicGuarded`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -608,9 +608,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicGuardedState>(
 ));
 
 /// Size of [`FoaicFoaicCartesian3`] in bytes.
-pub const FOAIC_FOAIC_CARTESIAN3_SIZE: usize = 964;
+pub const FOAIC_FOAIC_CARTESIAN3_SIZE: usize = 748;
 /// Size of [`FoaicFoaicCartesian3`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_CARTESIAN3_WORDS: usize = 241;
+pub const FOAIC_FOAIC_CARTESIAN3_WORDS: usize = 187;
 /// Alignment of [`FoaicFoaicCartesian3`] in bytes.
 pub const FOAIC_FOAIC_CARTESIAN3_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5, the paper's controller (Section 4, eq. 37), three decoupled Cartesian axes (eq. 2 diagonal). Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -629,9 +629,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_CARTESIAN3_STATE_SIZE: usize = 460;
+pub const FOAIC_FOAIC_CARTESIAN3_STATE_SIZE: usize = 472;
 /// Size of [`FoaicFoaicCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_CARTESIAN3_STATE_WORDS: usize = 115;
+pub const FOAIC_FOAIC_CARTESIAN3_STATE_WORDS: usize = 118;
 /// Alignment of [`FoaicFoaicCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -650,9 +650,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicCartesian3State>(
 ));
 
 /// Size of [`FoaicFoaicGuardedCartesian3`] in bytes.
-pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_SIZE: usize = 1552;
+pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_SIZE: usize = 1336;
 /// Size of [`FoaicFoaicGuardedCartesian3`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_WORDS: usize = 388;
+pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_WORDS: usize = 334;
 /// Alignment of [`FoaicFoaicGuardedCartesian3`] in bytes.
 pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5, the paper's controller (Section 4, eq. 37) behind the input guard, three decoupled Cartesian axes (eq. 2 diagonal). Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -671,9 +671,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicGuardedCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicGuardedCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE: usize = 772;
+pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE: usize = 784;
 /// Size of [`FoaicFoaicGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS: usize = 193;
+pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS: usize = 196;
 /// Alignment of [`FoaicFoaicGuardedCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicGuardedCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -692,9 +692,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicGuardedCartesian3State>(
 ));
 
 /// Size of [`FoaicFoaicMeas`] in bytes.
-pub const FOAIC_FOAIC_MEAS_SIZE: usize = 320;
+pub const FOAIC_FOAIC_MEAS_SIZE: usize = 248;
 /// Size of [`FoaicFoaicMeas`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_WORDS: usize = 80;
+pub const FOAIC_FOAIC_MEAS_WORDS: usize = 62;
 /// Alignment of [`FoaicFoaicMeas`] in bytes.
 pub const FOAIC_FOAIC_MEAS_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5 and the derivative on the measured force (not in the paper). Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -713,9 +713,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeas>(
 ));
 
 /// Size of [`FoaicFoaicMeasState`] in bytes.
-pub const FOAIC_FOAIC_MEAS_STATE_SIZE: usize = 152;
+pub const FOAIC_FOAIC_MEAS_STATE_SIZE: usize = 156;
 /// Size of [`FoaicFoaicMeasState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_STATE_WORDS: usize = 38;
+pub const FOAIC_FOAIC_MEAS_STATE_WORDS: usize = 39;
 /// Alignment of [`FoaicFoaicMeasState`] in bytes.
 pub const FOAIC_FOAIC_MEAS_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeas`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -734,9 +734,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasState>(
 ));
 
 /// Size of [`FoaicFoaicMeasGuarded`] in bytes.
-pub const FOAIC_FOAIC_MEAS_GUARDED_SIZE: usize = 520;
+pub const FOAIC_FOAIC_MEAS_GUARDED_SIZE: usize = 448;
 /// Size of [`FoaicFoaicMeasGuarded`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_GUARDED_WORDS: usize = 130;
+pub const FOAIC_FOAIC_MEAS_GUARDED_WORDS: usize = 112;
 /// Alignment of [`FoaicFoaicMeasGuarded`] in bytes.
 pub const FOAIC_FOAIC_MEAS_GUARDED_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5 and the derivative on the measured force (not in the paper) behind the input guard. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -755,9 +755,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasGuarded>(
 ));
 
 /// Size of [`FoaicFoaicMeasGuardedState`] in bytes.
-pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE: usize = 260;
+pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE: usize = 264;
 /// Size of [`FoaicFoaicMeasGuardedState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS: usize = 65;
+pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS: usize = 66;
 /// Alignment of [`FoaicFoaicMeasGuardedState`] in bytes.
 pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeasGuarded`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -776,9 +776,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasGuardedState>(
 ));
 
 /// Size of [`FoaicFoaicMeasCartesian3`] in bytes.
-pub const FOAIC_FOAIC_MEAS_CARTESIAN3_SIZE: usize = 964;
+pub const FOAIC_FOAIC_MEAS_CARTESIAN3_SIZE: usize = 748;
 /// Size of [`FoaicFoaicMeasCartesian3`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_CARTESIAN3_WORDS: usize = 241;
+pub const FOAIC_FOAIC_MEAS_CARTESIAN3_WORDS: usize = 187;
 /// Alignment of [`FoaicFoaicMeasCartesian3`] in bytes.
 pub const FOAIC_FOAIC_MEAS_CARTESIAN3_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5 and the derivative on the measured force (not in the paper), three decoupled Cartesian axes (eq. 2 diagonal). Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -797,9 +797,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicMeasCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE: usize = 460;
+pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE: usize = 472;
 /// Size of [`FoaicFoaicMeasCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS: usize = 115;
+pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS: usize = 118;
 /// Alignment of [`FoaicFoaicMeasCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeasCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -818,9 +818,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasCartesian3State>(
 ));
 
 /// Size of [`FoaicFoaicMeasGuardedCartesian3`] in bytes.
-pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_SIZE: usize = 1552;
+pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_SIZE: usize = 1336;
 /// Size of [`FoaicFoaicMeasGuardedCartesian3`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_WORDS: usize = 388;
+pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_WORDS: usize = 334;
 /// Alignment of [`FoaicFoaicMeasGuardedCartesian3`] in bytes.
 pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_ALIGN: usize = 4;
 /// Controller: FOAIC with N = 5 and the derivative on the measured force (not in the paper) behind the input guard, three decoupled Cartesian axes (eq. 2 diagonal). Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -839,9 +839,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasGuardedCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE: usize = 772;
+pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE: usize = 784;
 /// Size of [`FoaicFoaicMeasGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS: usize = 193;
+pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS: usize = 196;
 /// Alignment of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeasGuardedCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its

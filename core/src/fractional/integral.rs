@@ -80,8 +80,8 @@ pub struct FractionalIntegral<const S: usize> {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "[crate::fractional::SectionCoefficients; S]: serde::Serialize",
-        deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
+        serialize = "[crate::fractional::BranchCoefficients; S]: serde::Serialize",
+        deserialize = "[crate::fractional::BranchCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
 pub struct FractionalIntegralCoefficients<const S: usize> {
@@ -116,9 +116,13 @@ impl<const S: usize> FractionalIntegralState<S> {
     /// the accumulator is kept. A non-finite result leaves the state unchanged.
     pub(crate) fn scale_filter(&mut self, k: f32) {
         let mut scaled = *self;
-        scaled.filter.x.iter_mut().flatten().for_each(|x| *x *= k);
+        scaled.filter.x.iter_mut().for_each(|x| *x *= k);
+        scaled.filter.prev *= k;
         scaled.prev *= k;
-        if scaled.filter.x.iter().flatten().all(|x| x.is_finite()) && scaled.prev.is_finite() {
+        if scaled.filter.x.iter().all(|x| x.is_finite())
+            && scaled.filter.prev.is_finite()
+            && scaled.prev.is_finite()
+        {
             *self = scaled;
         }
     }
@@ -283,14 +287,14 @@ impl<const S: usize> FractionalIntegral<S> {
                     .filter
                     .x
                     .iter_mut()
-                    .flatten()
-                    .zip(free.filter.x.iter().flatten())
-                    .zip(full.filter.x.iter().flatten())
+                    .zip(free.filter.x.iter())
+                    .zip(full.filter.x.iter())
                 {
                     *b = f0 + frac * (f1 - f0);
                 }
-                // The sections' previous inputs (the first one is the cascade's last input)
-                // are blended with the rest: the blended step saw frac·u.
+                // The last input is blended with the rest: the blended step saw frac·u.
+                blended.filter.prev =
+                    free.filter.prev + frac * (full.filter.prev - free.filter.prev);
                 *state = blended;
                 (y0 + frac * span, true)
             }

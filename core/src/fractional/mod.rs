@@ -1,14 +1,16 @@
 //! Fractional-order operators in f32: the Oustaloup approximation of `s^α` (paper eq. 32–33)
-//! realized as a cascade of first-order sections, the fractional integral `D^−λ` in its
+//! realized in parallel (its partial fractions: a direct term and one first-order branch per
+//! pole, every weight positive), the fractional integral `D^−λ` in its
 //! literal and split realizations, and the short-memory Grünwald–Letnikov operator (eq. 31).
 //!
 //! Every operator follows the core's pattern: immutable `Copy` coefficients designed in f64 by
 //! a fallible constructor, a separate state with `Default` and `reset`, and an f32 `step`
 //! that cannot fail and runs in constant time.
 //!
-//! - `section`: one first-order section, pole and zero stored as distances from 1.
+//! - `section`: one first-order low-pass section, its pole stored as a distance from 1 (the
+//!   derivative roll-off), and the realized form of an Oustaloup operator.
 //! - [`oustaloup`]: the design (Xue's N-term form of eq. 33, or FOMCON's 2N+1 form) and the
-//!   Tustin discretization prewarped at the geometric band centre.
+//!   Tustin discretization prewarped at the geometric band centre, realized in parallel.
 //! - [`integral`]: `D^−λ`, literal (`s^−λ`) or split (`(1/s)·s^(1−λ)`).
 //! - [`grunwald`]: `D^α` by Grünwald–Letnikov over the last `L` samples.
 //! - [`response`]: the ideal response `(jω)^α` and the Tustin warp.
@@ -56,7 +58,7 @@
 //! **Grünwald–Letnikov** (`grunwald.rs`), step oracle at T = 1 ms: with a memory covering the
 //! horizon (L = 5001, 5 s) max error 0.37 % (λ = ½), 0.72 % (λ = 0.8), at 5001 multiply-adds
 //! and 20 kB of state per operator per sample; with L = 1000 (1 s) the error at 5 s is 55 %
-//! (it forgets). The Oustaloup cascade (S = 5): 15 multiplies, 44 bytes of state, ≤ 2 %.
+//! (it forgets). The Oustaloup operator (S = 5, parallel): 11 multiplies, 44 bytes of state, ≤ 2 %.
 
 pub mod grunwald;
 pub mod integral;
@@ -70,8 +72,8 @@ pub use integral::{
     FractionalIntegral, FractionalIntegralConfig, FractionalIntegralState, IntegralRealization,
 };
 pub use oustaloup::{
-    Oustaloup, OustaloupCoefficients, OustaloupConfig, OustaloupForm, OustaloupState,
-    OustaloupStateF64,
+    BranchCoefficients, Oustaloup, OustaloupCoefficients, OustaloupConfig, OustaloupForm,
+    OustaloupState, OustaloupStateF64,
 };
 pub use response::ideal_response;
 pub use section::SectionCoefficients;

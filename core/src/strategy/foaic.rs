@@ -50,8 +50,8 @@ pub struct FoaicConfig {
 #[cfg_attr(
     feature = "serde",
     serde(bound(
-        serialize = "[crate::fractional::SectionCoefficients; S]: serde::Serialize",
-        deserialize = "[crate::fractional::SectionCoefficients; S]: serde::Deserialize<'de>"
+        serialize = "[crate::fractional::BranchCoefficients; S]: serde::Serialize",
+        deserialize = "[crate::fractional::BranchCoefficients; S]: serde::Deserialize<'de>"
     ))
 )]
 pub struct FoaicCoefficients<const S: usize> {

@@ -8,11 +8,11 @@ use foaic::estimator::{EstimatorCoefficients, EstimatorLaw::*};
 use foaic::impedance::ImpedanceCoefficients;
 use foaic::strategy::FoaicCoefficients;
 use foaic::{
-    FopidCoefficients, FractionalIntegralCoefficients, IntegralRealization::*,
+    BranchCoefficients, FopidCoefficients, FractionalIntegralCoefficients, IntegralRealization::*,
     OustaloupCoefficients, SectionCoefficients,
 };
 
-/// Sections per fractional operator.
+/// Branches per fractional operator (the Oustaloup order N).
 pub const SECTIONS: usize = 5;
 
 /// `Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).coefficients()`.
@@ -40,30 +40,26 @@ pub const FOAIC_PLANE: FoaicCoefficients<SECTIONS> = FoaicCoefficients {
         integral: FractionalIntegralCoefficients {
             filter: OustaloupCoefficients {
                 differentiating: true,
-                sections: [
-                    SectionCoefficients {
-                        a: 0.50118726,
-                        b: 1.4940739,
+                direct: 0.03162278,
+                branches: [
+                    BranchCoefficients {
+                        weight: 0.07438709,
                         pole_distance: 1.5886552e-6,
                     },
-                    SectionCoefficients {
-                        a: 0.50118726,
-                        b: 1.4940562,
+                    BranchCoefficients {
+                        weight: 0.31108528,
                         pole_distance: 2.5178191e-5,
                     },
-                    SectionCoefficients {
-                        a: 0.50118726,
-                        b: 1.493777,
+                    BranchCoefficients {
+                        weight: 1.2428583,
                         pole_distance: 0.00039897286,
                     },
-                    SectionCoefficients {
-                        a: 0.50118726,
-                        b: 1.4893653,
+                    BranchCoefficients {
+                        weight: 4.9937243,
                         pole_distance: 0.0063046184,
                     },
-                    SectionCoefficients {
-                        a: 0.50118726,
-                        b: 1.4227678,
+                    BranchCoefficients {
+                        weight: 23.762127,
                         pole_distance: 0.09545344,
                     },
                 ],
@@ -75,30 +71,26 @@ pub const FOAIC_PLANE: FoaicCoefficients<SECTIONS> = FoaicCoefficients {
         },
         derivative: OustaloupCoefficients {
             differentiating: true,
-            sections: [
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6888175,
+            direct: 0.0039810715,
+            branches: [
+                BranchCoefficients {
+                    weight: 0.014142726,
                     pole_distance: 2.404526e-6,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6887693,
+                BranchCoefficients {
+                    weight: 0.13673227,
                     pole_distance: 3.810849e-5,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6880088,
+                BranchCoefficients {
+                    weight: 1.2536546,
                     pole_distance: 0.00060380803,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6760125,
+                BranchCoefficients {
+                    weight: 11.7668915,
                     pole_distance: 0.009527002,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.4992344,
+                BranchCoefficients {
+                    weight: 221.17845,
                     pole_distance: 0.1410182,
                 },
             ],
@@ -140,30 +132,26 @@ pub const FOAIC_SINE: FoaicCoefficients<SECTIONS> = FoaicCoefficients {
         integral: FractionalIntegralCoefficients {
             filter: OustaloupCoefficients {
                 differentiating: true,
-                sections: [
-                    SectionCoefficients {
-                        a: 0.7585776,
-                        b: 0.55967885,
+                direct: 0.25118867,
+                branches: [
+                    BranchCoefficients {
+                        weight: 0.17556475,
                         pole_distance: 1.0496144e-6,
                     },
-                    SectionCoefficients {
-                        a: 0.7585776,
-                        b: 0.5596745,
+                    BranchCoefficients {
+                        weight: 0.31382108,
                         pole_distance: 1.6635136e-5,
                     },
-                    SectionCoefficients {
-                        a: 0.7585776,
-                        b: 0.55960536,
+                    BranchCoefficients {
+                        weight: 0.5463178,
                         pole_distance: 0.0002636166,
                     },
-                    SectionCoefficients {
-                        a: 0.7585776,
-                        b: 0.5585122,
+                    BranchCoefficients {
+                        weight: 0.9504408,
                         pole_distance: 0.00416988,
                     },
-                    SectionCoefficients {
-                        a: 0.7585776,
-                        b: 0.5417404,
+                    BranchCoefficients {
+                        weight: 1.685854,
                         pole_distance: 0.06410355,
                     },
                 ],
@@ -175,30 +163,26 @@ pub const FOAIC_SINE: FoaicCoefficients<SECTIONS> = FoaicCoefficients {
         },
         derivative: OustaloupCoefficients {
             differentiating: true,
-            sections: [
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6888175,
+            direct: 0.0039810715,
+            branches: [
+                BranchCoefficients {
+                    weight: 0.014142726,
                     pole_distance: 2.404526e-6,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6887693,
+                BranchCoefficients {
+                    weight: 0.13673227,
                     pole_distance: 3.810849e-5,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6880088,
+                BranchCoefficients {
+                    weight: 1.2536546,
                     pole_distance: 0.00060380803,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.6760125,
+                BranchCoefficients {
+                    weight: 11.7668915,
                     pole_distance: 0.009527002,
                 },
-                SectionCoefficients {
-                    a: 0.33113113,
-                    b: 2.4992344,
+                BranchCoefficients {
+                    weight: 221.17845,
                     pole_distance: 0.1410182,
                 },
             ],

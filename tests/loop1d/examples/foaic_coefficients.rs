@@ -27,8 +27,8 @@ fn main() -> ExitCode {
          use foaic::impedance::ImpedanceCoefficients;\n\
          use foaic::strategy::FoaicCoefficients;\n\
          use foaic::{{\n    FopidCoefficients, FractionalIntegralCoefficients, IntegralRealization::*,\n    \
-         OustaloupCoefficients, SectionCoefficients,\n}};\n\n\
-         /// Sections per fractional operator.\n\
+         BranchCoefficients, OustaloupCoefficients, SectionCoefficients,\n}};\n\n\
+         /// Branches per fractional operator (the Oustaloup order N).\n\
          pub const SECTIONS: usize = {SECTIONS};"
     );
     for (name, surface) in [("PLANE", PaperSurface::Plane), ("SINE", PaperSurface::Sine)] {

@@ -353,8 +353,8 @@ static void coefficients(void) {
     COEFF_BAD(k.estimator.x_e_hat0 = 2.0f, FOAIC_CODE_OUT_OF_RANGE, "x_e_hat0");
     COEFF_BAD(k.estimator.k_e_hat0 = INFINITY, FOAIC_CODE_NON_FINITE, "k_e_hat0");
     COEFF_BAD(k.fopid.kd = -0.25f, FOAIC_CODE_NEGATIVE, "kd");
-    COEFF_BAD(k.fopid.derivative.sections[2].a = NAN, FOAIC_CODE_NON_FINITE, "sections");
-    COEFF_BAD(k.fopid.derivative.sections[0].pole_distance = 2.5f, FOAIC_CODE_OUT_OF_RANGE, "sections");
+    COEFF_BAD(k.fopid.derivative.branches[2].weight = NAN, FOAIC_CODE_NON_FINITE, "branches");
+    COEFF_BAD(k.fopid.derivative.branches[0].pole_distance = 2.5f, FOAIC_CODE_OUT_OF_RANGE, "branches");
     COEFF_BAD(k.fopid.derivative.differentiating = 2, FOAIC_CODE_OUT_OF_RANGE, "differentiating");
     COEFF_BAD(k.fopid.integral.filter.identity = 5, FOAIC_CODE_OUT_OF_RANGE, "identity");
     COEFF_BAD(k.fopid.integral.filter.identity = 1, FOAIC_CODE_OUT_OF_RANGE, "identity");
@@ -379,8 +379,8 @@ static void coefficients(void) {
     FoaicFoaicCoefficients again;
     EXPECT_OK(foaic_foaic_from_coefficients(&c, &base));
     EXPECT_OK(foaic_foaic_coefficients(&c, &again));
-    CHECK(memcmp(&again.fopid.derivative.sections, &base.fopid.derivative.sections,
-                 sizeof base.fopid.derivative.sections) == 0);
+    CHECK(memcmp(&again.fopid.derivative.branches, &base.fopid.derivative.branches,
+                 sizeof base.fopid.derivative.branches) == 0);
     CHECK(memcmp(&again.impedance.phi_minus_i, &base.impedance.phi_minus_i, sizeof base.impedance.phi_minus_i) == 0);
 }
 

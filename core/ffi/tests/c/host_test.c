@@ -41,10 +41,10 @@ static void section(FoaicSectionCoefficients s) {
     printf("{%a, %a, %a}", (double)s.a, (double)s.b, (double)s.pole_distance);
 }
 static void oustaloup(const char *name, const FoaicOustaloupCoefficients *o) {
-    printf(".%s = {.differentiating = %u, .identity = %u, .sample_period = %a, .sections = {",
-           name, o->differentiating, o->identity, (double)o->sample_period);
+    printf(".%s = {.differentiating = %u, .identity = %u, .sample_period = %a, .direct = %a, .branches = {",
+           name, o->differentiating, o->identity, (double)o->sample_period, (double)o->direct);
     for (size_t i = 0; i < FOAIC_SECTIONS; i++) {
-        section(o->sections[i]);
+        printf("{%a, %a}", (double)o->branches[i].weight, (double)o->branches[i].pole_distance);
         printf(i + 1 < FOAIC_SECTIONS ? ", " : "}}, ");
     }
 }

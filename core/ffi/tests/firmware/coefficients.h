@@ -10,8 +10,8 @@ static const FoaicFoaicCoefficients FOAIC_PLANE_COEFFICIENTS = {
     .impedance = {.phi_minus_i = {{-0x1.3a9b22p-17, 0x1.59b17ap-13}, {-0x1.6818dep-4, -0x1.5199c4p-2}}, .gamma = {0x1.f75e9ep-24, 0x1.2013e4p-10}, .max_displacement = 0x1p-1, .max_velocity = 0x1p+0, },
     .estimator = {.t_eta1 = 0x1.eb851ep-7, .t_eta2 = 0x1.54c986p-9, .k_e_hat0 = 0x1.194p+12, .x_e_hat0 = 0x1.2e147ap-2, .k_e_bounds = {0x1.9p+6, 0x1.e848p+19}, .x_e_bounds = {0x0p+0, 0x1p+0}, .contact_gating = 0, .contact_threshold = 0x0p+0, .law = 0},
     .fopid = {.kp = 0x1.b33334p-1, .ki = 0x1.99999ap-4, .kd = 0x1.333334p-2, 
-        .integral = {.filter = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .sections = {{0x1.009b9ep-1, 0x1.7e7bap+0, 0x1.aa738ep-20}, {0x1.009b9ep-1, 0x1.7e7a78p+0, 0x1.a66b82p-16}, {0x1.009b9ep-1, 0x1.7e682cp+0, 0x1.a25a76p-12}, {0x1.009b9ep-1, 0x1.7d470cp+0, 0x1.9d2df2p-8}, {0x1.009b9ep-1, 0x1.6c3a82p+0, 0x1.86fa3p-4}}}, .realization = 1, .half_period = 0x1.a36e2ep-14, },
-        .derivative = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .sections = {{0x1.53140ap-2, 0x1.582b2cp+1, 0x1.42bae2p-19}, {0x1.53140ap-2, 0x1.582998p+1, 0x1.3fad5cp-15}, {0x1.53140ap-2, 0x1.5810acp+1, 0x1.3c91bep-11}, {0x1.53140ap-2, 0x1.568794p+1, 0x1.382e4ap-7}, {0x1.53140ap-2, 0x1.3fe6eap+1, 0x1.20ce26p-3}}}, 
+        .integral = {.filter = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .direct = 0x1.030dc6p-5, .branches = {{0x1.30b084p-4, 0x1.aa738ep-20}, {0x1.3e8d24p-2, 0x1.a66b82p-16}, {0x1.3e2bf6p+0, 0x1.a25a76p-12}, {0x1.3f992ep+2, 0x1.9d2df2p-8}, {0x1.7c31acp+4, 0x1.86fa3p-4}}}, .realization = 1, .half_period = 0x1.a36e2ep-14, },
+        .derivative = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .direct = 0x1.04e74cp-8, .branches = {{0x1.cf6dc8p-7, 0x1.42bae2p-19}, {0x1.180716p-3, 0x1.3fad5cp-15}, {0x1.40ef82p+0, 0x1.3c91bep-11}, {0x1.788a6p+3, 0x1.382e4ap-7}, {0x1.ba5b5ep+7, 0x1.20ce26p-3}}}, 
         .has_rolloff = 1, .rolloff = {0x1.447244p-7, 0x1.faee36p+0, 0x1.447244p-6}, .output_limits = {-0x1.f4p+10, 0x1.f4p+10}, .offset_decay = 0x0p+0, },
 };
 
@@ -19,8 +19,8 @@ static const FoaicFoaicCoefficients FOAIC_SINE_COEFFICIENTS = {
     .impedance = {.phi_minus_i = {{-0x1.3a9b22p-17, 0x1.59b17ap-13}, {-0x1.6818dep-4, -0x1.5199c4p-2}}, .gamma = {0x1.f75e9ep-24, 0x1.2013e4p-10}, .max_displacement = 0x1p-1, .max_velocity = 0x1p+0, },
     .estimator = {.t_eta1 = 0x1.eb851ep-7, .t_eta2 = 0x1.54c986p-9, .k_e_hat0 = 0x1.194p+12, .x_e_hat0 = 0x1.2e147ap-2, .k_e_bounds = {0x1.9p+6, 0x1.e848p+19}, .x_e_bounds = {0x0p+0, 0x1p+0}, .contact_gating = 0, .contact_threshold = 0x0p+0, .law = 0},
     .fopid = {.kp = 0x1.ccccccp-1, .ki = 0x1.d70a3ep-3, .kd = 0x1p-2, 
-        .integral = {.filter = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .sections = {{0x1.846448p-1, 0x1.1e8e3ap-1, 0x1.19c0f4p-20}, {0x1.846448p-1, 0x1.1e8da8p-1, 0x1.17175ep-16}, {0x1.846448p-1, 0x1.1e8498p-1, 0x1.146c0ap-12}, {0x1.846448p-1, 0x1.1df55p-1, 0x1.1146fap-8}, {0x1.846448p-1, 0x1.155fp-1, 0x1.069172p-4}}}, .realization = 1, .half_period = 0x1.a36e2ep-14, },
-        .derivative = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .sections = {{0x1.53140ap-2, 0x1.582b2cp+1, 0x1.42bae2p-19}, {0x1.53140ap-2, 0x1.582998p+1, 0x1.3fad5cp-15}, {0x1.53140ap-2, 0x1.5810acp+1, 0x1.3c91bep-11}, {0x1.53140ap-2, 0x1.568794p+1, 0x1.382e4ap-7}, {0x1.53140ap-2, 0x1.3fe6eap+1, 0x1.20ce26p-3}}}, 
+        .integral = {.filter = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .direct = 0x1.01379ap-2, .branches = {{0x1.678e7ep-3, 0x1.19c0f4p-20}, {0x1.415a5p-2, 0x1.17175ep-16}, {0x1.17b6f8p-1, 0x1.146c0ap-12}, {0x1.e6a02ep-1, 0x1.1146fap-8}, {0x1.af942p+0, 0x1.069172p-4}}}, .realization = 1, .half_period = 0x1.a36e2ep-14, },
+        .derivative = {.differentiating = 1, .identity = 0, .sample_period = 0x1.a36e2ep-13, .direct = 0x1.04e74cp-8, .branches = {{0x1.cf6dc8p-7, 0x1.42bae2p-19}, {0x1.180716p-3, 0x1.3fad5cp-15}, {0x1.40ef82p+0, 0x1.3c91bep-11}, {0x1.788a6p+3, 0x1.382e4ap-7}, {0x1.ba5b5ep+7, 0x1.20ce26p-3}}}, 
         .has_rolloff = 1, .rolloff = {0x1.447244p-7, 0x1.faee36p+0, 0x1.447244p-6}, .output_limits = {-0x1.f4p+10, 0x1.f4p+10}, .offset_decay = 0x0p+0, },
 };
 
