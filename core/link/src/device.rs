@@ -18,7 +18,7 @@
 //! not advance it.
 
 use crate::configuration::{Assembler, Configuration, StrategyCoefficients};
-use crate::frame::{encode, Decoder, FrameError, MAX_FRAME};
+use crate::frame::{decode, encode, Decoder, FrameError, MAX_FRAME};
 use crate::message::{DeviceMessage, ErrorCode, Frame, HostMessage, WireCommand, VERSION};
 use foaic::guard::{GuardConfig, Guarded, GuardedState};
 use foaic::strategy::{Aic, Cic, Foaic, FoaicOnMeasurement, Vic};
@@ -169,10 +169,15 @@ pub fn strategy_step<S: Strategy>(s: &S, state: &mut S::State, sample: Sample) -
     s.step(state, sample)
 }
 
-/// The device: decoder, configuration assembler, the configured strategy, the sequence
-/// numbers.
+/// The device: the decoder, and the server behind it.
 pub struct Device<C> {
     decoder: Decoder<HostMessage>,
+    server: Server<C>,
+}
+
+/// What answers the frames: configuration assembler, the configured strategy, the sequence
+/// numbers, the clock.
+struct Server<C> {
     assembler: Assembler,
     running: Option<Running>,
     last: Option<Command>,
@@ -185,42 +190,61 @@ impl<C: CycleClock> Device<C> {
     pub fn new(clock: C) -> Self {
         Self {
             decoder: Decoder::new(),
-            assembler: Assembler::new(),
-            running: None,
-            last: None,
-            expected: None,
-            clock,
+            server: Server {
+                assembler: Assembler::new(),
+                running: None,
+                last: None,
+                expected: None,
+                clock,
+            },
         }
     }
 
     /// `true` once a configuration has been accepted.
     pub fn is_configured(&self) -> bool {
-        self.running.is_some()
+        self.server.running.is_some()
     }
 
     /// Feeds received bytes; calls `send` with each reply frame (at most [`MAX_FRAME`] bytes)
-    /// as the frames complete.
-    pub fn receive(&mut self, mut input: &[u8], mut send: impl FnMut(&[u8])) {
+    /// as the frames complete. The bytes of a frame are decoded in place (`input` is scratch).
+    pub fn receive(&mut self, mut input: &mut [u8], mut send: impl FnMut(&[u8])) {
         while !input.is_empty() {
-            let (event, rest) = self.decoder.feed(input);
-            input = rest;
-            if let Some(event) = event {
-                let mut out = [0u8; MAX_FRAME];
-                if let Some(reply) = self.answer(event, &mut out) {
-                    send(reply);
-                }
+            let mut out = [0u8; MAX_FRAME];
+            let (reply, taken) = self.next_frame(input, &mut out);
+            if let Some(n) = reply {
+                send(out.get(..n).unwrap_or(&[]));
             }
+            input = core::mem::take(&mut input)
+                .get_mut(taken..)
+                .unwrap_or_default();
         }
     }
 
-    /// Decodes one event, serves it and encodes the reply: the per-frame work of the firmware
-    /// (never inlined, so that an instruction counter can measure it).
+    /// The per-frame work of the firmware, the protocol's whole cost: takes `input` up to its
+    /// first delimiter, decodes the frame it completes (if any), serves it and encodes the
+    /// reply into `out`; returns the reply's length and the bytes taken. Never inlined, so that
+    /// an instruction counter can measure it (the strategy's step inside it is
+    /// [`strategy_step`], counted on its own).
     #[inline(never)]
-    pub fn answer<'o>(
+    pub fn next_frame(
+        &mut self,
+        input: &mut [u8],
+        out: &mut [u8; MAX_FRAME],
+    ) -> (Option<usize>, usize) {
+        let (event, taken) = self.decoder.take(input);
+        let reply = event.and_then(|e| self.server.answer(e.and_then(decode::<HostMessage>), out));
+        (reply, taken)
+    }
+}
+
+impl<C: CycleClock> Server<C> {
+    /// Serves one event and encodes the reply into `out`; returns its length.
+    #[inline]
+    fn answer(
         &mut self,
         event: Result<Frame<HostMessage>, FrameError>,
-        out: &'o mut [u8; MAX_FRAME],
-    ) -> Option<&'o [u8]> {
+        out: &mut [u8; MAX_FRAME],
+    ) -> Option<usize> {
         let (seq, message) = match event {
             Ok(frame) => self.serve(frame),
             Err(e) => {
@@ -239,7 +263,7 @@ impl<C: CycleClock> Device<C> {
             seq,
             message,
         };
-        encode(&frame, out).ok()
+        encode(&frame, out).ok().map(<[u8]>::len)
     }
 
     fn error(&self, code: ErrorCode) -> DeviceMessage {

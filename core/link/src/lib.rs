@@ -13,26 +13,27 @@
 //! ## Frames
 //!
 //! postcard serializes a [`Frame`] (version, sequence number, message); a CRC-16 protects it;
-//! postcard's COBS framing delimits it with 0x00 ([`frame`] has the layout). Every frame is at
+//! COBS (the `cobs` crate) delimits it with 0x00 ([`frame`] has the layout). Every frame is at
 //! most [`MAX_FRAME`] = 32 bytes on the wire, delimiter included, whatever values it carries
 //! (the sequence number and the cycle count have a fixed width; f32 are 4 bytes in postcard):
 //!
 //! | frame | body bytes | on the wire |
 //! |---|---|---|
-//! | `Sample` (host → device) | 1 + 2 + 1 + 12 = 16 | 21 |
-//! | `Command` (device → host) | 1 + 2 + 1 + 20 + 1 + 2 = 27 | 32 |
-//! | `ConfigureChunk` | 1 + 2 + 1 + 1 + 22 = 27 | 32 |
-//! | `Error` | 1 + 2 + 1 + 1 + 2 = 7 | 12 |
+//! | `Sample` (host → device) | 1 + 2 + 1 + 12 = 16 | 20 |
+//! | `Command` (device → host) | 1 + 2 + 1 + 20 + 1 + 2 = 27 | 31 |
+//! | `ConfigureChunk` | 1 + 2 + 1 + 1 + 23 = 28 | 32 |
+//! | `Error` | 1 + 2 + 1 + 1 + 2 = 7 | 11 |
 //!
-//! (body + 1 length byte + 2 CRC bytes + 1 COBS overhead byte + the delimiter).
+//! (body + 2 CRC bytes + 1 COBS overhead byte + the delimiter).
 //!
-//! **Baud rate for a 5 kHz loop.** One exchange moves 21 + 32 = 53 bytes, 530 bits on a UART at
+//! **Baud rate for a 5 kHz loop.** One exchange moves 20 + 31 = 51 bytes, 510 bits on a UART at
 //! 8N1 (10 bits per byte). The exchange is lock-step (the command of a sample is sent after the
 //! whole sample arrived, and must be back within the period T = 200 µs, less the firmware's
-//! few microseconds of work), so the link needs at least 530 / 200 µs = 2.65 Mbit/s: **3 Mbaud**
-//! for 5 kHz. 921 600 baud carries 921 600 / 530 ≈ 1.7 kHz, 115 200 baud ≈ 217 Hz. A USB-CDC
-//! port is not limited by its bit rate but by the host's polling latency (typically a 1 ms
-//! frame on full-speed USB: ≤ 1 kHz lock-step; not measured here).
+//! few microseconds of work), so the link needs at least 510 / 200 µs = 2.55 Mbit/s: **3 Mbaud**
+//! for 5 kHz (2.55 Mbit/s leaves no time for the firmware's work; at 3 Mbaud the bytes take
+//! 170 µs of the 200). 921 600 baud carries 921 600 / 510 ≈ 1.8 kHz, 115 200 baud ≈ 226 Hz. A
+//! USB-CDC port is not limited by its bit rate but by the host's polling latency (typically a
+//! 1 ms frame on full-speed USB: ≤ 1 kHz lock-step; not measured here).
 //!
 //! ## Messages
 //!
@@ -54,6 +55,6 @@ pub mod wire_guard;
 
 pub use configuration::{Configuration, StrategyCoefficients, MAX_CONFIGURATION, SECTIONS};
 pub use device::{CycleClock, Device, NoClock};
-pub use frame::{encode, Decoder, FrameError, MAX_FRAME};
+pub use frame::{decode, encode, Decoder, FrameError, MAX_FRAME};
 pub use message::{DeviceMessage, ErrorCode, Frame, HostMessage, WireCommand, CHUNK, VERSION};
 pub use wire_guard::{GuardLimits, WireStatus};

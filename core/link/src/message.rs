@@ -9,12 +9,14 @@ use foaic::Command;
 use serde::{Deserialize, Serialize};
 
 /// The protocol version every frame carries; a device answers any other with
-/// [`ErrorCode::WrongVersion`].
-pub const VERSION: u8 = 1;
+/// [`ErrorCode::WrongVersion`]. Version 2 is the frame of [`crate::frame`] (body and CRC
+/// COBS-encoded directly); version 1 wrapped the body in a postcard byte slice (one length
+/// byte more per frame).
+pub const VERSION: u8 = 2;
 
 /// Bytes of the serialized configuration in one [`HostMessage::ConfigureChunk`]: the largest
 /// that keeps a chunk frame within [`crate::MAX_FRAME`] (see the crate docs for the budget).
-pub const CHUNK: usize = 22;
+pub const CHUNK: usize = 23;
 
 /// A message with its header. Serialized by postcard as version (1 byte), sequence number
 /// (2 bytes, little-endian), then the message (its variant index as one byte, then its fields).

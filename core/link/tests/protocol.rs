@@ -34,7 +34,8 @@ where
     let mut out = [0u8; MAX_FRAME];
     let bytes = encode(&sent, &mut out).unwrap().to_vec();
     let mut d = Decoder::<M>::new();
-    let (event, rest) = d.feed(&bytes);
+    let mut scratch = bytes.clone();
+    let (event, rest) = d.feed(&mut scratch);
     assert!(rest.is_empty());
     // Bit for bit (NaN payloads included): the decoded frame encodes to the same bytes.
     let got = event.unwrap().unwrap();
@@ -101,7 +102,10 @@ fn every_message_round_trips_within_32_bytes() {
         round_trip(DeviceMessage::Ack);
     }
     assert_eq!(longest_host, 32, "a full configure chunk fills the frame");
-    assert_eq!(longest_device, 32, "a command fills the frame");
+    assert_eq!(
+        longest_device, 31,
+        "a command: 27 body bytes + CRC, COBS, delimiter"
+    );
     // The sample frame (the per-period host frame).
     let sample = frame(
         u16::MAX,
@@ -111,7 +115,7 @@ fn every_message_round_trips_within_32_bytes() {
             f_r: 3.0,
         },
     );
-    assert_eq!(sample.len(), 21);
+    assert_eq!(sample.len(), 20);
 }
 
 #[test]
@@ -292,7 +296,7 @@ fn a_corrupt_frame_gets_an_error_and_the_next_is_served() {
         }
     }
     let mut bad = sample_frame(seq);
-    bad[5] ^= 0x10;
+    bad[1] ^= 0x10; // the version byte (byte 0 is COBS's first code byte)
     let replies = bench.send(&bad);
     assert_error_then_served(&mut bench, replies, ErrorCode::Corrupt, seq);
 }
@@ -314,7 +318,9 @@ fn a_truncated_frame_gets_an_error_and_the_next_is_served() {
             }
         ));
     }
-    let mut bad = good[..good.len() - 6].to_vec();
+    // Too short for a header and a CRC: malformed whatever the bytes (a longer piece may
+    // COBS-decode and then fail its CRC: Corrupt, accepted above).
+    let mut bad = good[..4].to_vec();
     bad.push(0);
     let replies = bench.send(&bad);
     assert_error_then_served(&mut bench, replies, ErrorCode::Malformed, seq);

@@ -233,7 +233,7 @@ impl PilClient {
                 }
                 Err(e) => return Err(e),
             };
-            let mut input = buf.get(..n).unwrap_or(&[]);
+            let mut input = buf.get_mut(..n).unwrap_or_default();
             while !input.is_empty() {
                 let (event, rest) = self.decoder.feed(input);
                 input = rest;

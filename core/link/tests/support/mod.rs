@@ -80,12 +80,12 @@ impl Bench {
     /// Feeds `bytes` to the device; returns the decoded replies (every reply must decode).
     pub fn send(&mut self, bytes: &[u8]) -> Vec<Frame<DeviceMessage>> {
         let mut raw = Vec::new();
-        self.device.receive(bytes, |reply| {
+        self.device.receive(&mut bytes.to_vec(), |reply| {
             assert!(reply.len() <= MAX_FRAME, "reply of {} bytes", reply.len());
             raw.extend_from_slice(reply);
         });
         let mut replies = Vec::new();
-        let mut input = raw.as_slice();
+        let mut input = raw.as_mut_slice();
         loop {
             let (event, rest) = self.decoder.feed(input);
             input = rest;

@@ -15,7 +15,7 @@ pub fn serve<L: Read + Write, C: CycleClock>(link: &mut L, clock: C) -> ! {
     let mut buf = [0u8; READ_BUFFER];
     loop {
         let n = read_frame(link, &mut buf);
-        device.receive(buf.get(..n).unwrap_or(&[]), |reply| {
+        device.receive(buf.get_mut(..n).unwrap_or_default(), |reply| {
             // A write error cannot be reported over the link it failed on; the host's timeout
             // names the exchange.
             let _ = link.write_all(reply);
