@@ -80,6 +80,24 @@ pub enum Command {
         /// Override a key in every scenario, e.g. `--set controller.omega_h=100` (repeatable).
         #[arg(long = "set", value_name = "KEY=VALUE")]
         set: Vec<String>,
+        /// Who computes the commands. `pil`: the firmware over one link, run by run, for a
+        /// subset (default: the CI set of `foaic-sim pil --matrix`; see --scenario,
+        /// --strategy), each run checked bit-identical to the in-process run.
+        #[arg(long, value_enum, default_value = "in-process")]
+        controller: ControllerChoice,
+        /// For `--controller pil`: only these scenarios (repeatable; built-in name or TOML).
+        #[arg(long = "scenario")]
+        scenarios: Vec<String>,
+        /// For `--controller pil`: only these strategies (repeatable).
+        #[arg(long = "strategy", value_enum)]
+        strategies: Vec<StrategyKind>,
+        /// For `--controller pil`: the link (`qemu`, `serial:DEVICE@BAUD`, `unix:PATH`,
+        /// `tcp:HOST:PORT`).
+        #[arg(long, default_value = "qemu")]
+        link: crate::pil::transport::LinkSpec,
+        /// For `--controller pil`: how long one exchange may take, ms.
+        #[arg(long, default_value_t = 2000)]
+        timeout_ms: u64,
     },
     /// Processor-in-the-loop: run a scenario with the firmware as the controller (QEMU by
     /// default, or a board on a serial port).
@@ -248,16 +266,39 @@ pub fn execute(cli: Cli) -> Result<()> {
             plant,
             out_dir,
             set,
+            controller,
+            scenarios,
+            strategies,
+            link,
+            timeout_ms,
         } => {
             let plants = match plant {
                 Some(p) => vec![p],
                 None => vec![PlantKind::Ideal, PlantKind::TwoLink],
             };
-            compare::compare(&CompareOptions {
-                plants,
-                out_dir,
-                overrides: set,
-            })
+            match controller {
+                ControllerChoice::InProcess => {
+                    if !scenarios.is_empty() || !strategies.is_empty() {
+                        anyhow::bail!("compare: --scenario and --strategy choose the subset of `--controller pil`; the in-process compare runs every scenario and strategy");
+                    }
+                    compare::compare(&CompareOptions {
+                        plants,
+                        out_dir,
+                        overrides: set,
+                    })
+                }
+                ControllerChoice::Pil => {
+                    crate::pil::compare::compare_pil(&crate::pil::compare::PilCompareOptions {
+                        plants,
+                        out_dir,
+                        overrides: set,
+                        scenarios,
+                        strategies,
+                        link,
+                        timeout_ms,
+                    })
+                }
+            }
         }
         Command::Report { out_dir } => crate::report::report(&crate::report::ReportOptions {
             out_dir: out_dir.unwrap_or_else(crate::report::default_out_dir),

@@ -191,6 +191,7 @@ pub fn summary_markdown(
                     find(results, scenarios, PlantKind::Ideal, sc.name(), kind),
                     find(results, scenarios, PlantKind::TwoLink, sc.name(), kind),
                 ) else {
+                    cells.push("not run".to_owned()); // a subset (`--controller pil`)
                     continue;
                 };
                 let (max, rms) = trace_distance(&a.f_e, &b.f_e, sc);

@@ -16,6 +16,7 @@ use crate::scenario::Scenario;
 use anyhow::{bail, Context, Result};
 use foaic::{Command, Sample};
 use std::path::PathBuf;
+use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
 use std::time::{Duration, Instant};
 
 /// Options of `foaic-sim pil`.
@@ -46,6 +47,10 @@ pub struct PilArgs {
     /// Run and check the CI set of scenarios, strategies and plants.
     #[arg(long, conflicts_with = "scenario")]
     pub matrix: bool,
+    /// With --matrix: sessions in parallel, each its own QEMU (a session keeps about one core
+    /// busy: the exchange is lock-step between the host, QEMU's I/O thread and its vCPU).
+    #[arg(long, default_value_t = 1, requires = "matrix")]
+    pub jobs: usize,
     /// Write the trace (partial if the run failed) as CSV.
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -113,19 +118,34 @@ pub fn connect(
 
 /// Runs `foaic-sim pil`.
 pub fn pil_command(args: &PilArgs) -> Result<()> {
+    // Built once, before any session starts (parallel sessions share the image).
+    let firmware = match (&args.link, &args.firmware) {
+        (LinkSpec::Qemu, None) => Some(build_firmware()?),
+        (_, f) => f.clone(),
+    };
     let (qemu, mut client) = connect(
         &args.link,
-        args.firmware.as_deref(),
+        firmware.as_deref(),
         &args.qemu_args,
         args.timeout_ms,
     )?;
     if args.matrix {
         let set = matrix();
         let started = Instant::now();
-        for (kind, name, plant) in &set {
+        let jobs = args.jobs.clamp(1, set.len());
+        if jobs > 1 && args.link != LinkSpec::Qemu {
+            bail!("--jobs {jobs}: parallel sessions need one QEMU each (--link qemu); a board is one link");
+        }
+        // A shared queue of the runs: each session (its own QEMU and link) takes the next one.
+        // A failure stops every session at its next run.
+        let next = AtomicUsize::new(0);
+        let failed = AtomicBool::new(false);
+        let run_one = |client: &mut PilClient,
+                       (kind, name, plant): &(StrategyKind, &str, PlantKind)|
+         -> Result<()> {
             let sc = Scenario::load(name)?.with_overrides(&args.set)?;
             let t0 = Instant::now();
-            let trace = check_identical(&mut client, *kind, &sc, *plant)?;
+            let trace = check_identical(client, *kind, &sc, *plant)?;
             outln!(
                 "PASS pil {} {name} {}: {} commands bit-identical to the host-only run ({:.2} s)",
                 kind.name(),
@@ -133,11 +153,50 @@ pub fn pil_command(args: &PilArgs) -> Result<()> {
                 trace.rows.len(),
                 t0.elapsed().as_secs_f64()
             );
-        }
+            Ok(())
+        };
+        let run_queue = |client: &mut PilClient| -> Result<()> {
+            while !failed.load(Ordering::Relaxed) {
+                let Some(job) = set.get(next.fetch_add(1, Ordering::Relaxed)) else {
+                    break;
+                };
+                if let Err(e) = run_one(client, job) {
+                    failed.store(true, Ordering::Relaxed);
+                    return Err(e);
+                }
+            }
+            Ok(())
+        };
+        std::thread::scope(|scope| -> Result<()> {
+            let others: Vec<_> = (1..jobs)
+                .map(|_| {
+                    scope.spawn(|| -> Result<()> {
+                        let (q, mut c) = connect(
+                            &args.link,
+                            firmware.as_deref(),
+                            &args.qemu_args,
+                            args.timeout_ms,
+                        )?;
+                        run_queue(&mut c)?;
+                        if let Some(q) = q {
+                            q.stop();
+                        }
+                        Ok(())
+                    })
+                })
+                .collect();
+            let mine = run_queue(&mut client);
+            for h in others {
+                h.join()
+                    .map_err(|_| anyhow::anyhow!("a PIL session panicked"))??;
+            }
+            mine
+        })?;
         outln!(
-            "pil: {} runs bit-identical in {:.1} s",
+            "pil: {} runs bit-identical in {:.1} s ({jobs} session{} in parallel)",
             set.len(),
-            started.elapsed().as_secs_f64()
+            started.elapsed().as_secs_f64(),
+            if jobs == 1 { "" } else { "s" }
         );
         report_bad_frames(&mut client, args.bad_frames)?;
         if let Some(q) = qemu {
