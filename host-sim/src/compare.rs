@@ -3,7 +3,7 @@
 //! side, and how far the two-link traces are from the ideal-plant ones) and one figure per
 //! scenario and plant in the style of the paper's Figs. 8–12, as PNG and SVG.
 
-use crate::experiment::{self, StrategyKind, Trace};
+use crate::experiment::{self, BuiltinScenario, StrategyKind, Trace};
 use crate::metrics::Metrics;
 use crate::paper_results::PAPER_TABLES;
 use crate::plant::PlantKind;
@@ -118,20 +118,29 @@ pub fn write_summary_csv(
     std::fs::write(path, out).with_context(|| format!("cannot write `{}`", path.display()))
 }
 
+/// The run of `kind` on the scenario at `index` of the scenario list, on `plant`.
+fn find_at(
+    results: &[RunResult],
+    plant: PlantKind,
+    index: usize,
+    kind: StrategyKind,
+) -> Option<&RunResult> {
+    results
+        .iter()
+        .find(|r| r.plant == plant && r.strategy == kind && r.scenario == index)
+}
+
+/// The run of `kind` on the built-in `scenario` (possibly with `--set` overrides, which keep
+/// its name), on `plant`.
 fn find<'a>(
     results: &'a [RunResult],
     scenarios: &[Scenario],
     plant: PlantKind,
-    scenario: &str,
+    scenario: BuiltinScenario,
     kind: StrategyKind,
 ) -> Option<&'a RunResult> {
-    results.iter().find(|r| {
-        r.plant == plant
-            && r.strategy == kind
-            && scenarios
-                .get(r.scenario)
-                .is_some_and(|s| s.name() == scenario)
-    })
+    let index = scenarios.iter().position(|s| s.name() == scenario.name())?;
+    find_at(results, plant, index, kind)
 }
 
 /// The markdown summary.
@@ -184,12 +193,12 @@ pub fn summary_markdown(
             "## Two-link arm against the ideal plant\n\nmax |f_e(two-link) − f_e(ideal)| over the \
              run, and the same over the error window as RMS, N.\n\n| scenario | cic | aic | vic | foaic |\n|---|---|---|---|---|\n",
         );
-        for sc in scenarios {
+        for (index, sc) in scenarios.iter().enumerate() {
             let mut cells = Vec::new();
             for kind in StrategyKind::ALL {
                 let (Some(a), Some(b)) = (
-                    find(results, scenarios, PlantKind::Ideal, sc.name(), kind),
-                    find(results, scenarios, PlantKind::TwoLink, sc.name(), kind),
+                    find_at(results, PlantKind::Ideal, index, kind),
+                    find_at(results, PlantKind::TwoLink, index, kind),
                 ) else {
                     cells.push("not run".to_owned()); // a subset (`--controller pil`)
                     continue;
@@ -255,8 +264,9 @@ pub fn trace_distance(a: &[f64], b: &[f64], sc: &Scenario) -> (f64, f64) {
     )
 }
 
-/// The `compare` command.
-pub fn compare(opts: &CompareOptions) -> Result<()> {
+/// The `compare` command: runs, figures and tables into `opts.out_dir`; a summary and the
+/// ideal plant's Tables 2–3 to `out`.
+pub fn compare(opts: &CompareOptions, out: &mut dyn std::io::Write) -> Result<()> {
     let start = Instant::now();
     let scenarios = Scenario::all_builtin()?
         .iter()
@@ -313,26 +323,32 @@ pub fn compare(opts: &CompareOptions) -> Result<()> {
     std::fs::write(&md_path, &md)
         .with_context(|| format!("cannot write `{}`", md_path.display()))?;
 
-    outln!(
+    writeln!(
+        out,
         "{} runs in {sim_s:.2} s, figures and tables done at {wall:.2} s; wrote {}, {} and {} figures (PNG + SVG) to {}",
         results.len(),
         csv_path.display(),
         md_path.display(),
         figs.len(),
         opts.out_dir.display()
-    );
+    )?;
     if opts.plants.contains(&PlantKind::Ideal) {
-        outln!("\nideal plant against the paper's Tables 2-3 (MAE / RMSE / MSE):");
+        writeln!(
+            out,
+            "\nideal plant against the paper's Tables 2-3 (MAE / RMSE / MSE):"
+        )?;
         for (sc, kind, mae, rmse, mse) in PAPER_TABLES {
             if let Some(r) = find(&results, &scenarios, PlantKind::Ideal, sc, kind) {
                 let m = &r.metrics;
-                outln!(
-                    "  {sc:<17} {:<6} {:.4} / {:.4} / {:.4}   paper {mae} / {rmse} / {mse}",
+                writeln!(
+                    out,
+                    "  {:<17} {:<6} {:.4} / {:.4} / {:.4}   paper {mae} / {rmse} / {mse}",
+                    sc.name(),
                     kind.name(),
                     m.mae,
                     m.rmse,
                     m.mse
-                );
+                )?;
             }
         }
     }

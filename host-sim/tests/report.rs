@@ -10,8 +10,10 @@
     clippy::panic
 )] // a failing test is meant to panic
 
+mod common;
+
 use foaic_sim::compare;
-use foaic_sim::experiment::StrategyKind;
+use foaic_sim::experiment::{BuiltinScenario, StrategyKind};
 use foaic_sim::paper_results::PAPER_TABLES;
 use foaic_sim::plant::PlantKind;
 use foaic_sim::report::runs::{run_controller, variant, Controller};
@@ -58,10 +60,35 @@ fn report_runs_and_its_tables_are_compares_numbers() {
     let md =
         std::fs::read_to_string(dir.path().join(REPORT_FILE)).expect("REPRODUCTION.md written");
     assert_eq!(md, out.markdown);
+    // The prose's claims were checked against the numbers (`generate` fails on a false one):
+    // the AIC probe, the approach scan, CIC on the incline, eq. 25, the roll-off, σ and the
+    // summary each state some.
+    assert!(
+        out.claims.len() >= 20,
+        "claims checked: {}",
+        out.claims.len()
+    );
+    assert!(out.claims.iter().all(|c| c.holds));
     assert!(
         md.contains(COMMAND),
         "the header names the generating command"
     );
+
+    // Every repository path the prose cites exists (item names are compiled: `sections::item!`).
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    for prefix in ["host-sim/", "core/", "fixtures/", "tests/"] {
+        for (i, _) in md.match_indices(prefix) {
+            let path: String = md[i..]
+                .chars()
+                .take_while(|c| c.is_ascii_alphanumeric() || "_./-".contains(*c))
+                .collect();
+            let path = path.trim_end_matches('.');
+            assert!(
+                root.join(path).exists(),
+                "REPRODUCTION.md cites `{path}`, which does not exist"
+            );
+        }
+    }
 
     // Every figure linked exists, is an SVG, and the set stays small.
     let mut total = 0u64;
@@ -83,20 +110,22 @@ fn report_runs_and_its_tables_are_compares_numbers() {
     // Tables 2 and 3 against an independent `compare::run_all` of the same scenarios.
     let scenarios: Vec<Scenario> = sections::TABLE_SCENARIOS
         .iter()
-        .map(|n| builtin(n))
+        .map(|b| b.load().expect("built-in loads"))
         .collect();
     let results = compare::run_all(&scenarios, &sections::PLANTS, &ProgressBar::hidden())
         .expect("compare runs");
-    let metric = |sc: &str, kind: StrategyKind, plant: PlantKind| {
+    let metric = |sc: BuiltinScenario, kind: StrategyKind, plant: PlantKind| {
         results
             .iter()
-            .find(|r| r.plant == plant && r.strategy == kind && scenarios[r.scenario].name() == sc)
+            .find(|r| {
+                r.plant == plant && r.strategy == kind && scenarios[r.scenario].name() == sc.name()
+            })
             .map(|r| r.metrics)
             .expect("compare ran it")
     };
     let mut checked = 0;
     for sc in sections::TABLE_SCENARIOS {
-        let rows = table_rows(&md, sc);
+        let rows = table_rows(&md, sc.name());
         assert_eq!(rows.len(), 9, "{sc}: 3 strategies x 3 metrics");
         for (s, kind, mae, rmse, mse) in PAPER_TABLES {
             if s != sc {
@@ -159,12 +188,12 @@ fn cli_report_with_an_unusable_out_dir_fails_cleanly() {
     let dir = tempfile::tempdir().expect("temp dir");
     let file = dir.path().join("not-a-dir");
     std::fs::write(&file, "x").expect("write");
-    let out = std::process::Command::new(env!("CARGO_BIN_EXE_foaic-sim"))
-        .args(["report", "--out-dir"])
-        .arg(&file)
-        .output()
-        .expect("run foaic-sim");
-    let stderr = String::from_utf8_lossy(&out.stderr);
+    let out = common::sim([
+        std::ffi::OsStr::new("report"),
+        "--out-dir".as_ref(),
+        file.as_os_str(),
+    ]);
+    let stderr = common::stderr(&out);
     assert!(!out.status.success(), "must exit non-zero");
     assert!(stderr.contains("not-a-dir"), "names the path: {stderr}");
     assert!(!stderr.contains("panicked"), "{stderr}");

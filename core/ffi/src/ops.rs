@@ -5,6 +5,7 @@
 
 use crate::error::{FoaicCode, FoaicError};
 use crate::sample::{FoaicCommand, FoaicSample};
+use crate::status::FoaicSupervisor;
 use crate::storage::{self, Object};
 use foaic::cartesian::{Cartesian, CartesianState};
 use foaic::guard::{Guarded, GuardedState};
@@ -22,26 +23,22 @@ fn finite_f_r(f_r: f32) -> Result<f32, FoaicError> {
     }
 }
 
-/// The error of a [`step`] whose pointers failed its combined test, out of line.
+/// The error of a [`step`] whose pointers failed its combined test (see
+/// [`storage::object_fault`]); `OK` if they are all usable after all.
 ///
 /// # Safety
 /// As [`step`].
-#[cold]
-#[inline(never)]
+#[inline(always)]
 unsafe fn step_error<C: Object, St: Object>(
     controller: *const C,
     state: *mut St,
     command: *mut FoaicCommand,
 ) -> FoaicError {
     // SAFETY: forwarded contract.
-    let objects = unsafe {
-        storage::get(controller, "controller")
-            .and_then(|_| storage::get(state.cast_const(), "state"))
-    };
-    match objects.and_then(|_| storage::check(command, "command")) {
-        Err(e) => e,
-        Ok(()) => FoaicError::OK,
-    }
+    unsafe { storage::fault_of(controller, "controller") }
+        .or_else(|| unsafe { storage::fault_of(state.cast_const(), "state") })
+        .or_else(|| storage::check(command, "command").err())
+        .unwrap_or(FoaicError::OK)
 }
 
 /// Resets (or initialises) the state object `state` to its t = 0 value.
@@ -277,4 +274,49 @@ where
     }
     // SAFETY: forwarded contract.
     unsafe { storage::write(commands.cast::<[FoaicCommand; AXES]>(), "commands", out) }
+}
+
+/// The supervisor of the guarded state object `state` into `*out`.
+///
+/// # Safety
+/// `state` NULL or readable storage of its type; `out` NULL or a writable `FoaicSupervisor`.
+pub(crate) unsafe fn supervisor<St, I>(state: *const St, out: *mut FoaicSupervisor) -> FoaicError
+where
+    I: Default,
+    St: Object<Value = GuardedState<I>>,
+{
+    // SAFETY: forwarded contract.
+    match unsafe { storage::get(state, "state") } {
+        // SAFETY: forwarded contract.
+        Ok(s) => unsafe { storage::write(out, "out", s.into()) },
+        Err(e) => e,
+    }
+}
+
+/// The supervisors of the three axes of the guarded Cartesian state object `state` into
+/// `out[0..3]`.
+///
+/// # Safety
+/// `state` NULL or readable storage of its type; `out` NULL or three writable
+/// `FoaicSupervisor`s.
+pub(crate) unsafe fn cartesian_supervisor<St, I>(
+    state: *const St,
+    out: *mut FoaicSupervisor,
+) -> FoaicError
+where
+    I: Default,
+    St: Object<Value = CartesianState<GuardedState<I>, AXES>>,
+{
+    // SAFETY: forwarded contract.
+    match unsafe { storage::get(state, "state") } {
+        // SAFETY: forwarded contract.
+        Ok(s) => unsafe {
+            storage::write(
+                out.cast::<[FoaicSupervisor; AXES]>(),
+                "out",
+                s.axes.each_ref().map(FoaicSupervisor::from),
+            )
+        },
+        Err(e) => e,
+    }
 }

@@ -83,7 +83,7 @@ pub fn subset(opts: &PilCompareOptions) -> Vec<(String, StrategyKind, PlantKind)
 /// A scenario does not load, the link fails (the error names the run, the frame and the last
 /// one answered), an output cannot be written, or a run is not bit-identical to the in-process
 /// run (after the outputs are written; the summary names the first difference).
-pub fn compare_pil(opts: &PilCompareOptions) -> Result<()> {
+pub fn compare_pil(opts: &PilCompareOptions, out: &mut dyn std::io::Write) -> Result<()> {
     let start = Instant::now();
     let jobs = subset(opts);
     // The distinct scenarios in order of first use: `RunResult::scenario` indexes this list.
@@ -127,7 +127,8 @@ pub fn compare_pil(opts: &PilCompareOptions) -> Result<()> {
                 format!("DIFFERS from the in-process run: {d}")
             }
         };
-        outln!(
+        writeln!(
+            out,
             "run {}/{}: {name} {} {}: {} steps through the link in {:.2} s, {identical}",
             k + 1,
             jobs.len(),
@@ -135,7 +136,7 @@ pub fn compare_pil(opts: &PilCompareOptions) -> Result<()> {
             plant.name(),
             trace.rows.len().saturating_sub(1),
             t0.elapsed().as_secs_f64()
-        );
+        )?;
         results.push(RunResult {
             plant: *plant,
             scenario: si,
@@ -179,13 +180,14 @@ pub fn compare_pil(opts: &PilCompareOptions) -> Result<()> {
         markdown(opts, &scenarios, &results, &differences, wall),
     )
     .with_context(|| format!("cannot write `{}`", md_path.display()))?;
-    outln!(
+    writeln!(
+        out,
         "{} runs through the link in {runs_s:.1} s, outputs done at {wall:.1} s; wrote {}, {} and {figures} figures (PNG + SVG) to {}",
         results.len(),
         csv_path.display(),
         md_path.display(),
         opts.out_dir.display()
-    );
+    )?;
     if !differences.is_empty() {
         bail!(
             "{} of {} PIL runs differ from the in-process runs (first: {})",
