@@ -236,3 +236,55 @@ fn markdown(
     md.push_str(sections.unwrap_or(&inner));
     md
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn options(scenarios: &[&str], strategies: &[StrategyKind]) -> PilCompareOptions {
+        PilCompareOptions {
+            plants: vec![PlantKind::Ideal, PlantKind::TwoLink],
+            out_dir: PathBuf::from("unused"),
+            overrides: Vec::new(),
+            scenarios: scenarios.iter().map(|s| (*s).to_owned()).collect(),
+            strategies: strategies.to_vec(),
+            link: LinkSpec::Qemu,
+            timeout_ms: 1,
+        }
+    }
+
+    #[test]
+    fn the_default_subset_is_the_ci_set() {
+        let jobs = subset(&options(&[], &[]));
+        assert_eq!(jobs.len(), matrix().len());
+        // FOAIC on every built-in scenario, the other three on two, on both plants.
+        assert_eq!(jobs.len(), 2 * (BuiltinScenario::ALL.len() + 3 * 2));
+        assert!(jobs.iter().all(|(s, k, _)| *k == StrategyKind::Foaic
+            || s == "plane-constant"
+            || s == "sine-constant"));
+    }
+
+    #[test]
+    fn scenarios_and_strategies_choose_a_product() {
+        let jobs = subset(&options(
+            &["plane-constant", "sine-constant"],
+            &[StrategyKind::Foaic, StrategyKind::Cic],
+        ));
+        assert_eq!(jobs.len(), 2 * 2 * 2);
+        assert_eq!(
+            jobs.first(),
+            Some(&(
+                "plane-constant".to_owned(),
+                StrategyKind::Foaic,
+                PlantKind::Ideal
+            ))
+        );
+        // Scenarios alone: every strategy on them.
+        assert_eq!(subset(&options(&["force-step"], &[])).len(), 2 * 4);
+        // Strategies alone: on every built-in scenario.
+        assert_eq!(
+            subset(&options(&[], &[StrategyKind::Vic])).len(),
+            2 * BuiltinScenario::ALL.len()
+        );
+    }
+}
