@@ -200,6 +200,7 @@ pub fn summary_markdown(
                     find_at(results, PlantKind::Ideal, index, kind),
                     find_at(results, PlantKind::TwoLink, index, kind),
                 ) else {
+                    cells.push("not run".to_owned()); // a subset (`--controller pil`)
                     continue;
                 };
                 let (max, rms) = trace_distance(&a.f_e, &b.f_e, sc);
