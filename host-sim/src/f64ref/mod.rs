@@ -1,14 +1,14 @@
 //! f64 references of the controller, independent of the f32 core, in two halves.
 //!
-//! **The independent reference** (every module here but [`adapter`]): the continuous-time
-//! closed loop of each strategy (CIC, AIC, VIC, FOAIC) on its own ideal plant (x = x_d) and
-//! contact model, in its own f64 types ([`ReferenceProblem`], [`Law`], [`Signal`]), integrated by
-//! an adaptive Dormand–Prince solver ([`solve`]); the sampled f64 controller for a plant stepped
-//! from outside ([`controller`]); the exact Grünwald–Letnikov operators ([`gl`], [`gl_loop`])
-//! with their analytic oracles ([`oracles`]); the continuous Oustaloup filter ([`oustaloup`]);
-//! the fixture format ([`fixture`]), the tolerances file ([`tolerance`]) and the comparison
-//! ([`deviation`]). None of it imports the `foaic` core or the simulator (`crate::` outside
-//! `crate::f64ref`); a test below reads these files and fails on such an import.
+//! **The independent reference** (every module here but [`adapter`]): the continuous-time closed
+//! loop of each strategy (CIC, AIC, VIC, FOAIC) on its own ideal plant (x = x_d) and contact model,
+//! in its own f64 types ([`ReferenceProblem`], [`Law`], [`Signal`]), integrated by an adaptive
+//! Dormand–Prince solver ([`solve`](mod@solve)); the sampled f64 controller for a plant stepped
+//! from outside ([`controller`]); the exact Grünwald–Letnikov operators ([`gl`], [`gl_loop`]) with
+//! their analytic oracles ([`oracles`]); the continuous Oustaloup filter ([`oustaloup`]); the
+//! fixture format ([`fixture`]), the tolerances file ([`tolerance`]) and the comparison
+//! ([`deviation`](mod@deviation)). None of it imports the `foaic` core or the simulator (`crate::`
+//! outside `crate::f64ref`); a test below reads these files and fails on such an import.
 //!
 //! What the independence buys: the fixtures the f32 core is held to are computed by code that
 //! shares no line with it — not its discretization (Tustin, zero-order hold), not its Oustaloup
