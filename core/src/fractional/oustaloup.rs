@@ -292,26 +292,43 @@ fn section_bound(sec: &Section, gain: f32) -> (f32, f32) {
 /// these coefficients (see [`Oustaloup::step`]). Out of line: construction-time code.
 #[inline(never)]
 fn unit_bounds(form: Form, direct: f32, branches: &[BranchCoefficients]) -> (f32, f32) {
+    let high_pass = form == Form::HighPass;
     // The high-pass form's input difference is bounded by 2.
-    let mut peak = if form == Form::HighPass { 2.0f32 } else { 1.0 };
+    let mut peak = if high_pass { 2.0f32 } else { 1.0 };
     let mut out = direct.abs();
     for b in branches {
-        let decay = decay_of(b.pole_distance);
-        let w = b.weight.abs();
-        let (s, term) = match form {
-            Form::LowPass => {
-                let s = w / decay;
-                (s, s)
-            }
-            Form::HighPass => {
-                let s = 1.0 + b.pole_distance / decay;
-                (s, w * s)
-            }
-        };
+        let (s, term) = branch_bound(high_pass, b);
         peak = if s > peak { s } else { peak };
         out += term;
     }
     (if out > peak { out } else { peak }, out)
+}
+
+/// (state bound, output term) per unit input of one branch (see [`Oustaloup::step`]):
+/// low-pass form `|e|/δ` for both, high-pass form `1 + d_p/δ` and `|c| (1 + d_p/δ)`. Out of
+/// line, as a call in [`unit_bounds`]' loop: one copy for both forms and every branch (inlined,
+/// the loop was unswitched per form and unrolled, 1.4 KB of construction-time code on the M4F).
+#[inline(never)]
+fn branch_bound(high_pass: bool, b: &BranchCoefficients) -> (f32, f32) {
+    let decay = decay_of(b.pole_distance);
+    let w = b.weight.abs();
+    if high_pass {
+        let s = 1.0 + b.pole_distance / decay;
+        (s, w * s)
+    } else {
+        let s = w / decay;
+        (s, s)
+    }
+}
+
+/// The checks of one branch in [`Oustaloup::from_coefficients`]: the weight finite
+/// (`NonFinite("branches")`), the pole distance in (0, 2) (`OutOfRange("branches")`). Out of
+/// line, as a call in the loop over the branches: one copy instead of one per branch.
+#[inline(never)]
+fn check_branch(b: &BranchCoefficients) -> Result<(), ConfigError> {
+    finite_f32(b.weight, "branches")?;
+    pole_distance_f32(b.pole_distance, "branches")?;
+    Ok(())
 }
 
 /// The state of the f64 twin recursion [`Oustaloup::step_f64`] (host references and tests).
@@ -390,8 +407,7 @@ impl<const S: usize> Oustaloup<S> {
         };
         finite_f32(c.direct, "direct")?;
         for b in &c.branches {
-            finite_f32(b.weight, "branches")?;
-            pole_distance_f32(b.pole_distance, "branches")?;
+            check_branch(b)?;
         }
         if c.identity
             && (c.differentiating || c.direct != 1.0 || !c.branches.iter().all(|b| b.weight == 0.0))
