@@ -14,7 +14,7 @@ use serde::{Deserialize, Serialize};
 pub const SECTIONS: usize = 5;
 
 /// Largest serialized configuration, bytes (FOAIC behind the guard with shaping, tare and the
-/// force low-pass takes 334; see the tests).
+/// force low-pass takes 302 with the parallel-form Oustaloup coefficients; see the tests).
 pub const MAX_CONFIGURATION: usize = 512;
 
 /// A strategy and its precomputed coefficients.

@@ -210,7 +210,8 @@ impl<C: CycleClock> Device<C> {
     pub fn receive(&mut self, mut input: &mut [u8], mut send: impl FnMut(&[u8])) {
         while !input.is_empty() {
             let mut out = [0u8; MAX_FRAME];
-            let (reply, taken) = self.next_frame(input, &mut out);
+            let end = input.iter().position(|&b| b == 0);
+            let (reply, taken) = self.next_frame(input, end, &mut out);
             if let Some(n) = reply {
                 send(out.get(..n).unwrap_or(&[]));
             }
@@ -220,18 +221,37 @@ impl<C: CycleClock> Device<C> {
         }
     }
 
+    /// [`Device::receive`] for a receive loop that has already found the delimiter: `frame`
+    /// holds bytes up to and including their first and only 0x00, its last byte (or no
+    /// delimiter at all, when the loop's buffer filled first). The bytes are not scanned
+    /// again; a 0x00 before the last byte is the caller's error (that frame is answered as
+    /// damaged, see [`Decoder::take_to`]).
+    pub fn receive_delimited(&mut self, frame: &mut [u8], mut send: impl FnMut(&[u8])) {
+        let mut out = [0u8; MAX_FRAME];
+        let end = frame
+            .len()
+            .checked_sub(1)
+            .filter(|&e| frame.get(e) == Some(&0));
+        let (reply, _) = self.next_frame(frame, end, &mut out);
+        if let Some(n) = reply {
+            send(out.get(..n).unwrap_or(&[]));
+        }
+    }
+
     /// The per-frame work of the firmware, the protocol's whole cost: takes `input` up to its
-    /// first delimiter, decodes the frame it completes (if any), serves it and encodes the
-    /// reply into `out`; returns the reply's length and the bytes taken. Never inlined, so that
-    /// an instruction counter can measure it (the strategy's step inside it is
-    /// [`strategy_step`], counted on its own).
+    /// first delimiter, at `end` (found by the caller's receive loop; `None`: there is none),
+    /// decodes the frame it completes (if any), serves it and encodes the reply into `out`;
+    /// returns the reply's length and the bytes taken. Never inlined, so that an instruction
+    /// counter can measure it (the strategy's step inside it is [`strategy_step`], counted on
+    /// its own).
     #[inline(never)]
     pub fn next_frame(
         &mut self,
         input: &mut [u8],
+        end: Option<usize>,
         out: &mut [u8; MAX_FRAME],
     ) -> (Option<usize>, usize) {
-        let (event, taken) = self.decoder.take(input);
+        let (event, taken) = self.decoder.take_to(input, end);
         let reply = event.and_then(|e| self.server.answer(e.and_then(decode::<HostMessage>), out));
         (reply, taken)
     }

@@ -123,7 +123,21 @@ impl<M> Decoder<M> {
         &'a mut self,
         input: &'a mut [u8],
     ) -> (Option<Result<&'a mut [u8], FrameError>>, usize) {
-        let Some(end) = input.iter().position(|&b| b == 0) else {
+        let end = input.iter().position(|&b| b == 0);
+        self.take_to(input, end)
+    }
+
+    /// [`Decoder::take`] when the caller's receive loop has already found the first delimiter
+    /// of `input` (at `end`, `None`: there is none), so that the bytes are not scanned twice.
+    /// An `end` that is not the first 0x00 of `input` is the caller's error; it cannot make
+    /// the decoder panic, but the frame it cuts is answered as damaged (the COBS or CRC check
+    /// fails) and the bytes it skips are lost.
+    pub fn take_to<'a>(
+        &'a mut self,
+        input: &'a mut [u8],
+        end: Option<usize>,
+    ) -> (Option<Result<&'a mut [u8], FrameError>>, usize) {
+        let Some(end) = end.filter(|&e| e < input.len()) else {
             // No delimiter: keep the bytes (or drop them, if the frame is already too long).
             let n = input.len();
             if self.discarding {

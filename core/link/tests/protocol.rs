@@ -172,7 +172,7 @@ fn every_configuration_fits_and_reaches_the_device() {
         .max()
         .unwrap();
     // The figure quoted in MAX_CONFIGURATION's docs.
-    assert_eq!(largest, 334);
+    assert_eq!(largest, 302);
 }
 
 /// The device's commands for FOAIC on a synthetic contact are bit-identical to the in-process

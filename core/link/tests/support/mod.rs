@@ -63,9 +63,12 @@ pub fn frame(seq: u16, message: HostMessage) -> Vec<u8> {
     .to_vec()
 }
 
-/// A device and a host-side decoder of its replies.
+/// A device and a host-side decoder of its replies, and a second device fed the same bytes
+/// the way the firmware's receive loop feeds them (cut after each delimiter, through
+/// `Device::receive_delimited`), whose replies must be the same bytes.
 pub struct Bench {
     pub device: Device<NoClock>,
+    delimited: Device<NoClock>,
     decoder: Decoder<DeviceMessage>,
 }
 
@@ -73,6 +76,7 @@ impl Bench {
     pub fn new() -> Self {
         Self {
             device: Device::new(NoClock),
+            delimited: Device::new(NoClock),
             decoder: Decoder::new(),
         }
     }
@@ -84,6 +88,14 @@ impl Bench {
             assert!(reply.len() <= MAX_FRAME, "reply of {} bytes", reply.len());
             raw.extend_from_slice(reply);
         });
+        let mut raw_delimited = Vec::new();
+        for piece in bytes.split_inclusive(|&b| b == 0) {
+            self.delimited
+                .receive_delimited(&mut piece.to_vec(), |reply| {
+                    raw_delimited.extend_from_slice(reply)
+                });
+        }
+        assert_eq!(raw, raw_delimited, "receive and receive_delimited disagree");
         let mut replies = Vec::new();
         let mut input = raw.as_mut_slice();
         loop {

@@ -14,18 +14,24 @@ pub fn serve<L: Read + Write, C: CycleClock>(link: &mut L, clock: C) -> ! {
     let mut device = Device::new(clock);
     let mut buf = [0u8; READ_BUFFER];
     loop {
-        let n = read_frame(link, &mut buf);
-        device.receive(buf.get_mut(..n).unwrap_or_default(), |reply| {
+        let (n, end) = read_frame(link, &mut buf);
+        let (frame, rest) = buf.split_at_mut(end.map_or(n, |e| e + 1).min(n));
+        let mut send = |reply: &[u8]| {
             // A write error cannot be reported over the link it failed on; the host's timeout
             // names the exchange.
             let _ = link.write_all(reply);
             let _ = link.flush();
-        });
+        };
+        // The frame up to the delimiter this loop found (not scanned again), then whatever
+        // the last read brought after it (the start of the next frame, or garbage).
+        device.receive_delimited(frame, &mut send);
+        device.receive(rest.get_mut(..n - frame.len()).unwrap_or_default(), &mut send);
     }
 }
 
-/// Reads until a delimiter (0x00) or until `buf` is full; returns the bytes read.
-fn read_frame<L: Read>(link: &mut L, buf: &mut [u8]) -> usize {
+/// Reads until a delimiter (0x00) or until `buf` is full; returns the bytes read and the
+/// position of the first delimiter among them.
+fn read_frame<L: Read>(link: &mut L, buf: &mut [u8]) -> (usize, Option<usize>) {
     let mut n = 0;
     while let Some(rest) = buf.get_mut(n..) {
         if rest.is_empty() {
@@ -34,14 +40,14 @@ fn read_frame<L: Read>(link: &mut L, buf: &mut [u8]) -> usize {
         match link.read(rest) {
             Ok(got) => {
                 let got = got.min(rest.len());
-                let delimiter = rest.get(..got).is_some_and(|r| r.contains(&0));
-                n += got;
-                if delimiter {
-                    break;
+                let delimiter = rest.get(..got).and_then(|r| r.iter().position(|&b| b == 0));
+                if let Some(d) = delimiter {
+                    return (n + got, Some(n + d));
                 }
+                n += got;
             }
-            Err(_) => return n,
+            Err(_) => return (n, None),
         }
     }
-    n
+    (n, None)
 }
