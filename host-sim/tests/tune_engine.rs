@@ -1,5 +1,6 @@
-//! The tuning engine on a small 1-D loop written here (ideal position control x = x_d, the
-//! paper's FOAIC from the core, a sinusoidal surface), standing in for the simulator so that the
+//! The tuning engine on a small 1-D loop (the simulator's barest ideal loop,
+//! `experiment::run_ideal_1d`: ideal position control x = x_d, the paper's FOAIC from the
+//! core, a sinusoidal surface), standing in for the simulator so that the
 //! search, the constraints and the bookkeeping are tested in isolation and in a few seconds.
 
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
@@ -7,8 +8,7 @@
 use anyhow::Result;
 use foaic::paper::{self, PaperSurface};
 use foaic::strategy::Foaic;
-use foaic::{Sample, Strategy};
-use foaic_sim::experiment::{Gains, LoopModel};
+use foaic_sim::experiment::{run_ideal_1d, Gains, LoopModel};
 use foaic_sim::tune::objective::itae;
 use foaic_sim::tune::{
     tune, Aggregate, Constraints, Evaluate, Objective, Outcome, OvershootScope, SearchBox,
@@ -41,29 +41,27 @@ fn run_inline(g: &Gains, k_e: f64) -> Outcome {
             saturated_fraction: 1.0,
         };
     };
-    let mut st = <Foaic<5> as Strategy>::State::default();
     let f_r = 12.0_f64;
-    let mut x = f64::from(ctl.initial_command(f_r as f32).x_d);
     let steps = (DURATION / f64::from(T)).round() as usize;
     let (mut ts, mut es) = (Vec::with_capacity(steps), Vec::with_capacity(steps));
     let mut saturated = 0usize;
-    for k in 0..=steps {
-        let t = k as f64 * f64::from(T);
-        let x_e = 0.3 + 0.01 * (2.0 * std::f64::consts::PI * t / 7.0).sin();
-        let f_e = (k_e * (x - x_e)).max(0.0);
-        let cmd = ctl.step(
-            &mut st,
-            Sample {
-                f_e: f_e as f32,
-                x: x as f32,
-                f_r: f_r as f32,
-            },
-        );
-        saturated += usize::from(cmd.status.saturated);
-        ts.push(t);
-        es.push(f_e - f_r);
-        x = f64::from(cmd.x_d);
-    }
+    run_ideal_1d(
+        &ctl,
+        1.0 / f64::from(T),
+        steps,
+        |t| {
+            (
+                0.3 + 0.01 * (2.0 * std::f64::consts::PI * t / 7.0).sin(),
+                k_e,
+            )
+        },
+        |_| f_r,
+        |s| {
+            saturated += usize::from(s.command.status.saturated);
+            ts.push(s.t);
+            es.push(s.f_e - f_r);
+        },
+    );
     let win: Vec<f64> = ts
         .iter()
         .zip(&es)

@@ -1,13 +1,13 @@
-//! Shared helpers of the cross-crate tests in `tests/tests/`: the sampled-data loop that drives
-//! the f32 core on the ideal plant, the paper's core configurations per scenario, and the
+//! Shared helpers of the cross-crate tests in `tests/tests/`: the f32 core on the ideal plant
+//! through the simulator's one ideal 1-D loop (`foaic_sim::experiment::run_ideal_1d`) on the
+//! fixture grid, the paper's core configurations per scenario, and the
 //! comparison of a run against its f64 fixture under `fixtures/tolerances.toml`.
 
 use anyhow::{anyhow, Context, Result};
 use foaic::paper::{self, PaperSurface};
 use foaic::strategy::{Aic, Cic, Foaic, Vic};
-use foaic::{Sample, Strategy};
-use foaic_sim::experiment::BuiltinScenario;
-use foaic_sim::experiment::StrategyKind;
+use foaic::Strategy;
+use foaic_sim::experiment::{run_ideal_1d, BuiltinScenario, StrategyKind};
 use foaic_sim::f64ref::adapter::catalog;
 use foaic_sim::f64ref::fixture::{self, Row};
 use foaic_sim::f64ref::tolerance::{Regression, Tolerances};
@@ -43,32 +43,21 @@ pub fn run_ideal<S: Strategy>(strategy: &S, problem: &ReferenceProblem) -> Sampl
 pub fn run_ideal_at<S: Strategy>(strategy: &S, problem: &ReferenceProblem, rate: u32) -> Sampled {
     let decimation = (rate / 1000).max(1) as usize;
     let n = (problem.duration * f64::from(rate)).round() as usize;
-    let mut state = S::State::default();
-    let mut x = f64::from(strategy.initial_command(problem.f_r.at(0.0) as f32).x_d);
     let mut out = Sampled::default();
-    for i in 0..=n {
-        let t = i as f64 / f64::from(rate);
-        let pen = x - problem.x_e.at(t);
-        let f_e = if pen > 0.0 {
-            problem.k_e.at(t) * pen
-        } else {
-            0.0
-        };
-        if i % decimation == 0 {
-            out.t.push(t);
-            out.f_e.push(f_e);
-            out.x.push(x);
-        }
-        let cmd = strategy.step(
-            &mut state,
-            Sample {
-                f_e: f_e as f32,
-                x: x as f32,
-                f_r: problem.f_r.at(t) as f32,
-            },
-        );
-        x = f64::from(cmd.x_d);
-    }
+    run_ideal_1d(
+        strategy,
+        f64::from(rate),
+        n,
+        |t| (problem.x_e.at(t), problem.k_e.at(t)),
+        |t| problem.f_r.at(t),
+        |s| {
+            if s.k % decimation == 0 {
+                out.t.push(s.t);
+                out.f_e.push(s.f_e);
+                out.x.push(s.x);
+            }
+        },
+    );
     out
 }
 
