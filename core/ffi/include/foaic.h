@@ -512,6 +512,35 @@ typedef uint8_t FoaicMode;
 #endif // __STDC_VERSION__ >= 202311L
 #endif // __cplusplus
 
+// Why the supervisor faulted (`foaic::safety::Fault`); `FOAIC_FAULT_NONE` while it has not.
+// Written by the library only.
+enum FoaicFault
+#if defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+  : uint8_t
+#endif // defined(__cplusplus) || __STDC_VERSION__ >= 202311L
+ {
+  // The supervisor has not faulted.
+  FOAIC_FAULT_NONE = 0,
+  // `max_rejected` samples in a row were rejected as implausible.
+  FOAIC_FAULT_REJECTED_SAMPLES = 1,
+  // `missed.retract_after` periods in a row brought no sample.
+  FOAIC_FAULT_MISSED_SAMPLES = 2,
+  // The wrapped strategy produced a non-finite command (defence in depth: with the input
+  // checks this cannot happen).
+  FOAIC_FAULT_NON_FINITE_COMMAND = 3,
+  // The tare's readings varied more than `tare.max_std` allows.
+  FOAIC_FAULT_TARE_REFUSED = 4,
+  // The protective retraction reached `retraction.max_distance` without a release.
+  FOAIC_FAULT_RETRACTION_EXHAUSTED = 5,
+};
+#ifndef __cplusplus
+#if __STDC_VERSION__ >= 202311L
+typedef enum FoaicFault FoaicFault;
+#else
+typedef uint8_t FoaicFault;
+#endif // __STDC_VERSION__ >= 202311L
+#endif // __cplusplus
+
 // Result of every fallible function: `code` and, unless `code == FOAIC_CODE_OK`, the name of
 // the field or parameter concerned (`field`, `field_len` bytes, not NUL-terminated, static:
 // valid for the life of the program). On success `field` is NULL and `field_len` 0.
@@ -721,6 +750,23 @@ typedef struct FoaicGuardConfig {
 typedef struct FoaicCicGuardedState {
   uint32_t _opaque[FOAIC_CIC_GUARDED_STATE_WORDS];
 } FoaicCicGuardedState;
+
+// The supervisor of a guarded controller as its state holds it between samples
+// (`foaic::guard::GuardedState`: `mode`, `fault`, `in_safe_state`, `bias`), for a firmware's
+// safety layer: read it with `*_guarded_supervisor`.
+typedef struct FoaicSupervisor {
+  // The supervisor's mode (the one the last command's `status.mode` reported;
+  // `FOAIC_MODE_APPROACH` after a reset).
+  FoaicMode mode;
+  // Why it faulted, once it has (`FOAIC_FAULT_NONE` otherwise). Latched until reset.
+  FoaicFault fault;
+  // In a protective mode (overload, retracting, released-holding, faulted): the strategy no
+  // longer drives the command. Latched until reset.
+  bool safe_state;
+  // The sensor bias the tare found and removes from every reading, N (0 before the tare
+  // completes or without one).
+  float bias;
+} FoaicSupervisor;
 
 // Controller: CIC, traditional impedance control (Section 3.1), three decoupled Cartesian axes (eq. 2 diagonal). Opaque caller-owned storage: declare it zero-initialised, build it with its
 // constructor, never copy it by hand into a differently aligned buffer.
@@ -968,8 +1014,9 @@ typedef struct FoaicEstimatorCoefficients {
   struct FoaicRange k_e_bounds;
   // Projection bounds of x̂_e, m (lo < hi).
   struct FoaicRange x_e_bounds;
-  // 1: adapt only while `f_e > contact_threshold`; 0: no gating (`contact_threshold` ignored).
-  uint8_t contact_gating;
+  // 1: adapt only while `f_e > contact_threshold`; 0: no gating (`contact_threshold`
+  // ignored). A 32-bit word: the tag of the core's `Option`.
+  uint32_t contact_gating;
   // Contact threshold on the measured force, N (finite), used when `contact_gating` = 1.
   float contact_threshold;
   // `FOAIC_ESTIMATOR_LAW_EQ23` or `FOAIC_ESTIMATOR_LAW_EQ25_PRINTED`.
@@ -992,12 +1039,12 @@ typedef struct FoaicSectionCoefficients {
 typedef struct FoaicOustaloupCoefficients {
   // 1: every section in the high-pass (α > 0) form; 0: the low-pass (α ≤ 0) form.
   uint8_t differentiating;
+  // The sections in cascade order.
+  struct FoaicSectionCoefficients sections[FOAIC_SECTIONS];
   // 1: α = 0, every section an exact pass-through; 0 otherwise.
   uint8_t identity;
   // Sample period T, s (> 0).
   float sample_period;
-  // The sections in cascade order.
-  struct FoaicSectionCoefficients sections[FOAIC_SECTIONS];
 } FoaicOustaloupCoefficients;
 
 // The fractional integral `D^−λ` (`foaic::FractionalIntegralCoefficients<5>`).
@@ -1022,8 +1069,9 @@ typedef struct FoaicFopidCoefficients {
   struct FoaicIntegralCoefficients integral;
   // The Oustaloup operator of `s^μ`.
   struct FoaicOustaloupCoefficients derivative;
-  // 1: `rolloff` is the derivative roll-off (one low-pass section); 0: none (`rolloff` ignored).
-  uint8_t has_rolloff;
+  // 1: `rolloff` is the derivative roll-off (one low-pass section); 0: none (`rolloff`
+  // ignored). A 32-bit word: the tag of the core's `Option`.
+  uint32_t has_rolloff;
   // The derivative roll-off `ω_r/(s + ω_r)`, when `has_rolloff` = 1.
   struct FoaicSectionCoefficients rolloff;
   // Output limits, N (finite, lo < hi).
@@ -1158,38 +1206,38 @@ typedef uint8_t FoaicPaperSurface;
 extern "C" {
 #endif // __cplusplus
 
-// Builds a CIC controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// Builds CIC (traditional impedance control, Section 3.1) into `out` from `config`, checking every
+// field as the Rust constructor does.
 //
 // # Safety
 //
-// `out` writable `FoaicCic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicCicConfig`. On error `out` is marked unconstructed and the error names the field.
+// `out` writable `FoaicCic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicCicConfig`. On error `out` is marked unconstructed and the error names the field.
 struct FoaicError foaic_cic_new(struct FoaicCic *out, const struct FoaicCicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicCicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_reset(struct FoaicCicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicCic`; `state` a writable constructed
-// `FoaicCicState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `controller` a readable constructed `FoaicCic`; `state` a writable constructed `FoaicCicState`;
+// `command` a writable `FoaicCommand`; none overlapping. On error nothing is written and the state
+// is unchanged.
 struct FoaicError foaic_cic_step(const struct FoaicCic *controller,
                                  struct FoaicCicState *state,
                                  struct FoaicSample sample,
                                  struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1198,8 +1246,9 @@ struct FoaicError foaic_cic_initial_command(const struct FoaicCic *controller,
                                             float f_r,
                                             struct FoaicCommand *command);
 
-// Builds a CIC controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds CIC (traditional impedance control, Section 3.1) behind the input guard into `out` from
+// `config` and the guard's configuration `guard`, checking every field as `Guarded::new` does
+// (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
@@ -1209,29 +1258,31 @@ struct FoaicError foaic_cic_guarded_new(struct FoaicCicGuarded *out,
                                         const struct FoaicCicConfig *config,
                                         const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicCicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_guarded_reset(struct FoaicCicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicCicGuarded`; `state` a writable constructed
-// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_cic_guarded_step(const struct FoaicCicGuarded *controller,
                                          struct FoaicCicGuardedState *state,
                                          struct FoaicSample sample,
                                          struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1240,25 +1291,37 @@ struct FoaicError foaic_cic_guarded_initial_command(const struct FoaicCicGuarded
                                                     float f_r,
                                                     struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_cic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// No new sample arrived in this period: call this instead of `foaic_cic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicCicGuarded`; `state` a writable constructed
-// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
-// nothing is written and the state is unchanged.
+// `FoaicCicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_cic_guarded_missed(const struct FoaicCicGuarded *controller,
                                            struct FoaicCicGuardedState *state,
                                            struct FoaicCommand *command);
 
-// Groups three constructed `FoaicCic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicCicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
+struct FoaicError foaic_cic_guarded_supervisor(const struct FoaicCicGuardedState *state,
+                                               struct FoaicSupervisor *out);
+
+// Builds CIC (traditional impedance control, Section 3.1), as three decoupled Cartesian axes (eq.
+// 2 diagonal) into `out` from three constructed `FoaicCic` controllers (copied), in axis order x,
+// y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1269,8 +1332,8 @@ struct FoaicError foaic_cic_cartesian3_new(struct FoaicCicCartesian3 *out,
                                            const struct FoaicCic *axis_y,
                                            const struct FoaicCic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1290,8 +1353,8 @@ struct FoaicError foaic_cic_cartesian3_step(const struct FoaicCicCartesian3 *con
                                             const struct FoaicSample *samples,
                                             struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1301,8 +1364,9 @@ struct FoaicError foaic_cic_cartesian3_initial_command(const struct FoaicCicCart
                                                        const float *f_r,
                                                        struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicCicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds CIC (traditional impedance control, Section 3.1) behind the input guard, as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicCicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1313,8 +1377,9 @@ struct FoaicError foaic_cic_guarded_cartesian3_new(struct FoaicCicGuardedCartesi
                                                    const struct FoaicCicGuarded *axis_y,
                                                    const struct FoaicCicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1327,15 +1392,16 @@ struct FoaicError foaic_cic_guarded_cartesian3_reset(struct FoaicCicGuardedCarte
 // # Safety
 //
 // `controller` a readable constructed `FoaicCicGuardedCartesian3`; `state` a writable constructed
-// `FoaicCicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicCicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_cic_guarded_cartesian3_step(const struct FoaicCicGuardedCartesian3 *controller,
                                                     struct FoaicCicGuardedCartesian3State *state,
                                                     const struct FoaicSample *samples,
                                                     struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1346,50 +1412,60 @@ struct FoaicError foaic_cic_guarded_cartesian3_initial_command(const struct Foai
                                                                struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_cic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_cic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicCicGuardedCartesian3`; `state` a writable
-// constructed `FoaicCicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicCicGuardedCartesian3`; `state` a writable constructed
+// `FoaicCicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none overlapping.
+// On error nothing is written and the state is unchanged.
 struct FoaicError foaic_cic_guarded_cartesian3_missed(const struct FoaicCicGuardedCartesian3 *controller,
                                                       struct FoaicCicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
 
-// Builds a AIC controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_cic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
 //
 // # Safety
 //
-// `out` writable `FoaicAic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicAicConfig`. On error `out` is marked unconstructed and the error names the field.
+// `state` a readable constructed `FoaicCicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_cic_guarded_cartesian3_supervisor(const struct FoaicCicGuardedCartesian3State *state,
+                                                          struct FoaicSupervisor *out);
+
+// Builds AIC (adaptive impedance control with plain impedance) into `out` from `config`, checking
+// every field as the Rust constructor does.
+//
+// # Safety
+//
+// `out` writable `FoaicAic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicAicConfig`. On error `out` is marked unconstructed and the error names the field.
 struct FoaicError foaic_aic_new(struct FoaicAic *out, const struct FoaicAicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicAicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_reset(struct FoaicAicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicAic`; `state` a writable constructed
-// `FoaicAicState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `controller` a readable constructed `FoaicAic`; `state` a writable constructed `FoaicAicState`;
+// `command` a writable `FoaicCommand`; none overlapping. On error nothing is written and the state
+// is unchanged.
 struct FoaicError foaic_aic_step(const struct FoaicAic *controller,
                                  struct FoaicAicState *state,
                                  struct FoaicSample sample,
                                  struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1398,8 +1474,9 @@ struct FoaicError foaic_aic_initial_command(const struct FoaicAic *controller,
                                             float f_r,
                                             struct FoaicCommand *command);
 
-// Builds a AIC controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds AIC (adaptive impedance control with plain impedance) behind the input guard into `out`
+// from `config` and the guard's configuration `guard`, checking every field as `Guarded::new` does
+// (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
@@ -1409,29 +1486,31 @@ struct FoaicError foaic_aic_guarded_new(struct FoaicAicGuarded *out,
                                         const struct FoaicAicConfig *config,
                                         const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicAicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_guarded_reset(struct FoaicAicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicAicGuarded`; `state` a writable constructed
-// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_aic_guarded_step(const struct FoaicAicGuarded *controller,
                                          struct FoaicAicGuardedState *state,
                                          struct FoaicSample sample,
                                          struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1440,25 +1519,37 @@ struct FoaicError foaic_aic_guarded_initial_command(const struct FoaicAicGuarded
                                                     float f_r,
                                                     struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_aic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// No new sample arrived in this period: call this instead of `foaic_aic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicAicGuarded`; `state` a writable constructed
-// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
-// nothing is written and the state is unchanged.
+// `FoaicAicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_aic_guarded_missed(const struct FoaicAicGuarded *controller,
                                            struct FoaicAicGuardedState *state,
                                            struct FoaicCommand *command);
 
-// Groups three constructed `FoaicAic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicAicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
+struct FoaicError foaic_aic_guarded_supervisor(const struct FoaicAicGuardedState *state,
+                                               struct FoaicSupervisor *out);
+
+// Builds AIC (adaptive impedance control with plain impedance), as three decoupled Cartesian axes
+// (eq. 2 diagonal) into `out` from three constructed `FoaicAic` controllers (copied), in axis
+// order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1469,8 +1560,8 @@ struct FoaicError foaic_aic_cartesian3_new(struct FoaicAicCartesian3 *out,
                                            const struct FoaicAic *axis_y,
                                            const struct FoaicAic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1490,8 +1581,8 @@ struct FoaicError foaic_aic_cartesian3_step(const struct FoaicAicCartesian3 *con
                                             const struct FoaicSample *samples,
                                             struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1501,8 +1592,9 @@ struct FoaicError foaic_aic_cartesian3_initial_command(const struct FoaicAicCart
                                                        const float *f_r,
                                                        struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicAicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds AIC (adaptive impedance control with plain impedance) behind the input guard, as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicAicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1513,8 +1605,9 @@ struct FoaicError foaic_aic_guarded_cartesian3_new(struct FoaicAicGuardedCartesi
                                                    const struct FoaicAicGuarded *axis_y,
                                                    const struct FoaicAicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1527,15 +1620,16 @@ struct FoaicError foaic_aic_guarded_cartesian3_reset(struct FoaicAicGuardedCarte
 // # Safety
 //
 // `controller` a readable constructed `FoaicAicGuardedCartesian3`; `state` a writable constructed
-// `FoaicAicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicAicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_aic_guarded_cartesian3_step(const struct FoaicAicGuardedCartesian3 *controller,
                                                     struct FoaicAicGuardedCartesian3State *state,
                                                     const struct FoaicSample *samples,
                                                     struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1546,50 +1640,60 @@ struct FoaicError foaic_aic_guarded_cartesian3_initial_command(const struct Foai
                                                                struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_aic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_aic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicAicGuardedCartesian3`; `state` a writable
-// constructed `FoaicAicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicAicGuardedCartesian3`; `state` a writable constructed
+// `FoaicAicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none overlapping.
+// On error nothing is written and the state is unchanged.
 struct FoaicError foaic_aic_guarded_cartesian3_missed(const struct FoaicAicGuardedCartesian3 *controller,
                                                       struct FoaicAicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
 
-// Builds a VIC controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_aic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
 //
 // # Safety
 //
-// `out` writable `FoaicVic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicVicConfig`. On error `out` is marked unconstructed and the error names the field.
+// `state` a readable constructed `FoaicAicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_aic_guarded_cartesian3_supervisor(const struct FoaicAicGuardedCartesian3State *state,
+                                                          struct FoaicSupervisor *out);
+
+// Builds VIC (adaptive variable-damping impedance control) into `out` from `config`, checking
+// every field as the Rust constructor does.
+//
+// # Safety
+//
+// `out` writable `FoaicVic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicVicConfig`. On error `out` is marked unconstructed and the error names the field.
 struct FoaicError foaic_vic_new(struct FoaicVic *out, const struct FoaicVicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicVicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_reset(struct FoaicVicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicVic`; `state` a writable constructed
-// `FoaicVicState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `controller` a readable constructed `FoaicVic`; `state` a writable constructed `FoaicVicState`;
+// `command` a writable `FoaicCommand`; none overlapping. On error nothing is written and the state
+// is unchanged.
 struct FoaicError foaic_vic_step(const struct FoaicVic *controller,
                                  struct FoaicVicState *state,
                                  struct FoaicSample sample,
                                  struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1598,8 +1702,9 @@ struct FoaicError foaic_vic_initial_command(const struct FoaicVic *controller,
                                             float f_r,
                                             struct FoaicCommand *command);
 
-// Builds a VIC controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds VIC (adaptive variable-damping impedance control) behind the input guard into `out` from
+// `config` and the guard's configuration `guard`, checking every field as `Guarded::new` does
+// (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
@@ -1609,29 +1714,31 @@ struct FoaicError foaic_vic_guarded_new(struct FoaicVicGuarded *out,
                                         const struct FoaicVicConfig *config,
                                         const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicVicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_guarded_reset(struct FoaicVicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicVicGuarded`; `state` a writable constructed
-// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_vic_guarded_step(const struct FoaicVicGuarded *controller,
                                          struct FoaicVicGuardedState *state,
                                          struct FoaicSample sample,
                                          struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1640,25 +1747,37 @@ struct FoaicError foaic_vic_guarded_initial_command(const struct FoaicVicGuarded
                                                     float f_r,
                                                     struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_vic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// No new sample arrived in this period: call this instead of `foaic_vic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicVicGuarded`; `state` a writable constructed
-// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
-// nothing is written and the state is unchanged.
+// `FoaicVicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_vic_guarded_missed(const struct FoaicVicGuarded *controller,
                                            struct FoaicVicGuardedState *state,
                                            struct FoaicCommand *command);
 
-// Groups three constructed `FoaicVic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicVicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
+struct FoaicError foaic_vic_guarded_supervisor(const struct FoaicVicGuardedState *state,
+                                               struct FoaicSupervisor *out);
+
+// Builds VIC (adaptive variable-damping impedance control), as three decoupled Cartesian axes (eq.
+// 2 diagonal) into `out` from three constructed `FoaicVic` controllers (copied), in axis order x,
+// y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1669,8 +1788,8 @@ struct FoaicError foaic_vic_cartesian3_new(struct FoaicVicCartesian3 *out,
                                            const struct FoaicVic *axis_y,
                                            const struct FoaicVic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1690,8 +1809,8 @@ struct FoaicError foaic_vic_cartesian3_step(const struct FoaicVicCartesian3 *con
                                             const struct FoaicSample *samples,
                                             struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1701,8 +1820,9 @@ struct FoaicError foaic_vic_cartesian3_initial_command(const struct FoaicVicCart
                                                        const float *f_r,
                                                        struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicVicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds VIC (adaptive variable-damping impedance control) behind the input guard, as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicVicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1713,8 +1833,9 @@ struct FoaicError foaic_vic_guarded_cartesian3_new(struct FoaicVicGuardedCartesi
                                                    const struct FoaicVicGuarded *axis_y,
                                                    const struct FoaicVicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1727,15 +1848,16 @@ struct FoaicError foaic_vic_guarded_cartesian3_reset(struct FoaicVicGuardedCarte
 // # Safety
 //
 // `controller` a readable constructed `FoaicVicGuardedCartesian3`; `state` a writable constructed
-// `FoaicVicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicVicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_vic_guarded_cartesian3_step(const struct FoaicVicGuardedCartesian3 *controller,
                                                     struct FoaicVicGuardedCartesian3State *state,
                                                     const struct FoaicSample *samples,
                                                     struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1746,38 +1868,47 @@ struct FoaicError foaic_vic_guarded_cartesian3_initial_command(const struct Foai
                                                                struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_vic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_vic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicVicGuardedCartesian3`; `state` a writable
-// constructed `FoaicVicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicVicGuardedCartesian3`; `state` a writable constructed
+// `FoaicVicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none overlapping.
+// On error nothing is written and the state is unchanged.
 struct FoaicError foaic_vic_guarded_cartesian3_missed(const struct FoaicVicGuardedCartesian3 *controller,
                                                       struct FoaicVicGuardedCartesian3State *state,
                                                       struct FoaicCommand *commands);
 
-// Builds a FOAIC with N = 5 controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_vic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the field.
-struct FoaicError foaic_foaic_new(struct FoaicFoaic *out,
-                                  const struct FoaicFoaicConfig *config);
+// `state` a readable constructed `FoaicVicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_vic_guarded_cartesian3_supervisor(const struct FoaicVicGuardedCartesian3State *state,
+                                                          struct FoaicSupervisor *out);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Builds FOAIC with N = 5 (the paper's controller) into `out` from `config`, checking every field
+// as the Rust constructor does.
+//
+// # Safety
+//
+// `out` writable `FoaicFoaic` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a readable
+// `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the field.
+struct FoaicError foaic_foaic_new(struct FoaicFoaic *out, const struct FoaicFoaicConfig *config);
+
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_reset(struct FoaicFoaicState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
@@ -1789,8 +1920,8 @@ struct FoaicError foaic_foaic_step(const struct FoaicFoaic *controller,
                                    struct FoaicSample sample,
                                    struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1799,76 +1930,79 @@ struct FoaicError foaic_foaic_initial_command(const struct FoaicFoaic *controlle
                                               float f_r,
                                               struct FoaicCommand *command);
 
-// Builds the controller into `out` from precomputed coefficients (the design-off-target
-// path: no f64 design maths is linked), checked in f32 as `Foaic::from_coefficients` does;
-// errors name the field. `foaic_foaic_from_coefficients` of `foaic_foaic_coefficients` of a controller
-// rebuilds it exactly.
+// Builds the controller into `out` from precomputed coefficients (the design-off-target path: no
+// f64 design maths is linked). The struct is read in place as the core's type: its flag and tag
+// bytes are checked here (`OUT_OF_RANGE` naming the field), every number as
+// `Foaic::from_coefficients` checks it. `foaic_foaic_from_coefficients` of
+// `foaic_foaic_coefficients` of a controller rebuilds it exactly.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaic` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`. On error `out` is marked unconstructed.
+// `out` writable `FoaicFoaic` storage; `coefficients` NULL or a readable `FoaicFoaicCoefficients`,
+// not written during the call. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_from_coefficients(struct FoaicFoaic *out,
                                                 const struct FoaicFoaicCoefficients *coefficients);
 
-// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the
-// result in the firmware, build there with `foaic_foaic_from_coefficients`).
+// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the result
+// in the firmware, build there with `foaic_foaic_from_coefficients`).
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaic`; `out` a writable
-// `FoaicFoaicCoefficients`.
+// `controller` a readable constructed `FoaicFoaic`; `out` a writable `FoaicFoaicCoefficients`.
 struct FoaicError foaic_foaic_coefficients(const struct FoaicFoaic *controller,
                                            struct FoaicFoaicCoefficients *out);
 
-// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the
-// next command does not jump; step with `next` from then on. `last_df` is the last force
-// error f_r − f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator
-// states carry over; the FOPID state is adjusted (`Foaic::retune`).
+// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the next
+// command does not jump; step with `next` from then on. `last_df` is the last force error f_r −
+// f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator states carry over;
+// the FOPID state is adjusted (`Foaic::retune`).
 //
 // # Safety
 //
-// `current`, `next` readable constructed `FoaicFoaic`s; `state` a writable
-// constructed `FoaicFoaicState`. On error the state is unchanged.
+// `current`, `next` readable constructed `FoaicFoaic`s; `state` a writable constructed
+// `FoaicFoaicState`. On error the state is unchanged.
 struct FoaicError foaic_foaic_retune(const struct FoaicFoaic *current,
                                      const struct FoaicFoaic *next,
                                      struct FoaicFoaicState *state,
                                      float last_df);
 
-// Builds a FOAIC with N = 5 controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds FOAIC with N = 5 (the paper's controller) behind the input guard into `out` from `config`
+// and the guard's configuration `guard`, checking every field as `Guarded::new` does (errors name
+// it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`; `guard`
-// NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
+// `out` writable `FoaicFoaicGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`;
+// `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_guarded_new(struct FoaicFoaicGuarded *out,
                                           const struct FoaicFoaicConfig *config,
                                           const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_guarded_reset(struct FoaicFoaicGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicGuarded`; `state` a writable constructed
-// `FoaicFoaicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicFoaicGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
+// nothing is written and the state is unchanged.
 struct FoaicError foaic_foaic_guarded_step(const struct FoaicFoaicGuarded *controller,
                                            struct FoaicFoaicGuardedState *state,
                                            struct FoaicSample sample,
                                            struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -1877,13 +2011,38 @@ struct FoaicError foaic_foaic_guarded_initial_command(const struct FoaicFoaicGua
                                                       float f_r,
                                                       struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_foaic_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// Builds the guarded controller into `out` from precomputed coefficients and the guard's
+// configuration (see `foaic_foaic_from_coefficients`).
+//
+// # Safety
+//
+// `out` writable `FoaicFoaicGuarded` storage; `coefficients` NULL or a readable
+// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is
+// marked unconstructed.
+struct FoaicError foaic_foaic_guarded_from_coefficients(struct FoaicFoaicGuarded *out,
+                                                        const struct FoaicFoaicCoefficients *coefficients,
+                                                        const struct FoaicGuardConfig *guard);
+
+// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`), as the
+// core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the last
+// accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0 before
+// the first) comes from the guard's state, not from the caller. The guard's own state (mode,
+// shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next step.
+//
+// # Safety
+//
+// `current`, `next` readable constructed `FoaicFoaicGuarded`s; `state` a writable constructed
+// `FoaicFoaicGuardedState`. On error the state is unchanged.
+struct FoaicError foaic_foaic_guarded_retune(const struct FoaicFoaicGuarded *current,
+                                             const struct FoaicFoaicGuarded *next,
+                                             struct FoaicFoaicGuardedState *state);
+
+// No new sample arrived in this period: call this instead of `foaic_foaic_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
@@ -1894,36 +2053,21 @@ struct FoaicError foaic_foaic_guarded_missed(const struct FoaicFoaicGuarded *con
                                              struct FoaicFoaicGuardedState *state,
                                              struct FoaicCommand *command);
 
-// Builds the guarded controller into `out` from precomputed coefficients and the guard's
-// limits (see `foaic_foaic_from_coefficients`).
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicGuarded` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out`
-// is marked unconstructed.
-struct FoaicError foaic_foaic_guarded_from_coefficients(struct FoaicFoaicGuarded *out,
-                                                        const struct FoaicFoaicCoefficients *coefficients,
-                                                        const struct FoaicGuardConfig *guard);
+// `state` a readable constructed `FoaicFoaicGuardedState`; `out` a writable `FoaicSupervisor`. On
+// error nothing is written.
+struct FoaicError foaic_foaic_guarded_supervisor(const struct FoaicFoaicGuardedState *state,
+                                                 struct FoaicSupervisor *out);
 
-// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_retune`); the
-// guard's own state (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits
-// apply from the next step. `last_df` (N, finite) is the force error the inner FOAIC last
-// saw: `f_r − f_e` of the last accepted sample, with `f_r` after the shaping's ramp and
-// `f_e` after the tare and the low-pass when those are on (the core's `Guarded::retune`
-// takes it from the guard's state, which the C objects do not expose).
-//
-// # Safety
-//
-// `current`, `next` readable constructed `FoaicFoaicGuarded`s; `state` a writable
-// constructed `FoaicFoaicGuardedState`. On error the state is unchanged.
-struct FoaicError foaic_foaic_guarded_retune(const struct FoaicFoaicGuarded *current,
-                                             const struct FoaicFoaicGuarded *next,
-                                             struct FoaicFoaicGuardedState *state,
-                                             float last_df);
-
-// Groups three constructed `FoaicFoaic` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 (the paper's controller), as three decoupled Cartesian axes (eq. 2
+// diagonal) into `out` from three constructed `FoaicFoaic` controllers (copied), in axis order x,
+// y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -1934,8 +2078,8 @@ struct FoaicError foaic_foaic_cartesian3_new(struct FoaicFoaicCartesian3 *out,
                                              const struct FoaicFoaic *axis_y,
                                              const struct FoaicFoaic *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -1955,8 +2099,8 @@ struct FoaicError foaic_foaic_cartesian3_step(const struct FoaicFoaicCartesian3 
                                               const struct FoaicSample *samples,
                                               struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -1966,20 +2110,23 @@ struct FoaicError foaic_foaic_cartesian3_initial_command(const struct FoaicFoaic
                                                          const float *f_r,
                                                          struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicFoaicGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 (the paper's controller) behind the input guard, as three decoupled
+// Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicFoaicGuarded`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicGuardedCartesian3` storage; each `axis_*` NULL or a readable constructed
-// `FoaicFoaicGuarded`. On error `out` is marked unconstructed and the error names the axis.
+// `out` writable `FoaicFoaicGuardedCartesian3` storage; each `axis_*` NULL or a readable
+// constructed `FoaicFoaicGuarded`. On error `out` is marked unconstructed and the error names the
+// axis.
 struct FoaicError foaic_foaic_guarded_cartesian3_new(struct FoaicFoaicGuardedCartesian3 *out,
                                                      const struct FoaicFoaicGuarded *axis_x,
                                                      const struct FoaicFoaicGuarded *axis_y,
                                                      const struct FoaicFoaicGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -1991,16 +2138,17 @@ struct FoaicError foaic_foaic_guarded_cartesian3_reset(struct FoaicFoaicGuardedC
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `state` a writable constructed
-// `FoaicFoaicGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `state` a writable
+// constructed `FoaicFoaicGuardedCartesian3State`; `samples` three readable `FoaicSample`s;
+// `commands` three writable `FoaicCommand`s; none overlapping. On error nothing is written and the
+// state is unchanged.
 struct FoaicError foaic_foaic_guarded_cartesian3_step(const struct FoaicFoaicGuardedCartesian3 *controller,
                                                       struct FoaicFoaicGuardedCartesian3State *state,
                                                       const struct FoaicSample *samples,
                                                       struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -2011,51 +2159,62 @@ struct FoaicError foaic_foaic_guarded_cartesian3_initial_command(const struct Fo
                                                                  struct FoaicCommand *commands);
 
 // No new sample arrived on any axis in this period: the missed-sample rule of
-// `foaic_foaic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers
-// are valid; constant time.
+// `foaic_foaic_guarded_missed` on each axis, `commands[i]` out. Cannot fail once the pointers are
+// valid; constant time.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `state` a writable
-// constructed `FoaicFoaicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s;
-// none overlapping. On error nothing is written and the state is unchanged.
+// constructed `FoaicFoaicGuardedCartesian3State`; `commands` three writable `FoaicCommand`s; none
+// overlapping. On error nothing is written and the state is unchanged.
 struct FoaicError foaic_foaic_guarded_cartesian3_missed(const struct FoaicFoaicGuardedCartesian3 *controller,
                                                         struct FoaicFoaicGuardedCartesian3State *state,
                                                         struct FoaicCommand *commands);
 
-// Builds a FOAIC with N = 5 and the derivative on the measured force (not in the paper) controller into `out` from `config`, checking every field as
-// the Rust constructor does.
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_foaic_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicFoaicGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_foaic_guarded_cartesian3_supervisor(const struct FoaicFoaicGuardedCartesian3State *state,
+                                                            struct FoaicSupervisor *out);
+
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper) into `out`
+// from `config`, checking every field as the Rust constructor does.
 //
 // # Safety
 //
 // `out` writable `FoaicFoaicMeas` storage (NULL: `NULL_POINTER("out")`); `config` NULL or a
-// readable `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the field.
+// readable `FoaicFoaicConfig`. On error `out` is marked unconstructed and the error names the
+// field.
 struct FoaicError foaic_foaic_meas_new(struct FoaicFoaicMeas *out,
                                        const struct FoaicFoaicConfig *config);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_reset(struct FoaicFoaicMeasState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted); constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicMeas`; `state` a writable constructed
-// `FoaicFoaicMeasState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicFoaicMeasState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing
+// is written and the state is unchanged.
 struct FoaicError foaic_foaic_meas_step(const struct FoaicFoaicMeas *controller,
                                         struct FoaicFoaicMeasState *state,
                                         struct FoaicSample sample,
                                         struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
@@ -2064,91 +2223,121 @@ struct FoaicError foaic_foaic_meas_initial_command(const struct FoaicFoaicMeas *
                                                    float f_r,
                                                    struct FoaicCommand *command);
 
-// Builds the controller into `out` from precomputed coefficients (the design-off-target
-// path: no f64 design maths is linked), checked in f32 as `Foaic::from_coefficients` does;
-// errors name the field. `foaic_foaic_meas_from_coefficients` of `foaic_foaic_meas_coefficients` of a controller
-// rebuilds it exactly.
+// Builds the controller into `out` from precomputed coefficients (the design-off-target path: no
+// f64 design maths is linked). The struct is read in place as the core's type: its flag and tag
+// bytes are checked here (`OUT_OF_RANGE` naming the field), every number as
+// `Foaic::from_coefficients` checks it. `foaic_foaic_meas_from_coefficients` of
+// `foaic_foaic_meas_coefficients` of a controller rebuilds it exactly.
 //
 // # Safety
 //
 // `out` writable `FoaicFoaicMeas` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`. On error `out` is marked unconstructed.
+// `FoaicFoaicCoefficients`, not written during the call. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_meas_from_coefficients(struct FoaicFoaicMeas *out,
                                                      const struct FoaicFoaicCoefficients *coefficients);
 
-// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the
-// result in the firmware, build there with `foaic_foaic_meas_from_coefficients`).
+// Writes the precomputed coefficients of `controller` to `*out` (run on the host, embed the result
+// in the firmware, build there with `foaic_foaic_meas_from_coefficients`).
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeas`; `out` a writable
-// `FoaicFoaicCoefficients`.
+// `controller` a readable constructed `FoaicFoaicMeas`; `out` a writable `FoaicFoaicCoefficients`.
 struct FoaicError foaic_foaic_meas_coefficients(const struct FoaicFoaicMeas *controller,
                                                 struct FoaicFoaicCoefficients *out);
 
-// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the
-// next command does not jump; step with `next` from then on. `last_df` is the last force
-// error f_r − f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator
-// states carry over; the FOPID state is adjusted (`Foaic::retune`).
+// Bumpless retuning: switches `state` from `current`'s coefficients to `next`'s so that the next
+// command does not jump; step with `next` from then on. `last_df` is the last force error f_r −
+// f_e, N (finite: `NON_FINITE("last_df")` otherwise). Impedance and estimator states carry over;
+// the FOPID state is adjusted (`Foaic::retune`).
 //
 // # Safety
 //
-// `current`, `next` readable constructed `FoaicFoaicMeas`s; `state` a writable
-// constructed `FoaicFoaicMeasState`. On error the state is unchanged.
+// `current`, `next` readable constructed `FoaicFoaicMeas`s; `state` a writable constructed
+// `FoaicFoaicMeasState`. On error the state is unchanged.
 struct FoaicError foaic_foaic_meas_retune(const struct FoaicFoaicMeas *current,
                                           const struct FoaicFoaicMeas *next,
                                           struct FoaicFoaicMeasState *state,
                                           float last_df);
 
-// Builds a FOAIC with N = 5 and the derivative on the measured force (not in the paper) controller behind the input guard into `out` from `config`
-// and the guard's limits `guard`.
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper) behind the
+// input guard into `out` from `config` and the guard's configuration `guard`, checking every field
+// as `Guarded::new` does (errors name it, e.g. `"retraction.speed"`).
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicMeasGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`; `guard`
-// NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
+// `out` writable `FoaicFoaicMeasGuarded` storage; `config` NULL or a readable `FoaicFoaicConfig`;
+// `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is marked unconstructed.
 struct FoaicError foaic_foaic_meas_guarded_new(struct FoaicFoaicMeasGuarded *out,
                                                const struct FoaicFoaicConfig *config,
                                                const struct FoaicGuardConfig *guard);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_guarded_reset(struct FoaicFoaicMeasGuardedState *state);
 
-// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid
-// (every `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`); constant time, no allocation.
+// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
+// `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
+// constant time, no allocation.
 //
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicMeasGuarded`; `state` a writable constructed
-// `FoaicFoaicMeasGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error nothing is
-// written and the state is unchanged.
+// `FoaicFoaicMeasGuardedState`; `command` a writable `FoaicCommand`; none overlapping. On error
+// nothing is written and the state is unchanged.
 struct FoaicError foaic_foaic_meas_guarded_step(const struct FoaicFoaicMeasGuarded *controller,
                                                 struct FoaicFoaicMeasGuardedState *state,
                                                 struct FoaicSample sample,
                                                 struct FoaicCommand *command);
 
-// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite:
-// `NON_FINITE("f_r")` otherwise) before the first sample: where to start the arm.
+// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
+// otherwise) before the first sample: where to start the arm.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeasGuarded`; `command` a writable `FoaicCommand`.
+// `controller` a readable constructed `FoaicFoaicMeasGuarded`; `command` a writable
+// `FoaicCommand`.
 struct FoaicError foaic_foaic_meas_guarded_initial_command(const struct FoaicFoaicMeasGuarded *controller,
                                                            float f_r,
                                                            struct FoaicCommand *command);
 
-// No new sample arrived in this period: call this instead of `foaic_foaic_meas_guarded_step`.
-// The supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in
-// a row coast (the controller is stepped again on the last accepted sample), then the last
-// command holds, and at `retract_after` misses the supervisor faults and retracts; during a
-// protective retraction a miss continues it. `command->status.rejection` is
-// `FOAIC_REJECTION_MISSED` while not protective. Cannot fail once the pointers are valid;
-// constant time.
+// Builds the guarded controller into `out` from precomputed coefficients and the guard's
+// configuration (see `foaic_foaic_meas_from_coefficients`).
+//
+// # Safety
+//
+// `out` writable `FoaicFoaicMeasGuarded` storage; `coefficients` NULL or a readable
+// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out` is
+// marked unconstructed.
+struct FoaicError foaic_foaic_meas_guarded_from_coefficients(struct FoaicFoaicMeasGuarded *out,
+                                                             const struct FoaicFoaicCoefficients *coefficients,
+                                                             const struct FoaicGuardConfig *guard);
+
+// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`), as
+// the core's `Guarded::retune`: the force error the inner FOAIC last saw (`f_r − f_e` of the
+// last accepted sample, `f_r` after the shaping's ramp, `f_e` after the tare and the low-pass; 0
+// before the first) comes from the guard's state, not from the caller. The guard's own state
+// (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits apply from the next
+// step.
+//
+// # Safety
+//
+// `current`, `next` readable constructed `FoaicFoaicMeasGuarded`s; `state` a writable constructed
+// `FoaicFoaicMeasGuardedState`. On error the state is unchanged.
+struct FoaicError foaic_foaic_meas_guarded_retune(const struct FoaicFoaicMeasGuarded *current,
+                                                  const struct FoaicFoaicMeasGuarded *next,
+                                                  struct FoaicFoaicMeasGuardedState *state);
+
+// No new sample arrived in this period: call this instead of `foaic_foaic_meas_guarded_step`. The
+// supervisor's missed-sample rule (`guard.missed`): the first `hold_after − 1` misses in a row
+// coast (the controller is stepped again on the last accepted sample), then the last command
+// holds, and at `retract_after` misses the supervisor faults and retracts; during a protective
+// retraction a miss continues it. `command->status.rejection` is `FOAIC_REJECTION_MISSED` while
+// not protective. Cannot fail once the pointers are valid; constant time.
 //
 // # Safety
 //
@@ -2159,36 +2348,21 @@ struct FoaicError foaic_foaic_meas_guarded_missed(const struct FoaicFoaicMeasGua
                                                   struct FoaicFoaicMeasGuardedState *state,
                                                   struct FoaicCommand *command);
 
-// Builds the guarded controller into `out` from precomputed coefficients and the guard's
-// limits (see `foaic_foaic_meas_from_coefficients`).
+// The supervisor of `state` into `*out`: its mode, why it faulted (`FOAIC_FAULT_NONE` until it
+// has), whether it is in a protective mode, and the sensor bias the tare found (N, 0 before the
+// tare or without one): what a firmware's safety layer needs between samples. Cannot fail once the
+// pointers are valid; reads only.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicMeasGuarded` storage; `coefficients` NULL or a readable
-// `FoaicFoaicCoefficients`; `guard` NULL or a readable `FoaicGuardConfig`. On error `out`
-// is marked unconstructed.
-struct FoaicError foaic_foaic_meas_guarded_from_coefficients(struct FoaicFoaicMeasGuarded *out,
-                                                             const struct FoaicFoaicCoefficients *coefficients,
-                                                             const struct FoaicGuardConfig *guard);
+// `state` a readable constructed `FoaicFoaicMeasGuardedState`; `out` a writable `FoaicSupervisor`.
+// On error nothing is written.
+struct FoaicError foaic_foaic_meas_guarded_supervisor(const struct FoaicFoaicMeasGuardedState *state,
+                                                      struct FoaicSupervisor *out);
 
-// Bumpless retuning of the guarded controller's inner FOAIC (see `foaic_foaic_meas_retune`); the
-// guard's own state (mode, shaping follower, ramp, tare) is kept, and `next`'s guard limits
-// apply from the next step. `last_df` (N, finite) is the force error the inner FOAIC last
-// saw: `f_r − f_e` of the last accepted sample, with `f_r` after the shaping's ramp and
-// `f_e` after the tare and the low-pass when those are on (the core's `Guarded::retune`
-// takes it from the guard's state, which the C objects do not expose).
-//
-// # Safety
-//
-// `current`, `next` readable constructed `FoaicFoaicMeasGuarded`s; `state` a writable
-// constructed `FoaicFoaicMeasGuardedState`. On error the state is unchanged.
-struct FoaicError foaic_foaic_meas_guarded_retune(const struct FoaicFoaicMeasGuarded *current,
-                                                  const struct FoaicFoaicMeasGuarded *next,
-                                                  struct FoaicFoaicMeasGuardedState *state,
-                                                  float last_df);
-
-// Groups three constructed `FoaicFoaicMeas` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper), as three
+// decoupled Cartesian axes (eq. 2 diagonal) into `out` from three constructed `FoaicFoaicMeas`
+// controllers (copied), in axis order x, y, z; each axis keeps its own coefficients.
 //
 // # Safety
 //
@@ -2199,8 +2373,8 @@ struct FoaicError foaic_foaic_meas_cartesian3_new(struct FoaicFoaicMeasCartesian
                                                   const struct FoaicFoaicMeas *axis_y,
                                                   const struct FoaicFoaicMeas *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
+// Needed once before the first step.
 //
 // # Safety
 //
@@ -2213,15 +2387,16 @@ struct FoaicError foaic_foaic_meas_cartesian3_reset(struct FoaicFoaicMeasCartesi
 // # Safety
 //
 // `controller` a readable constructed `FoaicFoaicMeasCartesian3`; `state` a writable constructed
-// `FoaicFoaicMeasCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `FoaicFoaicMeasCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three
+// writable `FoaicCommand`s; none overlapping. On error nothing is written and the state is
+// unchanged.
 struct FoaicError foaic_foaic_meas_cartesian3_step(const struct FoaicFoaicMeasCartesian3 *controller,
                                                    struct FoaicFoaicMeasCartesian3State *state,
                                                    const struct FoaicSample *samples,
                                                    struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
@@ -2231,20 +2406,24 @@ struct FoaicError foaic_foaic_meas_cartesian3_initial_command(const struct Foaic
                                                               const float *f_r,
                                                               struct FoaicCommand *commands);
 
-// Groups three constructed `FoaicFoaicMeasGuarded` controllers (copied) into the three-axis controller
-// `out`, in axis order x, y, z (each axis keeps its own coefficients).
+// Builds FOAIC with N = 5 and the derivative on the measured force (not in the paper) behind the
+// input guard, as three decoupled Cartesian axes (eq. 2 diagonal) into `out` from three
+// constructed `FoaicFoaicMeasGuarded` controllers (copied), in axis order x, y, z; each axis keeps
+// its own coefficients.
 //
 // # Safety
 //
-// `out` writable `FoaicFoaicMeasGuardedCartesian3` storage; each `axis_*` NULL or a readable constructed
-// `FoaicFoaicMeasGuarded`. On error `out` is marked unconstructed and the error names the axis.
+// `out` writable `FoaicFoaicMeasGuardedCartesian3` storage; each `axis_*` NULL or a readable
+// constructed `FoaicFoaicMeasGuarded`. On error `out` is marked unconstructed and the error names
+// the axis.
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_new(struct FoaicFoaicMeasGuardedCartesian3 *out,
                                                           const struct FoaicFoaicMeasGuarded *axis_x,
                                                           const struct FoaicFoaicMeasGuarded *axis_y,
                                                           const struct FoaicFoaicMeasGuarded *axis_z);
 
-// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at
-// rest, guard out of its safe state. Needed once before the first step.
+// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
+// supervisor out of its protective modes and its tare forgotten. Needed once before the first
+// step.
 //
 // # Safety
 //
@@ -2256,21 +2435,22 @@ struct FoaicError foaic_foaic_meas_guarded_cartesian3_reset(struct FoaicFoaicMea
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `state` a writable constructed
-// `FoaicFoaicMeasGuardedCartesian3State`; `samples` three readable `FoaicSample`s; `commands` three writable
-// `FoaicCommand`s; none overlapping. On error nothing is written and the state is unchanged.
+// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `state` a writable
+// constructed `FoaicFoaicMeasGuardedCartesian3State`; `samples` three readable `FoaicSample`s;
+// `commands` three writable `FoaicCommand`s; none overlapping. On error nothing is written and the
+// state is unchanged.
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_step(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
                                                            struct FoaicFoaicMeasGuardedCartesian3State *state,
                                                            const struct FoaicSample *samples,
                                                            struct FoaicCommand *commands);
 
-// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N,
-// finite: `NON_FINITE("f_r")` otherwise), before the first sample.
+// The at-rest commands (x_d = x_r(0) on each axis) for the desired forces `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise), before the first sample.
 //
 // # Safety
 //
-// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `f_r` three readable floats;
-// `commands` three writable `FoaicCommand`s.
+// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `f_r` three readable
+// floats; `commands` three writable `FoaicCommand`s.
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_initial_command(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
                                                                       const float *f_r,
                                                                       struct FoaicCommand *commands);
@@ -2287,6 +2467,16 @@ struct FoaicError foaic_foaic_meas_guarded_cartesian3_initial_command(const stru
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_missed(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
                                                              struct FoaicFoaicMeasGuardedCartesian3State *state,
                                                              struct FoaicCommand *commands);
+
+// The supervisor of each axis of `state` into `out[0..3]` (x, y, z; see
+// `foaic_foaic_meas_guarded_supervisor`). Cannot fail once the pointers are valid; reads only.
+//
+// # Safety
+//
+// `state` a readable constructed `FoaicFoaicMeasGuardedCartesian3State`; `out` three writable
+// `FoaicSupervisor`s. On error nothing is written.
+struct FoaicError foaic_foaic_meas_guarded_cartesian3_supervisor(const struct FoaicFoaicMeasGuardedCartesian3State *state,
+                                                                 struct FoaicSupervisor *out);
 
 // A short static description of `code` (NUL-terminated, e.g. `"is not finite"`), to print
 // after the field name. An unknown code gives `"unknown error code"`. Never fails.
