@@ -313,8 +313,7 @@ pub fn loose_regressions(tol: &Tolerances, results: &[(String, Conformance)]) ->
         if decided.is_empty() {
             continue; // judged by another table; `check_all_used` finds one that none judges
         }
-        for signal in ["f_e", "x_d"] {
-            let Some(b) = g.bound(signal) else { continue };
+        for (signal, b) in g.bounds() {
             for (what, rel) in [("rms", b.rms_rel), ("max", b.max_rel)] {
                 let largest = decided
                     .iter()

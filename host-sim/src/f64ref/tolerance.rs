@@ -98,13 +98,17 @@ pub struct Regression {
 }
 
 impl Regression {
+    /// The bounds of each signal, by its name in `tolerances.toml`.
+    pub fn bounds(&self) -> [(&'static str, RegressionBound); 2] {
+        [("f_e", self.f_e), ("x_d", self.x_d)]
+    }
+
     /// The bounds of `signal` (`f_e` or `x_d`), if it is one of the two.
     pub fn bound(&self, signal: &str) -> Option<RegressionBound> {
-        match signal {
-            "f_e" => Some(self.f_e),
-            "x_d" => Some(self.x_d),
-            _ => None,
-        }
+        self.bounds()
+            .into_iter()
+            .find(|(name, _)| *name == signal)
+            .map(|(_, b)| b)
     }
 }
 

@@ -27,6 +27,18 @@ pub enum MapAxis {
 pub use crate::experiment::gains::ORDER_STEP;
 
 impl MapAxis {
+    /// Every axis, in the order the command line lists them.
+    pub const ALL: [Self; 5] = [Self::Kp, Self::Ki, Self::Kd, Self::Lambda, Self::Mu];
+
+    /// The Greek letter also accepted on the command line for an order (`λ`, `μ`).
+    const fn symbol(self) -> Option<&'static str> {
+        match self {
+            Self::Lambda => Some("λ"),
+            Self::Mu => Some("μ"),
+            Self::Kp | Self::Ki | Self::Kd => None,
+        }
+    }
+
     /// The name used on the command line and in plots.
     pub const fn name(self) -> &'static str {
         match self {
@@ -98,17 +110,15 @@ impl MapAxis {
 impl FromStr for MapAxis {
     type Err = String;
 
+    /// An axis by its [`name`](MapAxis::name) or symbol, case-insensitive.
     fn from_str(s: &str) -> Result<Self, String> {
-        match s.trim().to_ascii_lowercase().as_str() {
-            "kp" => Ok(Self::Kp),
-            "ki" => Ok(Self::Ki),
-            "kd" => Ok(Self::Kd),
-            "lambda" | "λ" => Ok(Self::Lambda),
-            "mu" | "μ" => Ok(Self::Mu),
-            other => Err(format!(
-                "unknown map axis `{other}`: expected one of kp, ki, kd, lambda, mu"
-            )),
-        }
+        let s = s.trim().to_lowercase();
+        Self::ALL
+            .into_iter()
+            .find(|a| a.name() == s || a.symbol() == Some(s.as_str()))
+            .ok_or_else(|| {
+                format!("unknown map axis `{s}`: expected one of kp, ki, kd, lambda, mu")
+            })
     }
 }
 
