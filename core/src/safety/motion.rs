@@ -126,7 +126,10 @@ impl Follower {
             d * self.inv_t,
         );
         let aim = if ahead >= 0.0 { v_r + w } else { v_r - w };
-        let c = smaller(larger(smaller(larger(aim, -self.v_max), self.v_max), lo), hi);
+        let c = smaller(
+            larger(smaller(larger(aim, -self.v_max), self.v_max), lo),
+            hi,
+        );
         st.v = c;
         st.x += c * self.t;
         st.x
