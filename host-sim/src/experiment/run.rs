@@ -7,6 +7,10 @@
 //! turns it into f_meas, the controller maps (f_meas, x, f_r) to x_d, and the plant advances to
 //! t_{k+1} holding x_d. Start: at rest at x(0) = x_r(0) − approach_distance, where x_r(0) is the
 //! controller's initial reference for f_r(0) (x̂_e(0) + f_r(0)/k̂_e(0), eq. 24).
+//!
+//! [`run`] keeps every row in a [`Trace`]; [`run_with`] hands each row to a [`RowSink`]
+//! instead, which keeps what its caller needs (the tuner's figures, accumulated online) and may
+//! end the run early. Both run the same loop, so a sink sees exactly the rows `run` records.
 
 use super::controller::{Controller, ControllerError};
 use super::trace::{Row, Trace};
@@ -14,6 +18,7 @@ use crate::plant::{Plant, PlantKind};
 use crate::scenario::Scenario;
 use crate::sensor::ForceSensor;
 use foaic::Sample;
+use std::ops::ControlFlow;
 
 /// Why a run did not complete.
 #[derive(Debug, thiserror::Error)]
@@ -58,6 +63,34 @@ impl RunError {
     }
 }
 
+/// Where the loop puts each step's [`Row`]: a trace ([`Vec<Row>`], as [`run`] does) or any
+/// consumer that keeps only what it needs.
+pub trait RowSink {
+    /// Takes the row of step k (rows arrive in step order, one per step);
+    /// [`ControlFlow::Break`] ends the run after this row.
+    fn record(&mut self, row: &Row) -> ControlFlow<()>;
+}
+
+impl RowSink for Vec<Row> {
+    #[inline]
+    fn record(&mut self, row: &Row) -> ControlFlow<()> {
+        self.push(*row);
+        ControlFlow::Continue(())
+    }
+}
+
+/// How a [`run_with`] ended.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Ended {
+    /// Every step of the scenario ran.
+    Completed,
+    /// The sink ended the run after the row of step `step`.
+    Stopped {
+        /// Index of the last step run.
+        step: usize,
+    },
+}
+
 /// Runs `controller` (named `label` in the trace) through `scenario` on `plant`.
 ///
 /// # Errors
@@ -70,33 +103,75 @@ pub fn run<C: Controller + ?Sized>(
     plant: PlantKind,
 ) -> Result<Trace, RunError> {
     let file = &scenario.file;
-    let dt = file.sample_period;
-    let steps = (file.duration / dt).round() as usize;
-    let env = &scenario.environment;
-    let mut trace = Trace {
+    let steps = (file.duration / file.sample_period).round() as usize;
+    let mut rows = Vec::with_capacity(steps + 1);
+    let result = run_with(controller, label, scenario, plant, &mut rows);
+    let trace = Trace {
         scenario: file.name.clone(),
         strategy: label.to_owned(),
         plant,
         error_window: file.error_window,
-        rows: Vec::with_capacity(steps + 1),
+        rows,
     };
+    match result {
+        Ok(_) => Ok(trace),
+        Err(RunError::Controller {
+            scenario,
+            controller,
+            step,
+            t,
+            error,
+            ..
+        }) => Err(RunError::Controller {
+            scenario,
+            controller,
+            step,
+            t,
+            error,
+            partial: Box::new(trace),
+        }),
+        Err(e) => Err(e),
+    }
+}
+
+/// The loop of [`run`], each row handed to `sink` instead of kept.
+///
+/// # Errors
+/// As [`run`]; the partial trace of [`RunError::Controller`] holds no rows (the sink has them).
+pub fn run_with<C: Controller + ?Sized, S: RowSink + ?Sized>(
+    controller: &mut C,
+    label: &str,
+    scenario: &Scenario,
+    plant: PlantKind,
+    sink: &mut S,
+) -> Result<Ended, RunError> {
+    let file = &scenario.file;
+    let dt = file.sample_period;
+    let steps = (file.duration / dt).round() as usize;
+    let env = &scenario.environment;
     let start_error = |problem: String| RunError::Start {
         scenario: scenario.name().to_owned(),
         controller: label.to_owned(),
         problem,
     };
-    let failed = |step: usize, error: ControllerError, partial: Trace| RunError::Controller {
+    let failed = |step: usize, error: ControllerError| RunError::Controller {
         scenario: scenario.name().to_owned(),
         controller: label.to_owned(),
         step,
         t: step as f64 * dt,
         error,
-        partial: Box::new(partial),
+        partial: Box::new(Trace {
+            scenario: file.name.clone(),
+            strategy: label.to_owned(),
+            plant,
+            error_window: file.error_window,
+            rows: Vec::new(),
+        }),
     };
     let f_r0 = scenario.reference.at(0.0);
     let init = match controller.initial_command(f_r0 as f32) {
         Ok(c) => c,
-        Err(e) => return Err(failed(0, e, trace)),
+        Err(e) => return Err(failed(0, e)),
     };
     let x0 = f64::from(init.x_r) - file.approach_distance;
     let mut plant_state = Plant::new(plant, x0, scenario.servo).map_err(start_error)?;
@@ -121,11 +196,11 @@ pub fn run<C: Controller + ?Sized>(
         };
         let cmd = match result {
             Ok(c) => c,
-            Err(e) => return Err(failed(k, e, trace)),
+            Err(e) => return Err(failed(k, e)),
         };
         let tau = plant_state.torques();
         let arm_saturated = matches!(&plant_state, Plant::TwoLink(p) if p.torque_saturated);
-        trace.rows.push(Row {
+        let flow = sink.record(&Row {
             t,
             f_r,
             f_e,
@@ -147,9 +222,12 @@ pub fn run<C: Controller + ?Sized>(
             safe_state: cmd.status.safe_state(),
             mode: cmd.status.mode,
         });
+        if flow.is_break() {
+            return Ok(Ended::Stopped { step: k });
+        }
         if k < steps {
             plant_state.advance(t, dt, f64::from(cmd.x_d), env);
         }
     }
-    Ok(trace)
+    Ok(Ended::Completed)
 }

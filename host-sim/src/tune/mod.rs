@@ -8,12 +8,16 @@
 //!   too much overshoot) and the penalty that steers the search away from it;
 //! - [`search`]: the [`search::Evaluate`] interface the simulator implements, and the search:
 //!   argmin's particle swarm (every swarm generation simulated in parallel with rayon), then
-//!   argmin's Nelder–Mead on (kp, ki, kd) from the best point.
+//!   argmin's Nelder–Mead on (kp, ki, kd) from the best point;
+//! - [`cutoff`] and [`online`]: runs that keep no trace and stop once their candidate's cost is
+//!   decided, without changing what the search visits or finds.
 
 pub mod command;
 pub mod constraints;
+pub mod cutoff;
 pub mod gains;
 pub mod objective;
+pub mod online;
 pub mod search;
 pub mod simulated;
 

@@ -13,15 +13,22 @@
 //! the paper's bare-derivative one; the Oustaloup band and sampling are not modelled, and the
 //! simulation stays the judge of what passes), else the runs of all cases (in parallel), else
 //! the aggregate of the normalized scores.
+//!
+//! Runs of a candidate whose cost is already decided stop early ([`crate::tune::cutoff`]): each
+//! swarm particle's candidate is cut off at that particle's best cost so far (argmin's swarm
+//! compares only with it), each final candidate at the best cost so far; the swarm's first
+//! generation and Nelder–Mead get exact costs. The search visits the same points and returns
+//! the same result as without the cutoff.
 
 use crate::experiment::{Gains, LoopModel};
 use crate::tune::constraints::{
     run_violation, stability_violation, Constraints, Violation, INFEASIBLE,
 };
+use crate::tune::cutoff::{CaseCutoff, Cutoff};
 use crate::tune::gains::SearchBox;
 use crate::tune::objective::{Aggregate, Objective, Outcome};
 use anyhow::{anyhow, Context, Result};
-use argmin::core::{CostFunction, Executor, State};
+use argmin::core::{CostFunction, Executor, SendAlias, State, SyncAlias};
 use argmin::solver::neldermead::NelderMead;
 use argmin::solver::particleswarm::ParticleSwarm;
 use indicatif::ProgressBar;
@@ -29,6 +36,7 @@ use rand_xoshiro::rand_core::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rayon::prelude::*;
 use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// The closed loop the tuner drives: a fixed list of cases.
@@ -52,6 +60,17 @@ pub trait Evaluate: Sync {
     /// Simulates case `case` with `gains`. `Err` only for a case that cannot run at all (it
     /// aborts the tuning); a diverging run is an `Ok` outcome with non-finite scores.
     fn run(&self, case: usize, gains: &Gains) -> Result<Outcome>;
+    /// [`Evaluate::run`], reporting to `cutoff` while it runs; `None` if the cutoff ended the
+    /// run (the candidate's cost is decided without it). Default: the whole run.
+    fn run_cut(
+        &self,
+        case: usize,
+        gains: &Gains,
+        cutoff: &CaseCutoff<'_>,
+    ) -> Result<Option<Outcome>> {
+        let _ = cutoff;
+        self.run(case, gains).map(Some)
+    }
 }
 
 /// Settings of a tuning run.
@@ -145,6 +164,9 @@ impl Evaluate for Subset<'_> {
     fn run(&self, i: usize, gains: &Gains) -> Result<Outcome> {
         self.inner.run(self.at(i), gains)
     }
+    fn run_cut(&self, i: usize, gains: &Gains, cutoff: &CaseCutoff<'_>) -> Result<Option<Outcome>> {
+        self.inner.run_cut(self.at(i), gains, cutoff)
+    }
 }
 
 impl Default for Settings {
@@ -206,8 +228,13 @@ pub struct TuneReport {
     pub normalizers: Vec<f64>,
     /// Per-case figures.
     pub cases: Vec<CaseResult>,
-    /// Closed-loop simulations run (all cases, all candidates, including the baselines).
+    /// Closed-loop simulations started (all cases, all candidates, including the baselines).
     pub simulations: usize,
+    /// Of those, the runs the cutoff ended before their last step.
+    pub cut_short: usize,
+    /// Runs not started because their candidate's cost was already decided (with
+    /// `simulations`: the runs a search without the cutoff makes).
+    pub skipped: usize,
     /// Gain sets rejected by the stability check before simulation.
     pub rejected_unstable: usize,
     /// Wall time of the whole run.
@@ -223,12 +250,14 @@ struct Problem<'a, E: Evaluate + ?Sized> {
     /// Stiffnesses of the stability check: every case's and the extra ones.
     stiffness: Vec<f64>,
     simulations: AtomicUsize,
+    cut_short: AtomicUsize,
+    skipped: AtomicUsize,
     rejected: AtomicUsize,
     progress: Option<ProgressBar>,
 }
 
 impl<E: Evaluate + ?Sized> Problem<'_, E> {
-    /// Runs every case with `g` in parallel.
+    /// Runs every case with `g` in parallel, to the end.
     fn run_all(&self, g: &Gains) -> Result<Vec<Outcome>> {
         (0..self.eval.cases())
             .into_par_iter()
@@ -246,8 +275,38 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
             .collect()
     }
 
-    /// The cost of `g` (module documentation).
-    fn cost_of(&self, g: &Gains) -> Result<f64> {
+    /// Runs every case with `g` in parallel under `cutoff`: `None` for a run it ended or never
+    /// started.
+    fn run_all_cut(&self, g: &Gains, cutoff: &Cutoff) -> Result<Vec<Option<Outcome>>> {
+        (0..self.eval.cases())
+            .into_par_iter()
+            .map(|c| {
+                if let Some(p) = &self.progress {
+                    p.inc(1);
+                }
+                if cutoff.stopped() {
+                    self.skipped.fetch_add(1, Ordering::Relaxed);
+                    return Ok(None);
+                }
+                self.simulations.fetch_add(1, Ordering::Relaxed);
+                let norm = self.norm.get(c).copied().unwrap_or(1.0);
+                let case =
+                    cutoff.case(c, self.settings.objective, norm, &self.settings.constraints);
+                let o = self
+                    .eval
+                    .run_cut(c, g, &case)
+                    .with_context(|| format!("case `{}`", self.eval.case_name(c)))?;
+                if o.is_none() {
+                    self.cut_short.fetch_add(1, Ordering::Relaxed);
+                }
+                Ok(o)
+            })
+            .collect()
+    }
+
+    /// The cost of `g` (module documentation), exact below `threshold`; at or above it, any
+    /// value ≥ `threshold` ([`crate::tune::cutoff`]).
+    fn cost_below(&self, g: &Gains, threshold: f64) -> Result<f64> {
         // Every case shares the controller's loop model in practice; check each case's own.
         for c in 0..self.eval.cases() {
             let model = self.eval.loop_model(c);
@@ -259,7 +318,14 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
                 return Ok(v.cost());
             }
         }
-        let outcomes = self.run_all(g)?;
+        let cutoff = Cutoff::new(threshold, self.settings.aggregate, self.eval.cases());
+        let Some(outcomes) = self
+            .run_all_cut(g, &cutoff)?
+            .into_iter()
+            .collect::<Option<Vec<Outcome>>>()
+        else {
+            return Ok(cutoff.lower_bound());
+        };
         let mut worst: Option<Violation> = None;
         for o in &outcomes {
             if let Some(v) = run_violation(o, &self.settings.constraints) {
@@ -278,6 +344,16 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
             .collect();
         Ok(self.settings.aggregate.combine(&scores))
     }
+
+    /// The cost of the optimizer's point `x`, exact below `threshold`.
+    fn cost_at(&self, x: &[f64], threshold: f64) -> Result<f64, argmin::core::Error> {
+        let g = self
+            .settings
+            .search_box
+            .decode(x)
+            .ok_or_else(|| anyhow!("the optimizer proposed a non-finite point {x:?}"))?;
+        self.cost_below(&g, threshold)
+    }
 }
 
 impl<E: Evaluate + ?Sized> CostFunction for Problem<'_, E> {
@@ -285,24 +361,78 @@ impl<E: Evaluate + ?Sized> CostFunction for Problem<'_, E> {
     type Output = f64;
 
     fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        let g = self
-            .settings
-            .search_box
-            .decode(x)
-            .ok_or_else(|| anyhow!("the optimizer proposed a non-finite point {x:?}"))?;
-        self.cost_of(&g)
+        self.cost_at(x, f64::INFINITY)
     }
 }
 
-/// The swarm's view: all five coordinates (argmin takes the problem by value).
-struct Full<'a, 'b, E: Evaluate + ?Sized>(&'b Problem<'a, E>);
+/// The swarm's view: all five coordinates (argmin takes the problem by value), and the best
+/// cost of each particle so far, mirrored from argmin's swarm to cut each particle's next
+/// candidate off at it.
+struct Full<'a, 'b, E: Evaluate + ?Sized> {
+    problem: &'b Problem<'a, E>,
+    /// `None` before the first generation; then one entry per particle, in the swarm's order.
+    particle_best: Mutex<Option<Vec<f64>>>,
+}
+
+impl<'a, 'b, E: Evaluate + ?Sized> Full<'a, 'b, E> {
+    fn new(problem: &'b Problem<'a, E>) -> Self {
+        Self {
+            problem,
+            particle_best: Mutex::new(None),
+        }
+    }
+}
 
 impl<E: Evaluate + ?Sized> CostFunction for Full<'_, '_, E> {
     type Param = Vec<f64>;
     type Output = f64;
 
     fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
-        self.0.cost(x)
+        self.problem.cost_at(x, f64::INFINITY)
+    }
+
+    /// One generation of the swarm (argmin calls it with the particles in its population's
+    /// order). The first generation is costed exactly, and argmin then sorts its particles by
+    /// cost (a stable sort, `partial_cmp` with NaN as equal): the mirror sorts the costs the same
+    /// way. Later generations: particle i's candidate is cut off at particle i's best cost, and
+    /// the best cost is lowered exactly where argmin lowers it (`cost < best`).
+    fn bulk_cost<P>(&self, params: &[P]) -> Result<Vec<f64>, argmin::core::Error>
+    where
+        P: std::borrow::Borrow<Vec<f64>> + SyncAlias,
+        f64: SendAlias,
+        Self: SyncAlias,
+    {
+        let mut best = self
+            .particle_best
+            .lock()
+            .map_err(|_| anyhow!("the swarm's cost mirror was poisoned by a panic"))?;
+        let thresholds: Vec<f64> = (0..params.len())
+            .map(|i| {
+                best.as_ref()
+                    .and_then(|b| b.get(i).copied())
+                    .unwrap_or(f64::INFINITY)
+            })
+            .collect();
+        let costs: Vec<f64> = params
+            .par_iter()
+            .zip(thresholds)
+            .map(|(x, th)| self.problem.cost_at(x.borrow(), th))
+            .collect::<Result<_, _>>()?;
+        match best.as_mut() {
+            None => {
+                let mut sorted = costs.clone();
+                sorted.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+                *best = Some(sorted);
+            }
+            Some(b) => {
+                for (slot, c) in b.iter_mut().zip(&costs) {
+                    if *c < *slot {
+                        *slot = *c;
+                    }
+                }
+            }
+        }
+        Ok(costs)
     }
 }
 
@@ -318,7 +448,7 @@ impl<E: Evaluate + ?Sized> CostFunction for Polish<'_, '_, E> {
 
     fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
         let full = [x.as_slice(), &[self.orders.0, self.orders.1]].concat();
-        self.inner.cost(&full)
+        self.inner.cost_at(&full, f64::INFINITY)
     }
 }
 
@@ -367,6 +497,8 @@ fn tune_dyn(
         norm: vec![1.0; n],
         stiffness,
         simulations: AtomicUsize::new(0),
+        cut_short: AtomicUsize::new(0),
+        skipped: AtomicUsize::new(0),
         rejected: AtomicUsize::new(0),
         progress,
     };
@@ -401,7 +533,7 @@ fn tune_dyn(
     // Per-case or per-group optima (normalization by them): each group tuned alone with the
     // same settings; its tuned score on each of its cases becomes that case's normalizer.
     let mut optima: Vec<Gains> = Vec::new();
-    let mut sub_simulations = 0;
+    let (mut sub_simulations, mut sub_cut_short, mut sub_skipped) = (0, 0, 0);
     let groups: Vec<Vec<usize>> = match settings.normalization {
         Normalization::HandTuned => Vec::new(),
         Normalization::PerCaseOptimum => (0..n).map(|c| vec![c]).collect(),
@@ -434,6 +566,8 @@ fn tune_dyn(
                 )
             })?;
             sub_simulations += r.simulations;
+            sub_cut_short += r.cut_short;
+            sub_skipped += r.skipped;
             if r.cost >= INFEASIBLE {
                 continue;
             }
@@ -455,7 +589,7 @@ fn tune_dyn(
         let seed = settings.seed.wrapping_add(start);
         let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
             .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(seed));
-        let res = Executor::new(Full(&problem), swarm)
+        let res = Executor::new(Full::new(&problem), swarm)
             .configure(|s| s.max_iters(settings.iterations))
             .run()
             .context("particle swarm")?;
@@ -493,7 +627,7 @@ fn tune_dyn(
         }
     }
     for (g, origin) in candidates.into_iter().filter(|(g, _)| sb.contains(g)) {
-        let c = problem.cost_of(&g)?;
+        let c = problem.cost_below(&g, best_cost)?;
         if c < best_cost {
             (best, best_cost, found_by) = (g, c, origin);
         }
@@ -559,6 +693,8 @@ fn tune_dyn(
         normalizers: problem.norm.clone(),
         cases,
         simulations: problem.simulations.load(Ordering::Relaxed) + sub_simulations,
+        cut_short: problem.cut_short.load(Ordering::Relaxed) + sub_cut_short,
+        skipped: problem.skipped.load(Ordering::Relaxed) + sub_skipped,
         rejected_unstable: problem.rejected.load(Ordering::Relaxed),
         wall_time: start.elapsed(),
     })

@@ -3,12 +3,20 @@
 //! [`crate::experiment`] (exactly what `foaic-sim run --strategy foaic` simulates), optionally
 //! with the environment estimator frozen ([`run_foaic`]), the [`Outcome`] of a trace, and
 //! [`SimulatedCases`], the [`Evaluate`] whose every run is a full closed-loop simulation of one
-//! scenario on one plant at one stiffness.
+//! scenario on one plant at one stiffness. The tuner's runs keep no trace: their
+//! [`Outcome`] is accumulated while they run ([`OnlineOutcome`], the same figures bit for bit),
+//! and a [`CaseCutoff`] may end them early.
 
-use crate::experiment::{self, configs, run_choice, Choice, Gains, LoopModel, StrategyKind, Trace};
+use crate::experiment::run::{run_with, Ended, RowSink, RunError};
+use crate::experiment::{
+    self, build_with, configs, run_choice, Choice, Controller, Gains, LoopModel, StrategyKind,
+    Trace, UseController,
+};
 use crate::plant::PlantKind;
 use crate::scenario::Scenario;
+use crate::tune::cutoff::CaseCutoff;
 use crate::tune::objective::{itae, Outcome};
+use crate::tune::online::OnlineOutcome;
 use crate::tune::search::Evaluate;
 use anyhow::{anyhow, Result};
 
@@ -40,6 +48,54 @@ pub fn run_foaic(
     cfg.foaic.estimator.contact_threshold = Some(f32::MAX);
     let choice = Choice::of(&s, StrategyKind::Foaic);
     run_choice(&s, &cfg, choice, "foaic (estimator frozen)", plant)
+}
+
+/// [`UseController`] that runs the controller through the closed loop into a sink.
+struct RunInto<'a, S: RowSink> {
+    scenario: &'a Scenario,
+    plant: PlantKind,
+    sink: &'a mut S,
+}
+
+impl<S: RowSink> UseController for RunInto<'_, S> {
+    type Output = Result<Ended, RunError>;
+    fn apply<C: Controller + Send + 'static>(self, mut controller: C) -> Self::Output {
+        run_with(
+            &mut controller,
+            StrategyKind::Foaic.name(),
+            self.scenario,
+            self.plant,
+            self.sink,
+        )
+    }
+}
+
+/// Simulates FOAIC with `gains` through `scenario` on `plant`, as [`run_foaic`] does (estimator
+/// live), and returns its [`Outcome`] (the same as [`outcome`] of its trace), or `None` if
+/// `cutoff` ended it.
+///
+/// # Errors
+/// As [`run_foaic`].
+pub fn outcome_of_foaic(
+    scenario: &Scenario,
+    plant: PlantKind,
+    gains: &Gains,
+    cutoff: Option<CaseCutoff<'_>>,
+) -> Result<Option<Outcome>> {
+    let s = with_gains(scenario, gains)?;
+    let file = &s.file;
+    let steps = (file.duration / file.sample_period).round() as usize;
+    let mut sink = OnlineOutcome::new(steps, file.sample_period, file.error_window, cutoff);
+    let into = RunInto {
+        scenario: &s,
+        plant,
+        sink: &mut sink,
+    };
+    let ended = build_with(&s, &configs(&s), Choice::of(&s, StrategyKind::Foaic), into)??;
+    Ok(match ended {
+        Ended::Completed => Some(sink.outcome()),
+        Ended::Stopped { .. } => None,
+    })
 }
 
 /// `scenario` with its surface stiffness set to `k_e` (N/m) and its stiffness steps scaled by
@@ -162,6 +218,17 @@ impl Evaluate for SimulatedCases {
 
     fn run(&self, case: usize, gains: &Gains) -> Result<Outcome> {
         let c = self.case(case)?;
-        Ok(outcome(&run_foaic(&c.scenario, c.plant, gains, false)?))
+        outcome_of_foaic(&c.scenario, c.plant, gains, None)?
+            .ok_or_else(|| anyhow!("a run without a cutoff stopped early"))
+    }
+
+    fn run_cut(
+        &self,
+        case: usize,
+        gains: &Gains,
+        cutoff: &CaseCutoff<'_>,
+    ) -> Result<Option<Outcome>> {
+        let c = self.case(case)?;
+        outcome_of_foaic(&c.scenario, c.plant, gains, Some(*cutoff))
     }
 }
