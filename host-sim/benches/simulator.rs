@@ -1,7 +1,10 @@
 //! Criterion benches of the simulator through its library API: one 5 s scenario
 //! (`plane-constant`, 25 000 control steps) × each strategy on the ideal plant and on the
 //! two-link arm, and the simulation part of `compare` (every built-in scenario × strategy ×
-//! both plants, `compare::run_all`) on one thread and on all cores. The whole `compare`
+//! both plants, `compare::run_all`) on one thread and on all cores. Group `scenario_5s_sinks`:
+//! the same ideal-plant run with the trace (`run`) against the loop alone (`run_with` into a
+//! sink that keeps one figure) and into the tuner's online outcome, to show what the trace
+//! costs. The whole `compare`
 //! command (with its CSV, Markdown and figures) is timed on the release binary by
 //! `compare.sh` beside this file.
 //!
@@ -18,7 +21,11 @@ mod cpu_clock;
 use criterion::measurement::{Measurement, WallTime};
 use criterion::{BenchmarkId, Criterion};
 use foaic_sim::compare::run_all;
-use foaic_sim::experiment::{run_strategy, BuiltinScenario, StrategyKind};
+use foaic_sim::experiment::run::{run_with, RowSink};
+use foaic_sim::experiment::{
+    build, configs, run, run_strategy, BuiltinScenario, Choice, Row, StrategyKind,
+};
+use foaic_sim::tune::online::OnlineOutcome;
 use foaic_sim::plant::PlantKind;
 use foaic_sim::scenario::Scenario;
 use indicatif::ProgressBar;
@@ -40,6 +47,56 @@ fn scenario_5s<M: Measurement>(c: &mut Criterion<M>) {
                 b.iter(|| run_strategy(kind, black_box(&sc), plant).expect("scenario runs"))
             });
         }
+    }
+    g.finish();
+}
+
+/// A sink that keeps the largest contact force only.
+struct PeakForce(f64);
+
+impl RowSink for PeakForce {
+    fn record(&mut self, row: &Row) -> std::ops::ControlFlow<()> {
+        self.0 = self.0.max(row.f_e);
+        std::ops::ControlFlow::Continue(())
+    }
+}
+
+fn scenario_5s_sinks<M: Measurement>(c: &mut Criterion<M>) {
+    let sc = BuiltinScenario::PlaneConstant
+        .load()
+        .expect("valid plane-constant");
+    let cfg = configs(&sc);
+    let steps = (sc.file.duration / sc.file.sample_period).round() as usize;
+    let mut g = c.benchmark_group("scenario_5s_sinks");
+    g.sample_size(20).measurement_time(Duration::from_secs(6));
+    for kind in [StrategyKind::Cic, StrategyKind::Foaic] {
+        let choice = Choice::of(&sc, kind);
+        let fresh = || build(&sc, &cfg, choice).expect("controller builds");
+        g.bench_function(BenchmarkId::new("trace", kind.name()), |b| {
+            b.iter(|| {
+                run(&mut fresh(), "bench", black_box(&sc), PlantKind::Ideal)
+                    .expect("scenario runs")
+                    .rows
+                    .len()
+            })
+        });
+        g.bench_function(BenchmarkId::new("peak_force", kind.name()), |b| {
+            b.iter(|| {
+                let mut sink = PeakForce(0.0);
+                run_with(&mut fresh(), "bench", black_box(&sc), PlantKind::Ideal, &mut sink)
+                    .expect("scenario runs");
+                sink.0
+            })
+        });
+        g.bench_function(BenchmarkId::new("online_outcome", kind.name()), |b| {
+            b.iter(|| {
+                let mut sink =
+                    OnlineOutcome::new(steps, sc.file.sample_period, sc.file.error_window, None);
+                run_with(&mut fresh(), "bench", black_box(&sc), PlantKind::Ideal, &mut sink)
+                    .expect("scenario runs");
+                sink.outcome().mse
+            })
+        });
     }
     g.finish();
 }
@@ -83,10 +140,12 @@ fn main() {
     if cpu_clock::wall_clock() {
         let mut c = criterion(WallTime);
         scenario_5s(&mut c);
+        scenario_5s_sinks(&mut c);
         c.final_summary();
     } else {
         let mut c = criterion(cpu_clock::ThreadCpuTime::default());
         scenario_5s(&mut c);
+        scenario_5s_sinks(&mut c);
         c.final_summary();
     }
     let mut c = criterion(WallTime);

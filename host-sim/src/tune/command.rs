@@ -123,12 +123,13 @@ pub fn comparison_table(r: &TuneReport, objective: Objective) -> String {
     }
     let _ = writeln!(
         s,
-        "\nobjective {objective}: cost {:.4} (aggregate of tuned / normalizer), found by {}; {} simulations ({} of them cut short and {} more skipped by the cutoff of decided candidates), {} gain sets rejected as unstable before simulation, {:.1} s",
+        "\nobjective {objective}: cost {:.4} (aggregate of tuned / normalizer), found by {}; {} simulations ({} of them cut short and {} more skipped by the cutoff of decided candidates, {} more reused), {} gain sets rejected as unstable before simulation, {:.1} s",
         r.cost,
         r.found_by,
         r.simulations,
         r.cut_short,
         r.skipped,
+        r.reused,
         r.rejected_unstable,
         r.wall_time.as_secs_f64()
     );

@@ -10,7 +10,8 @@
 //!   argmin's particle swarm (every swarm generation simulated in parallel with rayon), then
 //!   argmin's Nelder–Mead on (kp, ki, kd) from the best point;
 //! - [`cutoff`] and [`online`]: runs that keep no trace and stop once their candidate's cost is
-//!   decided, without changing what the search visits or finds.
+//!   decided, without changing what the search visits or finds; [`reuse`]: a run asked for
+//!   twice in one tuning is simulated once.
 
 pub mod command;
 pub mod constraints;
@@ -18,6 +19,7 @@ pub mod cutoff;
 pub mod gains;
 pub mod objective;
 pub mod online;
+pub mod reuse;
 pub mod search;
 pub mod simulated;
 

@@ -282,7 +282,10 @@ mod tests {
         assert_eq!(cut.found_by, exact.found_by);
         assert_eq!(cut.normalizers, exact.normalizers);
         assert_eq!(cut.cases, exact.cases);
-        assert_eq!(cut.simulations + cut.skipped, exact.simulations);
+        assert_eq!(
+            cut.simulations + cut.skipped + cut.reused,
+            exact.simulations + exact.reused
+        );
         assert_eq!((exact.cut_short, exact.skipped), (0, 0));
         // And the cutoff did cut: otherwise this test would prove nothing.
         assert!(cut.cut_short + cut.skipped > 0, "{cut:?}");

@@ -27,6 +27,7 @@ use crate::tune::constraints::{
 use crate::tune::cutoff::{CaseCutoff, Cutoff};
 use crate::tune::gains::SearchBox;
 use crate::tune::objective::{Aggregate, Objective, Outcome};
+use crate::tune::reuse::Reuse;
 use anyhow::{anyhow, Context, Result};
 use argmin::core::{CostFunction, Executor, SendAlias, State, SyncAlias};
 use argmin::solver::neldermead::NelderMead;
@@ -58,7 +59,9 @@ pub trait Evaluate: Sync {
         case
     }
     /// Simulates case `case` with `gains`. `Err` only for a case that cannot run at all (it
-    /// aborts the tuning); a diverging run is an `Ok` outcome with non-finite scores.
+    /// aborts the tuning); a diverging run is an `Ok` outcome with non-finite scores. Must be
+    /// deterministic (the same case and gains, the same outcome): a tuning run reuses outcomes
+    /// ([`crate::tune::reuse`]).
     fn run(&self, case: usize, gains: &Gains) -> Result<Outcome>;
     /// [`Evaluate::run`], reporting to `cutoff` while it runs; `None` if the cutoff ended the
     /// run (the candidate's cost is decided without it). Default: the whole run.
@@ -232,6 +235,9 @@ pub struct TuneReport {
     pub simulations: usize,
     /// Of those, the runs the cutoff ended before their last step.
     pub cut_short: usize,
+    /// Runs answered from an identical run made earlier in the same tuning
+    /// ([`crate::tune::reuse`]), not simulated again.
+    pub reused: usize,
     /// Runs not started because their candidate's cost was already decided (with
     /// `simulations`: the runs a search without the cutoff makes).
     pub skipped: usize,
@@ -252,6 +258,10 @@ struct Problem<'a, E: Evaluate + ?Sized> {
     simulations: AtomicUsize,
     cut_short: AtomicUsize,
     skipped: AtomicUsize,
+    /// Per case: how many candidates' costs its run decided ([`Cutoff::decided_by`]). Cases
+    /// that often decide run first, so the others are more often skipped; the order changes
+    /// which runs are made, not any cost below the threshold.
+    decisive: Vec<AtomicUsize>,
     rejected: AtomicUsize,
     progress: Option<ProgressBar>,
 }
@@ -278,7 +288,14 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
     /// Runs every case with `g` in parallel under `cutoff`: `None` for a run it ended or never
     /// started.
     fn run_all_cut(&self, g: &Gains, cutoff: &Cutoff) -> Result<Vec<Option<Outcome>>> {
-        (0..self.eval.cases())
+        let count = |c: &usize| {
+            self.decisive
+                .get(*c)
+                .map_or(0, |d| d.load(Ordering::Relaxed))
+        };
+        let mut order: Vec<usize> = (0..self.eval.cases()).collect();
+        order.sort_by_key(|c| std::cmp::Reverse(count(c)));
+        let mut outcomes: Vec<(usize, Option<Outcome>)> = order
             .into_par_iter()
             .map(|c| {
                 if let Some(p) = &self.progress {
@@ -286,7 +303,7 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
                 }
                 if cutoff.stopped() {
                     self.skipped.fetch_add(1, Ordering::Relaxed);
-                    return Ok(None);
+                    return Ok((c, None));
                 }
                 self.simulations.fetch_add(1, Ordering::Relaxed);
                 let norm = self.norm.get(c).copied().unwrap_or(1.0);
@@ -299,9 +316,14 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
                 if o.is_none() {
                     self.cut_short.fetch_add(1, Ordering::Relaxed);
                 }
-                Ok(o)
+                Ok((c, o))
             })
-            .collect()
+            .collect::<Result<_>>()?;
+        if let Some(d) = cutoff.decided_by().and_then(|c| self.decisive.get(c)) {
+            d.fetch_add(1, Ordering::Relaxed);
+        }
+        outcomes.sort_by_key(|(c, _)| *c);
+        Ok(outcomes.into_iter().map(|(_, o)| o).collect())
     }
 
     /// The cost of `g` (module documentation), exact below `threshold`; at or above it, any
@@ -459,7 +481,11 @@ pub fn tune<E: Evaluate>(
     settings: &Settings,
     progress: Option<ProgressBar>,
 ) -> Result<TuneReport> {
-    tune_dyn(eval, settings, progress)
+    let reuse = Reuse::new(eval);
+    let mut report = tune_dyn(&reuse, settings, progress)?;
+    report.reused = reuse.reused();
+    report.simulations -= report.reused.min(report.simulations);
+    Ok(report)
 }
 
 /// [`tune`] behind a trait object (the per-case sub-runs recurse through it).
@@ -499,6 +525,7 @@ fn tune_dyn(
         simulations: AtomicUsize::new(0),
         cut_short: AtomicUsize::new(0),
         skipped: AtomicUsize::new(0),
+        decisive: (0..n).map(|_| AtomicUsize::new(0)).collect(),
         rejected: AtomicUsize::new(0),
         progress,
     };
@@ -695,6 +722,7 @@ fn tune_dyn(
         simulations: problem.simulations.load(Ordering::Relaxed) + sub_simulations,
         cut_short: problem.cut_short.load(Ordering::Relaxed) + sub_cut_short,
         skipped: problem.skipped.load(Ordering::Relaxed) + sub_skipped,
+        reused: 0,
         rejected_unstable: problem.rejected.load(Ordering::Relaxed),
         wall_time: start.elapsed(),
     })
