@@ -64,6 +64,16 @@ pub struct Work {
 }
 
 impl Trace {
+    /// The largest |f_e − f_e'| between this trace and `other` sample by sample, N (over the
+    /// shorter of the two).
+    pub fn max_force_distance(&self, other: &Self) -> f64 {
+        self.samples
+            .iter()
+            .zip(&other.samples)
+            .map(|(a, b)| (a.f_e - b.f_e).abs())
+            .fold(0.0, f64::max)
+    }
+
     /// The contact force column, N.
     pub fn f_e(&self) -> Vec<f64> {
         self.samples.iter().map(|s| s.f_e).collect()

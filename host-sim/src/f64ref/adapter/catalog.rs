@@ -211,12 +211,7 @@ mod tests {
                 ..SolverSettings::default()
             };
             let b = solve(&p, tight)?;
-            let worst = a
-                .f_e()
-                .iter()
-                .zip(b.f_e())
-                .map(|(x, y)| (x - y).abs())
-                .fold(0.0, f64::max);
+            let worst = a.max_force_distance(&b);
             println!(
                 "{}: max |f_e(1e-10) - f_e(1e-12)| = {worst:.2e} N",
                 kind.name()

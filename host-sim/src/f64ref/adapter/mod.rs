@@ -164,12 +164,7 @@ mod tests {
                 own.duration = 1.0;
                 let settings = SolverSettings::default();
                 let (a, b) = (solve(&adapted, settings)?, solve(&own, settings)?);
-                let worst = a
-                    .f_e()
-                    .iter()
-                    .zip(b.f_e())
-                    .map(|(x, y)| (x - y).abs())
-                    .fold(0.0, f64::max);
+                let worst = a.max_force_distance(&b);
                 // Same numbers, same equations: only float evaluation order may differ.
                 assert!(worst < 1e-9, "{name}.{}: {worst:e} N", kind.name());
             }
