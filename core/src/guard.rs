@@ -287,6 +287,7 @@ impl<S: Strategy> Guarded<S> {
             if let Event::Fault(f) = event {
                 state.fault = Some(f);
             }
+            log_transition(state.mode, next, event);
             state.mode = next;
         }
     }
@@ -458,13 +459,40 @@ impl<S: Strategy> Guarded<S> {
         }
         state.last = cmd;
         // transition(Approach | Contact, Stepped { in_contact }), without the general match.
-        state.mode = if cmd.status.in_contact {
+        let next = if cmd.status.in_contact {
             Mode::Contact
         } else {
             Mode::Approach
         };
+        #[cfg(feature = "defmt-log")]
+        if next != state.mode {
+            log_transition(
+                state.mode,
+                next,
+                Event::Stepped {
+                    in_contact: cmd.status.in_contact,
+                },
+            );
+        }
+        state.mode = next;
         self.output(state, cmd)
     }
+}
+
+/// Logs one transition of the state machine through defmt (feature `defmt-log`): `info` between
+/// the normal modes, `warn` into a protective one. Without the feature it compiles to nothing.
+#[inline(always)]
+fn log_transition(from: Mode, to: Mode, event: Event) {
+    #[cfg(feature = "defmt-log")]
+    {
+        if to.is_protective() {
+            defmt::warn!("guard: {} -> {} ({})", from, to, event);
+        } else {
+            defmt::info!("guard: {} -> {} ({})", from, to, event);
+        }
+    }
+    #[cfg(not(feature = "defmt-log"))]
+    let _ = (from, to, event);
 }
 
 impl<S: Strategy> Strategy for Guarded<S> {

@@ -47,9 +47,11 @@
 //! velocity clamped to the retraction speed when the commands were not shaped).
 //!
 //! With the `defmt` feature [`Mode`], [`Fault`], [`Event`] and the [`Status`](crate::Status)
-//! that carries the mode are `defmt::Format`: a firmware logs a transition by comparing
-//! `status.mode` with the previous sample's. The step itself does not log (every defmt user
-//! would need a global logger, and the firmware's cost probes count the step's instructions).
+//! that carries the mode are `defmt::Format`. With the `defmt-log` feature (which implies
+//! `defmt`) the guard's step logs every transition itself, `defmt::info!` between Approach and
+//! Contact and `defmt::warn!` into a protective mode, with the event that caused it; without it
+//! the step does not log (a defmt user need not provide a global logger, and the firmware's
+//! cost probes count the step without logging).
 
 pub mod low_pass;
 pub mod missed;
