@@ -164,8 +164,9 @@ fn literal_settles_split_keeps_integrating() {
 }
 
 /// Long run in f32 against the same operator in f64 (same coefficients), 10^6 samples of a
-/// unit step at T = 1 ms (1000 s). Documented drift: ≤ 3e-3 relative (measured 1.5e-3
-/// literal, 8e-7 split; the split accumulator is Kahan-compensated, without it the drift
+/// unit step at T = 1 ms (1000 s). Documented drift: ≤ 3e-3 relative (measured 8.4e-8
+/// literal, 6.8e-7 split with the parallel realization; 1.5e-3 and 8e-7 with the cascade it
+/// replaced; the split accumulator is Kahan-compensated, without it the drift
 /// measured 1.6e-2 here). The 2× margin covers platform differences in libm's last bits,
 /// which change the stored coefficients and with them the systematic rounding.
 #[test]

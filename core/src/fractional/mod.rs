@@ -47,10 +47,12 @@
 //! removes a constant error in closed loop. **Default: split.**
 //!
 //! **f32 vs f64** on the same coefficients: ≤ 1.3e-5 of the peak output over 20 000 random
-//! samples (asserted 1e-4); after 10^6 samples of a step at T = 1 ms (1000 s): 1.5e-3 for
-//! the literal integral (its integrating sections carry a state of the size of the output)
-//! and 8e-7 for the split one (Kahan-compensated accumulator; its differentiating sections
-//! have zero state at DC). Without compensation the split drift measured 1.6e-2.
+//! samples (asserted 1e-4); after 10^6 samples of a step at T = 1 ms (1000 s): 8.4e-8 for
+//! the literal integral (its integrating branches carry a state of the size of the output and
+//! are Kahan-compensated; the cascade of sections this replaced, uncompensated, drifted 1.5e-3)
+//! and 6.8e-7 for the split one (Kahan-compensated accumulator; its differentiating branches
+//! have zero state at DC; 8e-7 with the cascade). Without compensation the split drift
+//! measured 1.6e-2.
 //! Known f32 limit: a pole distance below half an ulp (≈ 6e-8, e.g. ω_b = 1e-4 rad/s at
 //! T = 10 µs) no longer decays in f32; such a state stalls instead of decaying, stays
 //! bounded, and matters only after ~1/ω_b seconds.
