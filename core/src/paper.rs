@@ -35,8 +35,10 @@ pub const SAMPLE_PERIOD: f32 = 2e-4;
 /// contact overshoot on the sine and complex surfaces (33 %, 33 %, ideal plant, start at x_r(0))
 /// is closest to the VIC overshoots the paper quotes (33.4 %, 39.2 %). Measured: no σ ≥ 0
 /// reproduces the paper's Table 2–3 VIC rows, which are *worse* than AIC; with σ → 0 VIC tends to
-/// AIC with k = 0, and any σ > 3e-5 only improves tracking (at σ = 1e-3 the sine MAE is 0.014 N
-/// against the paper's 0.0994). Must stay below `b T / m` = 0.4.
+/// AIC with k = 0; once σ moves the MAE out of a 10 % band around σ = 0's, every larger settled
+/// σ lowers it (below that, σ = 1e-4 on the complex surface gives 0.2587 N against 0.2577 N at
+/// σ = 0; at σ = 1e-3 the sine MAE is 0.014 N against the paper's 0.0994). Must stay below
+/// `b T / m` = 0.4.
 pub const VIC_SIGMA: f32 = 1e-3;
 
 /// Output limit of the FOPID force law, N: 20× the largest desired force in the paper (100 N

@@ -193,36 +193,43 @@ pub(super) fn write(md: &mut Doc, inp: &Inputs) -> Result<()> {
         "the paper's AIC overshoots more than its VIC on all three surfaces, ours less (two-link, \
          start at x_r(0))",
     );
-    let aic_overshoots = PAPER_OVERSHOOTS
-        .iter()
-        .map(|&(sc, _, _)| {
-            let m = inp.metrics(
-                BASE,
-                sc,
-                Controller::Strategy(StrategyKind::Aic),
-                PlantKind::TwoLink,
-            )?;
-            Ok(num(m.overshoot_pct, 1))
-        })
-        .collect::<Result<Vec<String>>>()?;
+    let overshoots = |kind| {
+        PAPER_OVERSHOOTS
+            .iter()
+            .map(|&(sc, _, _)| {
+                let m = inp.metrics(BASE, sc, Controller::Strategy(kind), PlantKind::TwoLink)?;
+                Ok(num(m.overshoot_pct, 1))
+            })
+            .collect::<Result<Vec<String>>>()
+    };
+    let (aic_overshoots, vic_overshoots) = (
+        overshoots(StrategyKind::Aic)?,
+        overshoots(StrategyKind::Vic)?,
+    );
+    let paper = |vic: bool| {
+        PAPER_OVERSHOOTS
+            .iter()
+            .map(|r| if vic { r.2 } else { r.1 }.to_string())
+            .collect::<Vec<_>>()
+            .join(" / ")
+    };
     let _ = writeln!(
         md,
         ".\n\nUp to 1 cm short of x_r(0) the start adds at most {} points of overshoot to any \
          row; further out the tool strikes the surface and the overshoot reaches 100 % or more \
          ({}). So the start does not explain the \
-         paper's AIC overshoots ({} %): ours are {} % at x_r(0). VIC's \
-         agree at x_r(0), by the choice of σ (above). FOAIC's stay at a few per cent, as the \
+         paper's AIC overshoots ({} %): ours are {} % at x_r(0). VIC's are {} % against the \
+         paper's {} %, σ being the scan's closest match to them (above). FOAIC's stay at a few \
+         per cent, as the \
          paper says, for any start up to 1 cm. The paper's AIC overshoots more than its VIC; our \
          AIC overshoots less. **Not found**: the one choice not varied here is the AIC law \
          itself (ref. [20]), which the paper does not give.\n",
         num(small, 1),
         strike.join(", "),
-        PAPER_OVERSHOOTS
-            .iter()
-            .map(|r| r.1.to_string())
-            .collect::<Vec<_>>()
-            .join(" / "),
+        paper(false),
         aic_overshoots.join(" / "),
+        vic_overshoots.join(" / "),
+        paper(true),
     );
     Ok(())
 }
