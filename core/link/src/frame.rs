@@ -1,8 +1,9 @@
 //! Framing: a [`Frame`] is serialized once by postcard (the body), a CRC-16 over the body is
-//! appended, and the whole is COBS-encoded with its 0x00 delimiter (the `corncobs` crate). The
+//! appended, and the whole is COBS-encoded (the `cobs` crate) with its 0x00 delimiter. The
 //! receiver collects the bytes up to a delimiter (from any split of the stream; when the whole
-//! frame arrived in one piece, without copying it), COBS-decodes them in place, checks the CRC
-//! over the body, then the version, then deserializes the message with postcard.
+//! frame arrived in one piece, without copying it), COBS-decodes them in place (the `corncobs`
+//! crate), checks the CRC over the body, then the version, then deserializes the message with
+//! postcard.
 //!
 //! On the wire: `COBS( body ‖ crc16_le(body) ) ‖ 0x00`, where `body = version ‖ seq_le ‖
 //! message`: body + 2 CRC bytes + 1 COBS overhead byte (one per 254 bytes, so one here) + the
@@ -14,10 +15,13 @@
 //! (BENCHMARKS.md has the figures): protocol version 1 serialized the body, then serialized it
 //! again inside a postcard envelope through postcard's COBS flavor, and fed the receiver's
 //! accumulator byte by byte. Here the body is serialized once, the CRC runs once per direction
-//! over a contiguous slice, and COBS runs once per direction over a slice. `corncobs` (encode
-//! run by run, decode in place) took about 100 instructions per exchange fewer than the `cobs`
-//! crate that postcard uses (`try_encode` pushes byte by byte through its encoder state
-//! machine).
+//! over a contiguous slice, and COBS runs once per direction over a slice. Per direction the
+//! faster of two well-kept COBS crates: to encode, `cobs` 0.5 (`try_encode`, byte by byte
+//! straight into the output) takes 72 instructions per exchange fewer than `corncobs`'
+//! `encode_buf`, whose library `memcpy` per run of non-zero bytes costs ~80 instructions for a
+//! few bytes; to decode, `corncobs`' `decode_in_place` (a `memmove` per run) takes 172 fewer
+//! than `cobs` 0.5's `decode_in_place` (a bounds-checked loop per byte after a scan for the
+//! delimiter). Both produce and accept the same bytes: COBS is canonical.
 //!
 //! Re-synchronisation: a frame starts after a delimiter. Garbage before a delimiter costs at
 //! most one error frame; the first valid frame after the delimiter is always decoded (a lone
@@ -62,12 +66,11 @@ pub fn encode<'o, M: Serialize>(
         .ok_or(TooLarge)?
         .copy_from_slice(&crc);
     let payload = raw.get(..len + 2).ok_or(TooLarge)?;
-    // `encode_buf` needs room for the worst case (it indexes past a short buffer).
-    if corncobs::max_encoded_len(payload.len()) > MAX_FRAME {
-        return Err(TooLarge);
-    }
-    let n = corncobs::encode_buf(payload, out); // delimiter included
-    out.get(..n).ok_or(TooLarge)
+    // The `cobs` crate's encoder writes byte by byte straight into `out` (bounds-checked, no
+    // call per run); the delimiter follows.
+    let n = cobs::try_encode(payload, out).map_err(|_| TooLarge)?;
+    *out.get_mut(n).ok_or(TooLarge)? = 0;
+    out.get(..n + 1).ok_or(TooLarge)
 }
 
 /// Why the bytes up to a delimiter were not a frame.
