@@ -93,7 +93,8 @@ def test_closed_loop_foaic_matches_the_two_link_plant(scenario):
     """FOAIC (from the package, T = 0.2 ms) on the MuJoCo arm under the same inner loop and
     the paper's spring as an external force, against foaic-sim's two-link plant: after the
     contact transient (t ≥ 0.2 s) the contact forces differ by at most 0.5 % of f_r RMS and
-    2 % of f_r at any sample (the issue's acceptance bounds)."""
+    2 % of f_r at any sample
+    (the acceptance bounds: two engines integrating the same model differently; a modelling error shows as tens of per cent)."""
     mj = mujoco_arm.run(scenario, "foaic")
     rs = sim.run(scenario, "foaic", "two-link")
     assert np.array_equal(mj["t"], rs["t"])
@@ -163,7 +164,7 @@ def test_native_contact_with_the_springs_number_is_not_that_spring():
 def test_native_contact_calibrated_to_the_spring():
     """With `linear_spring_solref` (solref = (−k_e·(1 − d)·A, −0), solimp d = 1e-4 constant)
     MuJoCo's contact is the plane's 5000 N/m spring at rest to rounding, and the closed loop
-    of FOAIC on it matches foaic-sim's two-link plant within the issue's bounds (0.5 % of f_r
+    of FOAIC on it matches foaic-sim's two-link plant within the acceptance bounds (0.5 % of f_r
     RMS, 2 % max after 0.2 s; measured 9e-5 N RMS, 4e-4 N max)."""
     model = mujoco_arm.load_model(contact=True)
     solref, solimp = mujoco_arm.linear_spring_solref(model, 5000.0)
