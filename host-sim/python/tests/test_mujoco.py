@@ -93,8 +93,8 @@ def test_closed_loop_foaic_matches_the_two_link_plant(scenario):
     """FOAIC (from the package, T = 0.2 ms) on the MuJoCo arm under the same inner loop and
     the paper's spring as an external force, against foaic-sim's two-link plant: after the
     contact transient (t ≥ 0.2 s) the contact forces differ by at most 0.5 % of f_r RMS and
-    2 % of f_r at any sample
-    (the acceptance bounds: two engines integrating the same model differently; a modelling error shows as tens of per cent)."""
+    2 % of f_r at any sample (the acceptance bounds: two engines integrating the same model
+    differently; a modelling error shows as tens of per cent)."""
     mj = mujoco_arm.run(scenario, "foaic")
     rs = sim.run(scenario, "foaic", "two-link")
     assert np.array_equal(mj["t"], rs["t"])
