@@ -207,7 +207,7 @@ pub fn write_metrics(out: &mut dyn Write, m: &Metrics) -> std::io::Result<()> {
 
 /// Runs the parsed command line, writing what it reports to `out` (the commands' library
 /// functions write there too; only this layer chooses stdout).
-pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<()> {
+pub fn execute(cli: Cli, out: &mut (dyn Write + Send)) -> Result<()> {
     match cli.command {
         Command::List => {
             writeln!(out, "{:<22} description", "scenario")?;
@@ -386,7 +386,7 @@ pub fn execute(cli: Cli, out: &mut dyn Write) -> Result<()> {
             }
             Ok(())
         }
-        Command::Pil(o) => crate::pil::command::pil_command(&o),
+        Command::Pil(o) => crate::pil::command::pil_command(&o, out),
         Command::Stability(o) => crate::stability::command::stability(&o, out),
         Command::Tune(o) => crate::tune::command::tune_command(&o, out),
         Command::Scenario {
@@ -460,19 +460,4 @@ pub fn stdout_closed(e: &anyhow::Error) -> bool {
             .and_then(std::io::Error::get_ref)
             .is_some_and(|inner| inner.is::<StdoutClosed>())
     })
-}
-
-/// Writes one line to stdout (the body of `outln!`, which only `pil::command` still uses). A
-/// closed pipe ends the process with status 141 (128 + SIGPIPE) and no message; any other error
-/// is reported on stderr and ends it with status 1. Never panics, unlike `println!`.
-pub fn write_stdout(args: std::fmt::Arguments<'_>) {
-    use std::io::Write;
-    let mut out = std::io::stdout().lock();
-    if let Err(e) = out.write_fmt(args).and_then(|()| out.write_all(b"\n")) {
-        if e.kind() == std::io::ErrorKind::BrokenPipe {
-            std::process::exit(141);
-        }
-        eprintln!("foaic-sim: cannot write to stdout: {e}");
-        std::process::exit(1);
-    }
 }

@@ -17,19 +17,6 @@
 // ([`cli`]) picks stdout (`cli::Stdout`). `print!`/`println!` panic on a closed pipe.
 #![cfg_attr(not(test), deny(clippy::print_stdout))]
 
-/// `println!` that never panics, for the PIL command (`pil::command`), which has not moved to a
-/// caller's writer yet: when stdout is a closed pipe the process ends quietly with status 141
-/// (128 + SIGPIPE), as Unix tools do; any other write error is reported on stderr with status
-/// 1. See [`cli::write_stdout`].
-macro_rules! outln {
-    () => {
-        $crate::cli::write_stdout(format_args!(""))
-    };
-    ($($arg:tt)*) => {
-        $crate::cli::write_stdout(format_args!($($arg)*))
-    };
-}
-
 pub mod arm;
 pub mod cli;
 pub mod compare;

@@ -15,8 +15,10 @@ use crate::plant::PlantKind;
 use crate::scenario::Scenario;
 use anyhow::{bail, Context, Result};
 use foaic::{Command, Sample};
+use std::io::Write;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, AtomicUsize, Ordering};
+use std::sync::Mutex;
 use std::time::{Duration, Instant};
 
 /// Options of `foaic-sim pil`.
@@ -116,8 +118,9 @@ pub fn connect(
     ))
 }
 
-/// Runs `foaic-sim pil`.
-pub fn pil_command(args: &PilArgs) -> Result<()> {
+/// Runs `foaic-sim pil`, writing its report lines to `out` (parallel sessions share it through a
+/// lock, one line at a time).
+pub fn pil_command(args: &PilArgs, out: &mut (dyn Write + Send)) -> Result<()> {
     // Built once, before any session starts (parallel sessions share the image).
     let firmware = match (&args.link, &args.firmware) {
         (LinkSpec::Qemu, None) => Some(build_firmware()?),
@@ -140,19 +143,24 @@ pub fn pil_command(args: &PilArgs) -> Result<()> {
         // A failure stops every session at its next run.
         let next = AtomicUsize::new(0);
         let failed = AtomicBool::new(false);
+        let shared = Mutex::new(&mut *out);
         let run_one = |client: &mut PilClient,
                        (kind, name, plant): &(StrategyKind, &str, PlantKind)|
          -> Result<()> {
             let sc = Scenario::load(name)?.with_overrides(&args.set)?;
             let t0 = Instant::now();
             let trace = check_identical(client, *kind, &sc, *plant)?;
-            outln!(
+            let mut o = shared
+                .lock()
+                .map_err(|_| anyhow::anyhow!("a PIL session panicked while writing"))?;
+            writeln!(
+                o,
                 "PASS pil {} {name} {}: {} commands bit-identical to the host-only run ({:.2} s)",
                 kind.name(),
                 plant.name(),
                 trace.rows.len(),
                 t0.elapsed().as_secs_f64()
-            );
+            )?;
             Ok(())
         };
         let run_queue = |client: &mut PilClient| -> Result<()> {
@@ -192,13 +200,14 @@ pub fn pil_command(args: &PilArgs) -> Result<()> {
             }
             mine
         })?;
-        outln!(
+        writeln!(
+            out,
             "pil: {} runs bit-identical in {:.1} s ({jobs} session{} in parallel)",
             set.len(),
             started.elapsed().as_secs_f64(),
             if jobs == 1 { "" } else { "s" }
-        );
-        report_bad_frames(&mut client, args.bad_frames)?;
+        )?;
+        report_bad_frames(&mut client, args.bad_frames, out)?;
         if let Some(q) = qemu {
             q.stop();
         }
@@ -234,32 +243,36 @@ pub fn pil_command(args: &PilArgs) -> Result<()> {
         }
     };
     let wall = t0.elapsed().as_secs_f64();
-    outln!(
+    writeln!(
+        out,
         "scenario {} ({}), strategy {}, plant {}: {} steps through the link in {wall:.2} s",
         sc.name(),
         sc.origin,
         args.strategy.name(),
         args.plant.name(),
         trace.rows.len().saturating_sub(1)
-    );
+    )?;
     if let Some(max) = client.cycles.iter().max() {
         let mut sorted = client.cycles.clone();
         sorted.sort_unstable();
         let median = sorted.get(sorted.len() / 2).copied().unwrap_or(0);
-        outln!("firmware step cycles (SysTick): median {median}, max {max}");
+        writeln!(
+            out,
+            "firmware step cycles (SysTick): median {median}, max {max}"
+        )?;
     }
     if args.check {
         let host = run_strategy(args.strategy, &sc, args.plant)?;
         match super::check::first_difference(&trace, &host) {
-            None => outln!("PASS every command bit-identical to the host-only run"),
+            None => writeln!(out, "PASS every command bit-identical to the host-only run")?,
             Some(d) => bail!("the PIL run differs from the host-only run: {d}"),
         }
     }
     if let Some(p) = &args.out {
         trace.write_csv(p)?;
-        outln!("trace written to {}", p.display());
+        writeln!(out, "trace written to {}", p.display())?;
     }
-    report_bad_frames(&mut client, args.bad_frames)?;
+    report_bad_frames(&mut client, args.bad_frames, out)?;
     if let Some(q) = qemu {
         q.stop();
     }
@@ -322,7 +335,7 @@ impl Controller for FreezeAfter<'_> {
     }
 }
 
-fn report_bad_frames(client: &mut PilClient, n: usize) -> Result<()> {
+fn report_bad_frames(client: &mut PilClient, n: usize, out: &mut dyn Write) -> Result<()> {
     if n == 0 {
         return Ok(());
     }
@@ -333,10 +346,11 @@ fn report_bad_frames(client: &mut PilClient, n: usize) -> Result<()> {
         .iter()
         .map(|(c, k)| format!("{c:?} {k}"))
         .collect();
-    outln!(
+    writeln!(
+        out,
         "PASS bad frames: {} pieces of garbage answered with error frames ({}), the valid sample after each served",
         report.sent,
         codes.join(", ")
-    );
+    )?;
     Ok(())
 }
