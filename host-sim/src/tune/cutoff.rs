@@ -31,7 +31,7 @@
 
 use crate::tune::constraints::{Constraints, Violation, INFEASIBLE};
 use crate::tune::objective::{Aggregate, Objective};
-use std::sync::atomic::{AtomicBool, AtomicU64, AtomicUsize, Ordering};
+use std::sync::atomic::{AtomicBool, AtomicU64, Ordering};
 
 /// One candidate's threshold and the lower bounds of its cases (module documentation).
 #[derive(Debug)]
@@ -43,8 +43,6 @@ pub struct Cutoff {
     /// Per case: the partial normalized score, f64 bits.
     score: Vec<AtomicU64>,
     stopped: AtomicBool,
-    /// The case whose report decided the cost (`usize::MAX`: none yet).
-    decided_by: AtomicUsize,
 }
 
 impl Cutoff {
@@ -66,18 +64,12 @@ impl Cutoff {
             violation: zeros(),
             score: zeros(),
             stopped: AtomicBool::new(false),
-            decided_by: AtomicUsize::new(usize::MAX),
         }
     }
 
     /// True once the candidate's cost is decided: its runs may stop.
     pub fn stopped(&self) -> bool {
         self.stopped.load(Ordering::Relaxed)
-    }
-
-    /// The case whose report decided the cost, if one did.
-    pub fn decided_by(&self) -> Option<usize> {
-        Some(self.decided_by.load(Ordering::Relaxed)).filter(|c| *c != usize::MAX)
     }
 
     /// The lower bound of the candidate's cost from what the cases have reported.
@@ -105,8 +97,8 @@ impl Cutoff {
         raise(self.score.get(case), score);
         let bound = self.lower_bound();
         let decided = bound >= self.threshold || bound >= Violation::Diverged.cost();
-        if decided && !self.stopped.swap(true, Ordering::Relaxed) {
-            self.decided_by.store(case, Ordering::Relaxed);
+        if decided {
+            self.stopped.store(true, Ordering::Relaxed);
         }
         decided
     }

@@ -258,10 +258,6 @@ struct Problem<'a, E: Evaluate + ?Sized> {
     simulations: AtomicUsize,
     cut_short: AtomicUsize,
     skipped: AtomicUsize,
-    /// Per case: how many candidates' costs its run decided ([`Cutoff::decided_by`]). Cases
-    /// that often decide run first, so the others are more often skipped; the order changes
-    /// which runs are made, not any cost below the threshold.
-    decisive: Vec<AtomicUsize>,
     rejected: AtomicUsize,
     progress: Option<ProgressBar>,
 }
@@ -288,14 +284,7 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
     /// Runs every case with `g` in parallel under `cutoff`: `None` for a run it ended or never
     /// started.
     fn run_all_cut(&self, g: &Gains, cutoff: &Cutoff) -> Result<Vec<Option<Outcome>>> {
-        let count = |c: &usize| {
-            self.decisive
-                .get(*c)
-                .map_or(0, |d| d.load(Ordering::Relaxed))
-        };
-        let mut order: Vec<usize> = (0..self.eval.cases()).collect();
-        order.sort_by_key(|c| std::cmp::Reverse(count(c)));
-        let mut outcomes: Vec<(usize, Option<Outcome>)> = order
+        (0..self.eval.cases())
             .into_par_iter()
             .map(|c| {
                 if let Some(p) = &self.progress {
@@ -303,7 +292,7 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
                 }
                 if cutoff.stopped() {
                     self.skipped.fetch_add(1, Ordering::Relaxed);
-                    return Ok((c, None));
+                    return Ok(None);
                 }
                 self.simulations.fetch_add(1, Ordering::Relaxed);
                 let norm = self.norm.get(c).copied().unwrap_or(1.0);
@@ -316,14 +305,9 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
                 if o.is_none() {
                     self.cut_short.fetch_add(1, Ordering::Relaxed);
                 }
-                Ok((c, o))
+                Ok(o)
             })
-            .collect::<Result<_>>()?;
-        if let Some(d) = cutoff.decided_by().and_then(|c| self.decisive.get(c)) {
-            d.fetch_add(1, Ordering::Relaxed);
-        }
-        outcomes.sort_by_key(|(c, _)| *c);
-        Ok(outcomes.into_iter().map(|(_, o)| o).collect())
+            .collect()
     }
 
     /// The cost of `g` (module documentation), exact below `threshold`; at or above it, any
@@ -525,7 +509,6 @@ fn tune_dyn(
         simulations: AtomicUsize::new(0),
         cut_short: AtomicUsize::new(0),
         skipped: AtomicUsize::new(0),
-        decisive: (0..n).map(|_| AtomicUsize::new(0)).collect(),
         rejected: AtomicUsize::new(0),
         progress,
     };
