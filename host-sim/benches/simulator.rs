@@ -25,9 +25,9 @@ use foaic_sim::experiment::run::{run_with, RowSink};
 use foaic_sim::experiment::{
     build, configs, run, run_strategy, BuiltinScenario, Choice, Row, StrategyKind,
 };
-use foaic_sim::tune::online::OnlineOutcome;
 use foaic_sim::plant::PlantKind;
 use foaic_sim::scenario::Scenario;
+use foaic_sim::tune::online::OnlineOutcome;
 use indicatif::ProgressBar;
 use std::hint::black_box;
 use std::time::Duration;
@@ -83,8 +83,14 @@ fn scenario_5s_sinks<M: Measurement>(c: &mut Criterion<M>) {
         g.bench_function(BenchmarkId::new("peak_force", kind.name()), |b| {
             b.iter(|| {
                 let mut sink = PeakForce(0.0);
-                run_with(&mut fresh(), "bench", black_box(&sc), PlantKind::Ideal, &mut sink)
-                    .expect("scenario runs");
+                run_with(
+                    &mut fresh(),
+                    "bench",
+                    black_box(&sc),
+                    PlantKind::Ideal,
+                    &mut sink,
+                )
+                .expect("scenario runs");
                 sink.0
             })
         });
@@ -92,8 +98,14 @@ fn scenario_5s_sinks<M: Measurement>(c: &mut Criterion<M>) {
             b.iter(|| {
                 let mut sink =
                     OnlineOutcome::new(steps, sc.file.sample_period, sc.file.error_window, None);
-                run_with(&mut fresh(), "bench", black_box(&sc), PlantKind::Ideal, &mut sink)
-                    .expect("scenario runs");
+                run_with(
+                    &mut fresh(),
+                    "bench",
+                    black_box(&sc),
+                    PlantKind::Ideal,
+                    &mut sink,
+                )
+                .expect("scenario runs");
                 sink.outcome().mse
             })
         });
