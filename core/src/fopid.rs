@@ -52,7 +52,9 @@
 //! with the same error returns the last output.
 
 use crate::error::{finite_f32, non_negative_f32, ordered_f32, positive_f32, ConfigError};
-use crate::fractional::oustaloup::{chain_limit, Band, Oustaloup, OustaloupForm, OustaloupState};
+use crate::fractional::oustaloup::{
+    chain_limit, Band, Differentiating, DifferentiatingState, Oustaloup, OustaloupForm,
+};
 use crate::fractional::section::Section;
 use crate::fractional::{
     FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralState,
@@ -144,7 +146,8 @@ pub struct Fopid<const S: usize> {
     ki: f32,
     kd: f32,
     integral: FractionalIntegral<S>,
-    derivative: Oustaloup<S>,
+    /// The Oustaloup of s^μ (μ > 0: always the differentiating form).
+    derivative: Differentiating<S>,
     rolloff: Option<Section>,
     lo: f32,
     hi: f32,
@@ -192,7 +195,7 @@ pub struct FopidCoefficients<const S: usize> {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FopidState<const S: usize> {
     integral: FractionalIntegralState<S>,
-    derivative: OustaloupState<S>,
+    derivative: DifferentiatingState<S>,
     /// Roll-off section state.
     rolloff: f32,
     /// Retuning offset of the literal integral, N.
@@ -223,8 +226,8 @@ impl<const S: usize> FopidState<S> {
 
 /// The input limit of the derivative chain, Oustaloup of s^μ then the roll-off (in f32, the
 /// same in [`Fopid::new`] and [`Fopid::from_coefficients`]); 0 if its bound overflows.
-fn error_limit<const S: usize>(derivative: &Oustaloup<S>, rolloff: Option<&Section>) -> f32 {
-    chain_limit(derivative.unit_bounds(), rolloff.copied())
+fn error_limit<const S: usize>(derivative: &Differentiating<S>, rolloff: Option<&Section>) -> f32 {
+    chain_limit(derivative.operator().unit_bounds(), rolloff.copied())
 }
 
 impl<const S: usize> Fopid<S> {
@@ -265,7 +268,9 @@ impl<const S: usize> Fopid<S> {
             IntegralRealization::Literal => integral.filter().slowest_pole_distance(),
             IntegralRealization::Split => 0.0,
         };
-        let derivative = Oustaloup::design(mu, &band, OustaloupForm::Xue);
+        // μ > 0: the design is in the differentiating form.
+        let derivative = Differentiating::new(Oustaloup::design(mu, &band, OustaloupForm::Xue))
+            .ok_or(ConfigError::OutOfRange("mu"))?;
         Ok(Self {
             kp,
             ki,
@@ -283,8 +288,8 @@ impl<const S: usize> Fopid<S> {
     /// Builds the controller from precomputed coefficients, checked in f32 without the f64
     /// design maths. Rejects: `kp`, `ki`, `kd` non-finite or negative; every error of
     /// [`FractionalIntegral::from_coefficients`] and [`Oustaloup::from_coefficients`]; a
-    /// derivative whose sample period differs from the integral's
-    /// (`OutOfRange("derivative")`); a roll-off section that is not finite and stable
+    /// derivative whose sample period differs from the integral's, or that is not in the
+    /// differentiating form (`OutOfRange("derivative")`: s^μ with μ > 0 always is); a roll-off section that is not finite and stable
     /// (`NonFinite`/`OutOfRange("rolloff")`), or one that makes the derivative chain's gain
     /// bound overflow (`OutOfRange("rolloff")`); non-finite or inverted `output_limits`;
     /// `offset_decay` outside [0, 2) (`OutOfRange("offset_decay")`).
@@ -293,8 +298,9 @@ impl<const S: usize> Fopid<S> {
         let ki = non_negative_f32(c.ki, "ki")?;
         let kd = non_negative_f32(c.kd, "kd")?;
         let integral = FractionalIntegral::from_coefficients(&c.integral)?;
-        let derivative = Oustaloup::from_coefficients(&c.derivative)?;
-        if derivative.sample_period() != integral.filter().sample_period() {
+        let derivative = Differentiating::new(Oustaloup::from_coefficients(&c.derivative)?)
+            .ok_or(ConfigError::OutOfRange("derivative"))?;
+        if derivative.operator().sample_period() != integral.filter().sample_period() {
             return Err(ConfigError::OutOfRange("derivative"));
         }
         let rolloff = match &c.rolloff {
@@ -332,7 +338,7 @@ impl<const S: usize> Fopid<S> {
             ki: self.ki,
             kd: self.kd,
             integral: self.integral.coefficients(),
-            derivative: self.derivative.coefficients(),
+            derivative: self.derivative.operator().coefficients(),
             rolloff: self.rolloff.as_ref().map(Section::coefficients),
             output_limits: (self.lo, self.hi),
             offset_decay: self.offset_decay,
@@ -355,7 +361,7 @@ impl<const S: usize> Fopid<S> {
 
     /// The Oustaloup operator of `s^μ`.
     pub fn derivative(&self) -> &Oustaloup<S> {
-        &self.derivative
+        self.derivative.operator()
     }
 
     /// (lower, upper) output limits, N.
@@ -542,10 +548,10 @@ impl<const S: usize> Fopid<S> {
             state.offset = 0.0;
         }
         if new.derivative != self.derivative {
-            state.derivative = new.derivative.steady_state(d_in);
+            state.derivative = Differentiating::steady_state(d_in);
         }
         if new.rolloff != self.rolloff || new.derivative != self.derivative {
-            let dc = new.derivative.dc_gain() * f64::from(d_in);
+            let dc = new.derivative.operator().dc_gain() * f64::from(d_in);
             state.rolloff = match &new.rolloff {
                 Some(sec) => sec.equilibrium(dc).1 as f32,
                 None => 0.0,

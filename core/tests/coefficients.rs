@@ -101,6 +101,12 @@ fn bad_coefficients_are_rejected_naming_the_field() {
         rejected(|c| c.fopid.derivative.sample_period *= 2.0),
         Some(ConfigError::OutOfRange("derivative"))
     );
+    // The derivative s^μ (μ > 0) must be in the differentiating form: its state has no room
+    // for the integrating form's compensation words.
+    assert_eq!(
+        rejected(|c| c.fopid.derivative.differentiating = false),
+        Some(ConfigError::OutOfRange("derivative"))
+    );
     assert_eq!(
         rejected(|c| c.fopid.kd = -0.1),
         Some(ConfigError::Negative("kd"))

@@ -270,10 +270,10 @@
 #define FOAIC_FOAIC_ALIGN 4
 
 // Size of [`FoaicFoaicState`] in bytes.
-#define FOAIC_FOAIC_STATE_SIZE 156
+#define FOAIC_FOAIC_STATE_SIZE 136
 
 // Size of [`FoaicFoaicState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_STATE_WORDS 39
+#define FOAIC_FOAIC_STATE_WORDS 34
 
 // Alignment of [`FoaicFoaicState`] in bytes.
 #define FOAIC_FOAIC_STATE_ALIGN 4
@@ -288,10 +288,10 @@
 #define FOAIC_FOAIC_GUARDED_ALIGN 4
 
 // Size of [`FoaicFoaicGuardedState`] in bytes.
-#define FOAIC_FOAIC_GUARDED_STATE_SIZE 264
+#define FOAIC_FOAIC_GUARDED_STATE_SIZE 244
 
 // Size of [`FoaicFoaicGuardedState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_GUARDED_STATE_WORDS 66
+#define FOAIC_FOAIC_GUARDED_STATE_WORDS 61
 
 // Alignment of [`FoaicFoaicGuardedState`] in bytes.
 #define FOAIC_FOAIC_GUARDED_STATE_ALIGN 4
@@ -306,10 +306,10 @@
 #define FOAIC_FOAIC_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicCartesian3State`] in bytes.
-#define FOAIC_FOAIC_CARTESIAN3_STATE_SIZE 472
+#define FOAIC_FOAIC_CARTESIAN3_STATE_SIZE 412
 
 // Size of [`FoaicFoaicCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_CARTESIAN3_STATE_WORDS 118
+#define FOAIC_FOAIC_CARTESIAN3_STATE_WORDS 103
 
 // Alignment of [`FoaicFoaicCartesian3State`] in bytes.
 #define FOAIC_FOAIC_CARTESIAN3_STATE_ALIGN 4
@@ -324,10 +324,10 @@
 #define FOAIC_FOAIC_GUARDED_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicGuardedCartesian3State`] in bytes.
-#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE 784
+#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE 724
 
 // Size of [`FoaicFoaicGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS 196
+#define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS 181
 
 // Alignment of [`FoaicFoaicGuardedCartesian3State`] in bytes.
 #define FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_ALIGN 4
@@ -342,10 +342,10 @@
 #define FOAIC_FOAIC_MEAS_ALIGN 4
 
 // Size of [`FoaicFoaicMeasState`] in bytes.
-#define FOAIC_FOAIC_MEAS_STATE_SIZE 156
+#define FOAIC_FOAIC_MEAS_STATE_SIZE 136
 
 // Size of [`FoaicFoaicMeasState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_STATE_WORDS 39
+#define FOAIC_FOAIC_MEAS_STATE_WORDS 34
 
 // Alignment of [`FoaicFoaicMeasState`] in bytes.
 #define FOAIC_FOAIC_MEAS_STATE_ALIGN 4
@@ -360,10 +360,10 @@
 #define FOAIC_FOAIC_MEAS_GUARDED_ALIGN 4
 
 // Size of [`FoaicFoaicMeasGuardedState`] in bytes.
-#define FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE 264
+#define FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE 244
 
 // Size of [`FoaicFoaicMeasGuardedState`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS 66
+#define FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS 61
 
 // Alignment of [`FoaicFoaicMeasGuardedState`] in bytes.
 #define FOAIC_FOAIC_MEAS_GUARDED_STATE_ALIGN 4
@@ -378,10 +378,10 @@
 #define FOAIC_FOAIC_MEAS_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicMeasCartesian3State`] in bytes.
-#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE 472
+#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE 412
 
 // Size of [`FoaicFoaicMeasCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS 118
+#define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS 103
 
 // Alignment of [`FoaicFoaicMeasCartesian3State`] in bytes.
 #define FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_ALIGN 4
@@ -396,10 +396,10 @@
 #define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_ALIGN 4
 
 // Size of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
-#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE 784
+#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE 724
 
 // Size of [`FoaicFoaicMeasGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS 196
+#define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS 181
 
 // Alignment of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
 #define FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_ALIGN 4

@@ -545,9 +545,9 @@ const _: () = assert!(layout_matches::<FoaicFoaic>(
 ));
 
 /// Size of [`FoaicFoaicState`] in bytes.
-pub const FOAIC_FOAIC_STATE_SIZE: usize = 156;
+pub const FOAIC_FOAIC_STATE_SIZE: usize = 136;
 /// Size of [`FoaicFoaicState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_STATE_WORDS: usize = 39;
+pub const FOAIC_FOAIC_STATE_WORDS: usize = 34;
 /// Alignment of [`FoaicFoaicState`] in bytes.
 pub const FOAIC_FOAIC_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaic`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -587,9 +587,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicGuarded>(
 ));
 
 /// Size of [`FoaicFoaicGuardedState`] in bytes.
-pub const FOAIC_FOAIC_GUARDED_STATE_SIZE: usize = 264;
+pub const FOAIC_FOAIC_GUARDED_STATE_SIZE: usize = 244;
 /// Size of [`FoaicFoaicGuardedState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_GUARDED_STATE_WORDS: usize = 66;
+pub const FOAIC_FOAIC_GUARDED_STATE_WORDS: usize = 61;
 /// Alignment of [`FoaicFoaicGuardedState`] in bytes.
 pub const FOAIC_FOAIC_GUARDED_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicGuarded`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -629,9 +629,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_CARTESIAN3_STATE_SIZE: usize = 472;
+pub const FOAIC_FOAIC_CARTESIAN3_STATE_SIZE: usize = 412;
 /// Size of [`FoaicFoaicCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_CARTESIAN3_STATE_WORDS: usize = 118;
+pub const FOAIC_FOAIC_CARTESIAN3_STATE_WORDS: usize = 103;
 /// Alignment of [`FoaicFoaicCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -671,9 +671,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicGuardedCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicGuardedCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE: usize = 784;
+pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_SIZE: usize = 724;
 /// Size of [`FoaicFoaicGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS: usize = 196;
+pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS: usize = 181;
 /// Alignment of [`FoaicFoaicGuardedCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicGuardedCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -713,9 +713,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeas>(
 ));
 
 /// Size of [`FoaicFoaicMeasState`] in bytes.
-pub const FOAIC_FOAIC_MEAS_STATE_SIZE: usize = 156;
+pub const FOAIC_FOAIC_MEAS_STATE_SIZE: usize = 136;
 /// Size of [`FoaicFoaicMeasState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_STATE_WORDS: usize = 39;
+pub const FOAIC_FOAIC_MEAS_STATE_WORDS: usize = 34;
 /// Alignment of [`FoaicFoaicMeasState`] in bytes.
 pub const FOAIC_FOAIC_MEAS_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeas`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -755,9 +755,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasGuarded>(
 ));
 
 /// Size of [`FoaicFoaicMeasGuardedState`] in bytes.
-pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE: usize = 264;
+pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_SIZE: usize = 244;
 /// Size of [`FoaicFoaicMeasGuardedState`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS: usize = 66;
+pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_WORDS: usize = 61;
 /// Alignment of [`FoaicFoaicMeasGuardedState`] in bytes.
 pub const FOAIC_FOAIC_MEAS_GUARDED_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeasGuarded`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -797,9 +797,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicMeasCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE: usize = 472;
+pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_SIZE: usize = 412;
 /// Size of [`FoaicFoaicMeasCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS: usize = 118;
+pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_WORDS: usize = 103;
 /// Alignment of [`FoaicFoaicMeasCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_MEAS_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeasCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its
@@ -839,9 +839,9 @@ const _: () = assert!(layout_matches::<FoaicFoaicMeasGuardedCartesian3>(
 ));
 
 /// Size of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
-pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE: usize = 784;
+pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_SIZE: usize = 724;
 /// Size of [`FoaicFoaicMeasGuardedCartesian3State`] in 32-bit words: the length of its opaque array.
-pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS: usize = 196;
+pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS: usize = 181;
 /// Alignment of [`FoaicFoaicMeasGuardedCartesian3State`] in bytes.
 pub const FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_ALIGN: usize = 4;
 /// State of `FoaicFoaicMeasGuardedCartesian3`. Opaque caller-owned storage: declare it zero-initialised, build it with its

@@ -68,10 +68,12 @@ pub(crate) unsafe fn step<C: Object, St: Object>(
 where
     C::Value: Strategy<State = St::Value>,
 {
-    // One combined test on the success path; the exact error is found out of line.
-    // SAFETY: forwarded contract.
-    if !unsafe { storage::constructed(controller) && storage::constructed(state) }
-        || !storage::usable(command)
+    // One combined test on the success path (the three pointers non-null and aligned, then
+    // both tags); the exact error is found out of line.
+    // SAFETY: the tags are read only once both pointers are non-null and aligned
+    // (short-circuit); readable by the forwarded contract.
+    if !(storage::usable3(controller, state, command)
+        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
     {
         // SAFETY: forwarded contract.
         return unsafe { step_error(controller, state, command) };

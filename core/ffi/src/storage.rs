@@ -90,6 +90,18 @@ pub(crate) fn usable<T>(p: *const T) -> bool {
     addr != 0 && addr.is_multiple_of(align_of::<T>())
 }
 
+/// `true` if the three pointers are non-null and each aligned for its type: [`usable`] of
+/// each, with one alignment test of the three low-bit remainders together (the fast path of a
+/// step call, which takes a controller, a state and a command).
+#[inline(always)]
+pub(crate) fn usable3<A, B, C>(a: *const A, b: *const B, c: *const C) -> bool {
+    let (a, b, c) = (a as usize, b as usize, c as usize);
+    a != 0
+        && b != 0
+        && c != 0
+        && (a % align_of::<A>()) | (b % align_of::<B>()) | (c % align_of::<C>()) == 0
+}
+
 /// Why the object at `p` (named `name`; alignment `align`, tag word `tag` when constructed)
 /// is not usable, or `None` if it is: out of line and the same for every type, so that the
 /// success paths carry only the tests of [`constructed`] and a firmware links the error path
@@ -147,6 +159,17 @@ pub(crate) unsafe fn constructed<O: Object>(p: *const O) -> bool {
     // SAFETY: read only once `p` is non-null and aligned (short-circuit); readable by the
     // contract; any bit pattern is a valid `u32`.
     usable(p) && unsafe { p.cast::<u32>().read() } == O::TAG
+}
+
+/// The tag test of [`constructed`] alone.
+///
+/// # Safety
+/// `p` is non-null, aligned and points to readable memory of `size_of::<O>()` bytes.
+#[inline(always)]
+pub(crate) unsafe fn tagged<O: Object>(p: *const O) -> bool {
+    // SAFETY: the contract; any bit pattern is a valid `u32`.
+    let tag = unsafe { p.cast::<u32>().read() };
+    tag == O::TAG
 }
 
 /// The value of an object that [`constructed`] accepted.

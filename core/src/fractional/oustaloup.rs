@@ -236,6 +236,88 @@ impl<const S: usize> OustaloupState<S> {
     }
 }
 
+/// An [`Oustaloup`] operator known, by construction, to be in the differentiating (high-pass)
+/// form (α > 0): the FOPID's `s^μ`. Its own type so that its state,
+/// [`DifferentiatingState`], has no Kahan-compensation words (the differentiating branches
+/// have zero state at DC and need none, see [`Oustaloup`]) and its step no branch on the form.
+/// `Copy`, immutable.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct Differentiating<const S: usize>(Oustaloup<S>);
+
+/// State of a [`Differentiating`] operator: one f32 per branch and the last accepted input
+/// (`u[n−1]`, and the value held in place of a bad input), S + 1 f32. `Default` is at rest.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct DifferentiatingState<const S: usize> {
+    /// Per-branch state `s_k`.
+    x: [f32; S],
+    /// The last accepted input.
+    prev: f32,
+}
+
+impl<const S: usize> Default for DifferentiatingState<S> {
+    fn default() -> Self {
+        Self {
+            x: [0.0; S],
+            prev: 0.0,
+        }
+    }
+}
+
+impl<const S: usize> Differentiating<S> {
+    /// `op` if it is in the differentiating form, else `None`.
+    pub(crate) fn new(op: Oustaloup<S>) -> Option<Self> {
+        (op.form == Form::HighPass).then_some(Self(op))
+    }
+
+    /// The operator.
+    pub(crate) fn operator(&self) -> &Oustaloup<S> {
+        &self.0
+    }
+
+    /// [`Oustaloup::step`] of the high-pass form: an input beyond [`Oustaloup::input_limit`]
+    /// (or non-finite) is replaced by the last accepted one.
+    pub(crate) fn step(&self, state: &mut DifferentiatingState<S>, u: f32) -> f32 {
+        let u = if u.abs() <= self.0.input_limit {
+            u
+        } else {
+            state.prev
+        };
+        self.step_accepted(state, u)
+    }
+
+    /// [`Oustaloup::step_accepted`] of the high-pass form: `|u| ≤`
+    /// [`Oustaloup::input_limit`], tested by the caller.
+    #[inline(always)]
+    pub(crate) fn step_accepted(&self, state: &mut DifferentiatingState<S>, u: f32) -> f32 {
+        let y = high_pass_step(&self.0, &mut state.x, state.prev, u);
+        state.prev = u;
+        y
+    }
+
+    /// The state at rest under the constant input `u` (every branch 0, the last input `u`),
+    /// as [`Oustaloup::steady_state`].
+    pub(crate) fn steady_state(u: f32) -> DifferentiatingState<S> {
+        DifferentiatingState {
+            x: [0.0; S],
+            prev: u,
+        }
+    }
+}
+
+/// The high-pass form's branches (see [`Oustaloup`]): `s_k ← s_k − d_k s_k + (u − u_prev)`,
+/// returns `ω_b^α u + Σ c_k s_k`. Shared by both state types.
+#[inline(always)]
+fn high_pass_step<const S: usize>(op: &Oustaloup<S>, x: &mut [f32; S], prev: f32, u: f32) -> f32 {
+    let mut y = op.direct * u;
+    let du = u - prev;
+    for (b, s) in op.branches.iter().zip(x.iter_mut()) {
+        let new = *s - b.pole_distance * *s + du;
+        *s = new;
+        y += b.weight * new;
+    }
+    y
+}
+
 /// Deduction from each decay for f32 rounding, and its floor (a stalled pole), see
 /// [`Oustaloup::step`].
 fn decay_of(dp: f32) -> f32 {
@@ -573,9 +655,9 @@ impl<const S: usize> Oustaloup<S> {
     pub(crate) fn step_accepted(&self, state: &mut OustaloupState<S>, u: f32) -> f32 {
         // One form for the whole operator (see `form`): one branch per operator. The
         // identity (α = 0) needs no bypass: direct term 1, weights 0, states 0.
-        let mut y = self.direct * u;
-        match self.form {
+        let y = match self.form {
             Form::LowPass => {
+                let mut y = self.direct * u;
                 for ((b, s), lo) in self
                     .branches
                     .iter()
@@ -590,16 +672,10 @@ impl<const S: usize> Oustaloup<S> {
                     *s = new;
                     y += old;
                 }
+                y
             }
-            Form::HighPass => {
-                let du = u - state.prev;
-                for (b, s) in self.branches.iter().zip(state.x.iter_mut()) {
-                    let new = *s - b.pole_distance * *s + du;
-                    *s = new;
-                    y += b.weight * new;
-                }
-            }
-        }
+            Form::HighPass => high_pass_step(self, &mut state.x, state.prev, u),
+        };
         state.prev = u;
         y
     }
