@@ -433,7 +433,6 @@ impl<const S: usize> Fopid<S> {
             }
         };
         let p = self.kp * e;
-        let offset = state.offset - self.offset_decay * state.offset;
         let raw_d = self.derivative.step_accepted(&mut state.derivative, d_in);
         let d = self.kd
             * match &self.rolloff {
@@ -442,17 +441,33 @@ impl<const S: usize> Fopid<S> {
                 Some(sec) => sec.step(&mut state.rolloff, raw_d),
                 None => raw_d,
             };
-        // Room the limits leave for the integral term, given this sample's P and D.
-        let room_hi = self.hi - p - d - offset;
-        let room_lo = self.lo - p - d - offset;
-        let (raw_i, limited) = self.integral.step_limited(
-            &mut state.integral,
-            self.ki * e,
-            state.last_i - offset,
-            room_lo,
-            room_hi,
-        );
-        let i = raw_i + offset;
+        // The integral term within the room the limits leave for it, given this sample's P
+        // and D, and the retuning offset it includes.
+        let (i, limited, offset) = match self.integral.realization() {
+            // The split form holds its retuning offset in the accumulator: `state.offset` is
+            // 0 (`retune` folds it in, and its decay distance is 0), so it is not read.
+            IntegralRealization::Split => {
+                let (i, limited) = self.integral.step_limited_split(
+                    &mut state.integral,
+                    self.ki * e,
+                    state.last_i,
+                    self.lo - p - d,
+                    self.hi - p - d,
+                );
+                (i, limited, 0.0)
+            }
+            IntegralRealization::Literal => {
+                let offset = state.offset - self.offset_decay * state.offset;
+                let (raw_i, limited) = self.integral.step_limited_literal(
+                    &mut state.integral,
+                    self.ki * e,
+                    state.last_i - offset,
+                    self.lo - p - d - offset,
+                    self.hi - p - d - offset,
+                );
+                (raw_i + offset, limited, offset)
+            }
+        };
         let unsat = p + i + d;
         if !unsat.is_finite() {
             return FopidOutput {

@@ -182,8 +182,27 @@ impl ImpedanceModel {
         let ddx = a11 * dx0 + a12 * state.dv + c.gamma[0] * u;
         let ddv = a21 * dx0 + a22 * state.dv + c.gamma[1] * u;
         state.dx.add(ddx);
-        let mut dx = state.dx.value();
-        let mut dv = state.dv + ddv;
+        let dx = state.dx.value();
+        let dv = state.dv + ddv;
+        // The common case, both inside their bounds: two compares.
+        if dv.abs() <= c.max_velocity && dx.abs() <= c.max_displacement {
+            state.dv = dv;
+            return ImpedanceOutput {
+                dx,
+                saturated: false,
+            };
+        }
+        self.saturate(state, dx, dv)
+    }
+
+    /// The bounds of [`ImpedanceModel::step`] on a velocity or displacement beyond them (or
+    /// not finite). Out of line and cold: inlined, its sign selects were computed on every
+    /// step (measured on the Cortex-M4F).
+    #[cold]
+    #[inline(never)]
+    fn saturate(&self, state: &mut ImpedanceState, dx: f32, dv: f32) -> ImpedanceOutput {
+        let c = &self.c;
+        let (mut dx, mut dv) = (dx, dv);
         let mut saturated = false;
         if !(dv.abs() <= c.max_velocity) {
             dv = if dv > 0.0 {

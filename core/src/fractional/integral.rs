@@ -212,17 +212,14 @@ impl<const S: usize> FractionalIntegral<S> {
     }
 
     /// One sample of `D^−λ u` whose output may not move beyond `[room_lo, room_hi]` in the
-    /// direction it is moving from `last` (clamping anti-windup, used by the FOPID):
-    /// - split form: the Oustaloup part always advances; the accumulator is clamped to the
-    ///   room (never pushed back past `last`), and its Kahan compensation cleared;
-    /// - literal form: the operator is linear in its input, so the step is taken on the
-    ///   largest fraction `s` in [0, 1] of `u` that keeps the output inside the room (s = 0
-    ///   lets the state evolve freely with no new input); the state is the same interpolation
-    ///   of the zero-input and full-input successor states.
+    /// direction it is moving from `last` (clamping anti-windup, used by the FOPID), for the
+    /// split form (the caller has matched on [`Self::realization`]): the Oustaloup part always
+    /// advances; the accumulator is clamped to the room (never pushed back past `last`), and
+    /// its Kahan compensation cleared. Returns the output and whether the limit acted.
     ///
-    /// Returns the output and whether the limit acted.
+    /// The fast path is the common one, an output inside the room: two compares.
     #[inline(always)]
-    pub(crate) fn step_limited(
+    pub(crate) fn step_limited_split(
         &self,
         state: &mut FractionalIntegralState<S>,
         u: f32,
@@ -230,79 +227,94 @@ impl<const S: usize> FractionalIntegral<S> {
         room_lo: f32,
         room_hi: f32,
     ) -> (f32, bool) {
-        match self.realization {
-            IntegralRealization::Split => {
-                // Only the accumulator is needed from before the step (no state snapshot).
-                let entry_acc = state.acc.value();
-                let y = self.step(state, u);
-                let over = y > room_hi && y > last;
-                let under = y < room_lo && y < last;
-                if !(over || under) {
-                    return (y, false);
-                }
-                // `y` and `entry_acc` are finite (the accumulator never holds a non-finite
-                // value); `room` may not be, and a NaN room is ignored as `f32::max/min` do.
-                let held = if over {
-                    let bound = if room_hi > entry_acc {
-                        room_hi
-                    } else {
-                        entry_acc
-                    };
-                    if bound < y {
-                        bound
-                    } else {
-                        y
-                    }
-                } else {
-                    let bound = if room_lo < entry_acc {
-                        room_lo
-                    } else {
-                        entry_acc
-                    };
-                    if bound > y {
-                        bound
-                    } else {
-                        y
-                    }
-                };
-                state.acc.set(held);
-                (held, true)
-            }
-            IntegralRealization::Literal => {
-                let entry = *state;
-                let y = self.step(state, u);
-                let over = y > room_hi && y > last;
-                let under = y < room_lo && y < last;
-                if !(over || under) {
-                    return (y, false);
-                }
-                let room = if over { room_hi } else { room_lo };
-                let full = *state;
-                let mut free = entry;
-                let y0 = self.step(&mut free, 0.0);
-                let span = y - y0;
-                let frac = if span != 0.0 {
-                    ((room - y0) / span).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                let mut blended = full;
-                for ((b, f0), f1) in blended
-                    .filter
-                    .x
-                    .iter_mut()
-                    .zip(free.filter.x.iter())
-                    .zip(full.filter.x.iter())
-                {
-                    *b = f0 + frac * (f1 - f0);
-                }
-                // The last input is blended with the rest: the blended step saw frac·u.
-                blended.filter.prev =
-                    free.filter.prev + frac * (full.filter.prev - free.filter.prev);
-                *state = blended;
-                (y0 + frac * span, true)
-            }
+        // Only the accumulator is needed from before the step (no state snapshot).
+        let entry_acc = state.acc.value();
+        let y = self.step(state, u);
+        // Inside the room (or a NaN room, ignored as `f32::max/min` do): nothing to limit.
+        if !(y > room_hi || y < room_lo) {
+            return (y, false);
         }
+        let over = y > room_hi && y > last;
+        let under = y < room_lo && y < last;
+        if !(over || under) {
+            return (y, false);
+        }
+        // `y` and `entry_acc` are finite (the accumulator never holds a non-finite value).
+        let held = if over {
+            let bound = if room_hi > entry_acc {
+                room_hi
+            } else {
+                entry_acc
+            };
+            if bound < y {
+                bound
+            } else {
+                y
+            }
+        } else {
+            let bound = if room_lo < entry_acc {
+                room_lo
+            } else {
+                entry_acc
+            };
+            if bound > y {
+                bound
+            } else {
+                y
+            }
+        };
+        state.acc.set(held);
+        (held, true)
+    }
+
+    /// [`Self::step_limited_split`] for the literal form: the operator is linear in its input,
+    /// so the step is taken on the largest fraction `s` in [0, 1] of `u` that keeps the output
+    /// inside the room (s = 0 lets the state evolve freely with no new input); the state is
+    /// the same interpolation of the zero-input and full-input successor states.
+    ///
+    /// Out of line: inlined into the FOPID's step, its state copies raised the register
+    /// pressure of the split path the paper's controller runs (measured on the Cortex-M4F:
+    /// stack spills in every FOAIC step).
+    #[inline(never)]
+    pub(crate) fn step_limited_literal(
+        &self,
+        state: &mut FractionalIntegralState<S>,
+        u: f32,
+        last: f32,
+        room_lo: f32,
+        room_hi: f32,
+    ) -> (f32, bool) {
+        let entry = *state;
+        let y = self.step(state, u);
+        let over = y > room_hi && y > last;
+        let under = y < room_lo && y < last;
+        if !(over || under) {
+            return (y, false);
+        }
+        let room = if over { room_hi } else { room_lo };
+        let full = *state;
+        let mut free = entry;
+        let y0 = self.step(&mut free, 0.0);
+        let span = y - y0;
+        let frac = if span != 0.0 {
+            ((room - y0) / span).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        let mut blended = full;
+        for ((b, f0), f1) in blended
+            .filter
+            .x
+            .iter_mut()
+            .zip(free.filter.x.iter())
+            .zip(full.filter.x.iter())
+        {
+            *b = f0 + frac * (f1 - f0);
+        }
+        // The last input is blended with the rest: the blended step saw frac·u.
+        blended.filter.prev = free.filter.prev + frac * (full.filter.prev - free.filter.prev);
+        *state = blended;
+        (y0 + frac * span, true)
     }
 
     /// The same operator in f64 on the same coefficients (`filter` the Oustaloup part's f64
