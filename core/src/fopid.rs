@@ -36,8 +36,8 @@
 //! holds inputs beyond its own input limit, and the split accumulator skips an overflowing
 //! update. If a finite but huge error (≳ f32::MAX/k_p) still makes the
 //! unsaturated sum non-finite, the previous output is returned with `saturated = true`; the
-//! operators keep that sample (finite), the last error, integral term and output are not
-//! updated. The state never holds a non-finite value.
+//! operators (and a literal integral's decaying retuning offset) keep that sample (finite),
+//! the last error, integral term and output are not updated. The state never holds a non-finite value.
 //!
 //! # Bumpless retuning
 //!
@@ -443,21 +443,21 @@ impl<const S: usize> Fopid<S> {
             };
         // The integral term within the room the limits leave for it, given this sample's P
         // and D, and the retuning offset it includes.
-        let (i, limited, offset) = match self.integral.realization() {
+        let (i, limited) = match self.integral.realization() {
             // The split form holds its retuning offset in the accumulator: `state.offset` is
             // 0 (`retune` folds it in, and its decay distance is 0), so it is not read.
-            IntegralRealization::Split => {
-                let (i, limited) = self.integral.step_limited_split(
-                    &mut state.integral,
-                    self.ki * e,
-                    state.last_i,
-                    self.lo - p - d,
-                    self.hi - p - d,
-                );
-                (i, limited, 0.0)
-            }
+            IntegralRealization::Split => self.integral.step_limited_split(
+                &mut state.integral,
+                self.ki * e,
+                state.last_i,
+                self.lo - p - d,
+                self.hi - p - d,
+            ),
             IntegralRealization::Literal => {
+                // The offset decays with the operator states (kept even if the sum below is
+                // not finite, as they are).
                 let offset = state.offset - self.offset_decay * state.offset;
+                state.offset = offset;
                 let (raw_i, limited) = self.integral.step_limited_literal(
                     &mut state.integral,
                     self.ki * e,
@@ -465,27 +465,20 @@ impl<const S: usize> Fopid<S> {
                     self.lo - p - d - offset,
                     self.hi - p - d - offset,
                 );
-                (raw_i + offset, limited, offset)
+                (raw_i + offset, limited)
             }
         };
         let unsat = p + i + d;
-        if !unsat.is_finite() {
-            return FopidOutput {
-                p: state.last_total - state.last_i,
-                i: state.last_i,
-                d: 0.0,
-                total: state.last_total,
-                saturated: true,
-            };
-        }
-        state.offset = offset;
-        // Clamp by compares (`f32::max/min` are library calls on ARMv7E-M); `unsat` is finite.
-        let (total, saturated) = if unsat > self.hi {
-            (self.hi, true)
-        } else if unsat < self.lo {
-            (self.lo, true)
-        } else {
+        // Clamp by compares (`f32::max/min` are library calls on ARMv7E-M). The common case,
+        // inside the (finite) limits, is two compares and implies a finite sum.
+        let (total, saturated) = if unsat >= self.lo && unsat <= self.hi {
             (unsat, limited)
+        } else if !unsat.is_finite() {
+            return Self::discarded(state);
+        } else if unsat > self.hi {
+            (self.hi, true)
+        } else {
+            (self.lo, true)
         };
         state.last_error = e;
         state.last_i = i;
@@ -496,6 +489,20 @@ impl<const S: usize> Fopid<S> {
             d,
             total,
             saturated,
+        }
+    }
+
+    /// The output of a sample whose unsaturated sum is not finite: the last output, held
+    /// (see the module docs). Out of line and cold.
+    #[cold]
+    #[inline(never)]
+    fn discarded(state: &FopidState<S>) -> FopidOutput {
+        FopidOutput {
+            p: state.last_total - state.last_i,
+            i: state.last_i,
+            d: 0.0,
+            total: state.last_total,
+            saturated: true,
         }
     }
 
