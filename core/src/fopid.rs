@@ -478,6 +478,19 @@ impl<const S: usize> Fopid<S> {
         }
     }
 
+    /// The output of the last [`Self::step`] drove a command that the guard's set-point
+    /// shaping limited by `cut` (`x_d − x_d^req`, m; the output raises `x_d`, eq. 37):
+    /// conditional integration ([`crate::strategy::conditioning`], eq. C3). The integral's
+    /// input of that sample is dropped if it pushed the output further in the direction that
+    /// was cut (for `cut < 0` a growing integral, for `cut > 0` a falling one); P, D and the
+    /// output of that sample stay as applied (`last_output` is what the impedance model
+    /// received). Constant time, no failure; see [`FractionalIntegral`] for the split and
+    /// literal forms.
+    #[inline]
+    pub fn command_limited(&self, state: &mut FopidState<S>, cut: f32) {
+        state.last_i += self.integral.drop_limited_input(&mut state.integral, cut);
+    }
+
     /// Hands the running state over from `self` to `new` between two samples without an
     /// output jump: after this, `new.step(state, last_error)` returns (to f32 rounding) the
     /// last output applied by `self`, clamped into `new`'s limits. `last_error` is the error of

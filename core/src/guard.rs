@@ -49,7 +49,7 @@ use crate::safety::{
     transition, Event, Fault, FollowerState, LowPass, MissedConfig, Mode, OverloadConfig,
     Retraction, RetractionConfig, Shaping, ShapingConfig, TareConfig, TareState, TareStep,
 };
-use crate::strategy::{Command, Foaic, FoaicState, Rejection, Sample, Status, Strategy};
+use crate::strategy::{Applied, Command, Foaic, FoaicState, Rejection, Sample, Status, Strategy};
 
 /// Configuration of the guard and its supervision. All in SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -475,7 +475,24 @@ impl<S: Strategy> Guarded<S> {
             state.inner = S::State::default();
             return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
         }
-        state.last = cmd;
+        let mut cmd = cmd;
+        match &self.shaping {
+            Some(sh) => {
+                let x_d = sh.motion.step(&mut state.motion, cmd.x_d);
+                // The follower lands on a reachable target bit for bit: unequal means limited.
+                // A conditioned strategy's command is the applied one (its last good command);
+                // one that does not condition keeps its request as before.
+                if x_d != cmd.x_d && self.condition(state, cmd.x_d, x_d) {
+                    cmd.x_d = x_d;
+                }
+                state.last = cmd;
+                cmd.x_d = x_d;
+            }
+            None => {
+                self.retraction.motion.track(&mut state.motion, cmd.x_d);
+                state.last = cmd;
+            }
+        }
         // transition(Approach | Contact, Stepped { in_contact }), without the general match.
         let next = if cmd.status.in_contact {
             Mode::Contact
@@ -493,7 +510,30 @@ impl<S: Strategy> Guarded<S> {
             );
         }
         state.mode = next;
-        self.output(state, cmd)
+        cmd.status.mode = Some(next);
+        cmd
+    }
+
+    /// The shaping applied `x_d` in place of the strategy's `requested` (m): the strategy
+    /// conditions its state on it ([`Strategy::command_limited`]); if it did, the follower
+    /// takes `x_d` as its last target, so that it reads the next request's velocity from the
+    /// applied position (eq. C5 of [`crate::strategy::conditioning`]). Returns whether the
+    /// strategy conditioned. Out of line: taken only while the limits bind, so a step whose
+    /// limits do not bind costs one compare.
+    #[cold]
+    #[inline(never)]
+    fn condition(&self, state: &mut GuardedState<S::State>, requested: f32, x_d: f32) -> bool {
+        let conditioned = self.inner.command_limited(
+            &mut state.inner,
+            &Applied {
+                requested_x_d: requested,
+                x_d,
+            },
+        );
+        if conditioned {
+            state.motion.target = x_d;
+        }
+        conditioned
     }
 }
 

@@ -89,6 +89,16 @@ impl ImpedanceState {
     pub fn dv(&self) -> f32 {
         self.dv
     }
+
+    /// Re-bases the state on a command the guard applied in place of the requested one
+    /// (anti-windup, [`crate::strategy::conditioning`], eq. C1 there): `Δx ← Δx + cut`
+    /// (`cut = x_d − x_d^req`, m), so that `x_r + Δx` is the applied `x_d` (eq. 3). `Δẋ` is
+    /// kept (eq. C2 there says why). The compensation of `Δx` is cleared (it belonged to the
+    /// overwritten value); the displacement bound is applied by the next step.
+    #[inline]
+    pub fn rebase(&mut self, cut: f32) {
+        self.dx.set(self.dx.value() + cut);
+    }
 }
 
 /// Output of one impedance step.

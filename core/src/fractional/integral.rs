@@ -305,6 +305,35 @@ impl<const S: usize> FractionalIntegral<S> {
         }
     }
 
+    /// Conditional integration after a limited sample ([`crate::strategy::conditioning`],
+    /// eq. C3): if the last input `u` pushed the output against the sign of `cut`
+    /// (`u · cut < 0`), it is taken back as if it had been 0 ([`Oustaloup::retract_last_input`]:
+    /// the operator is linear), so that the operator integrates the input with its limited
+    /// samples gated out, `D^−λ (u · [not limited])`. Split form: the accumulator and the
+    /// previous filter output follow the changed filter output `Δv` (`acc ← acc + T/2 Δv`,
+    /// `v_prev ← v_prev + Δv`). An input that pulls back out of the limit is kept. Returns the
+    /// change of the output, in the output's unit (0 when kept). Constant time.
+    #[inline]
+    pub(crate) fn drop_limited_input(
+        &self,
+        state: &mut FractionalIntegralState<S>,
+        cut: f32,
+    ) -> f32 {
+        if !(state.filter.last_input() * cut < 0.0) {
+            return 0.0;
+        }
+        let dv = self.filter.retract_last_input(&mut state.filter);
+        match self.realization {
+            IntegralRealization::Literal => dv,
+            IntegralRealization::Split => {
+                let di = self.half_period * dv;
+                state.acc.add(di);
+                state.prev += dv;
+                di
+            }
+        }
+    }
+
     /// The same operator in f64 on the same coefficients (`filter` the Oustaloup part's f64
     /// state, `prev_acc` = (previous filter output, accumulator)): reference for the
     /// f32-vs-f64 tests.

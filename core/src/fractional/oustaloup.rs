@@ -604,6 +604,34 @@ impl<const S: usize> Oustaloup<S> {
         y
     }
 
+    /// Takes the last accepted input back, as if it had been 0: the operator is linear, so
+    /// the input `u` of the last [`Oustaloup::step`] is removed from the state (low-pass form
+    /// `s_k ← s_k − e_k u`; high-pass form, whose states integrate input differences,
+    /// `s_k ← s_k − u`) and the held input set to 0. Returns the change this makes to that
+    /// step's output: `−direct · u` (low-pass, whose output read the states before the
+    /// update), `−(direct + Σ c_k) · u` (high-pass). Used by the conditional integration of
+    /// [`crate::strategy::conditioning`] (eq. C3); constant time.
+    #[inline]
+    pub(crate) fn retract_last_input(&self, state: &mut OustaloupState<S>) -> f32 {
+        let u = state.prev;
+        state.prev = 0.0;
+        let mut dy = -self.direct * u;
+        match self.form {
+            Form::LowPass => {
+                for (b, s) in self.branches.iter().zip(state.x.iter_mut()) {
+                    *s -= b.weight * u;
+                }
+            }
+            Form::HighPass => {
+                for (b, s) in self.branches.iter().zip(state.x.iter_mut()) {
+                    *s -= u;
+                    dy -= b.weight * u;
+                }
+            }
+        }
+        dy
+    }
+
     /// The same recursion in f64 on the same f32-stored coefficients: the reference for the
     /// f32-vs-f64 realization tests and for host references.
     pub fn step_f64(&self, state: &mut OustaloupStateF64<S>, u: f64) -> f64 {

@@ -9,7 +9,7 @@ use crate::error::ConfigError;
 use crate::estimator::{EnvironmentEstimator, EstimatorCoefficients, EstimatorConfig};
 use crate::impedance::{ImpedanceCoefficients, ImpedanceConfig, ImpedanceModel};
 use crate::strategy::loop_core::{LoopCore, LoopCoreState};
-use crate::strategy::{Command, Sample, Strategy};
+use crate::strategy::{Applied, Command, Sample, Strategy};
 
 /// Configuration of [`Aic`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -96,5 +96,12 @@ impl Strategy for Aic {
 
     fn initial_command(&self, f_r: f32) -> Command {
         self.core.initial_command(f_r)
+    }
+
+    /// The impedance state re-based on the applied command (eq. C1 of
+    /// [`crate::strategy::conditioning`]); the impedance is the only integrator.
+    fn command_limited(&self, state: &mut AicState, applied: &Applied) -> bool {
+        self.core.command_limited(&mut state.core, applied);
+        true
     }
 }

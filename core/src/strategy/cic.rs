@@ -7,7 +7,7 @@
 use crate::error::{finite_f32, positive_f32, ConfigError};
 use crate::impedance::{ImpedanceCoefficients, ImpedanceConfig, ImpedanceModel};
 use crate::strategy::loop_core::{FixedReference, LoopCore, LoopCoreState};
-use crate::strategy::{Command, Sample, Strategy};
+use crate::strategy::{Applied, Command, Sample, Strategy};
 
 /// Configuration of [`Cic`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -113,5 +113,12 @@ impl Strategy for Cic {
 
     fn initial_command(&self, f_r: f32) -> Command {
         self.core.initial_command(f_r)
+    }
+
+    /// The impedance state re-based on the applied command (eq. C1 of
+    /// [`crate::strategy::conditioning`]); the impedance is the only integrator.
+    fn command_limited(&self, state: &mut CicState, applied: &Applied) -> bool {
+        self.core.command_limited(&mut state.core, applied);
+        true
     }
 }

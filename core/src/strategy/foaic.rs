@@ -25,7 +25,7 @@ use crate::estimator::{EnvironmentEstimator, EstimatorCoefficients, EstimatorCon
 use crate::fopid::{Fopid, FopidCoefficients, FopidConfig, FopidState};
 use crate::impedance::{ImpedanceCoefficients, ImpedanceConfig, ImpedanceModel};
 use crate::strategy::loop_core::{LoopCore, LoopCoreState};
-use crate::strategy::{Command, Sample, Strategy};
+use crate::strategy::{Applied, Command, Sample, Strategy};
 
 /// Configuration of [`Foaic`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -165,5 +165,14 @@ impl<const S: usize, const ON_MEASUREMENT: bool> Strategy for Foaic<S, ON_MEASUR
 
     fn initial_command(&self, f_r: f32) -> Command {
         self.core.initial_command(f_r)
+    }
+
+    /// The impedance state re-based on the applied command (eq. C1 of
+    /// [`crate::strategy::conditioning`]) and conditional integration of the FOPID's
+    /// fractional integral (eq. C3, [`Fopid::command_limited`]).
+    fn command_limited(&self, state: &mut FoaicState<S>, applied: &Applied) -> bool {
+        self.core.command_limited(&mut state.core, applied);
+        self.fopid.command_limited(&mut state.fopid, applied.cut());
+        true
     }
 }

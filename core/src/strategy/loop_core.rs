@@ -7,10 +7,13 @@
 //! 3. force error `Δf = f_r − f_e` and the strategy's force law `u = law(Δf)`;
 //! 4. impedance step with `u` held over the next period (exact ZOH) → `Δx`;
 //! 5. `x_d = x_r + Δx` (eq. 3), the position the inner loop should reach by the next sample.
+//!
+//! When the guard's set-point shaping applies another `x_d` than step 5's, the impedance state
+//! is re-based on it ([`LoopCore::command_limited`], [`crate::strategy::conditioning`]).
 
 use crate::estimator::{EnvironmentEstimator, Estimate, EstimatorState};
 use crate::impedance::{ImpedanceModel, ImpedanceState};
-use crate::strategy::{Command, Sample, Status};
+use crate::strategy::{Applied, Command, Sample, Status};
 
 /// The fixed estimates `(k̂_e, x̂_e)` of CIC's reference (eq. 14): no state, no update.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -142,6 +145,13 @@ impl<R: ReferenceSource> LoopCore<R> {
                 mode: None,
             },
         }
+    }
+
+    /// The guard applied `applied` in place of the last command: the impedance state
+    /// re-based on it (eq. C1 of [`crate::strategy::conditioning`]).
+    #[inline]
+    pub(crate) fn command_limited(&self, state: &mut LoopCoreState<R::State>, applied: &Applied) {
+        state.impedance.rebase(applied.cut());
     }
 
     /// The command at rest at t = 0: `x_d = x_r(0)`.

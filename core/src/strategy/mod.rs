@@ -14,6 +14,7 @@
 
 mod aic;
 mod cic;
+pub mod conditioning;
 mod foaic;
 mod loop_core;
 mod vic;
@@ -22,6 +23,7 @@ use crate::safety::Mode;
 
 pub use aic::{Aic, AicCoefficients, AicConfig, AicState};
 pub use cic::{Cic, CicCoefficients, CicConfig, CicState};
+pub use conditioning::Applied;
 pub use foaic::{Foaic, FoaicCoefficients, FoaicConfig, FoaicOnMeasurement, FoaicState};
 pub use vic::{Vic, VicCoefficients, VicConfig, VicState};
 
@@ -122,5 +124,20 @@ pub trait Strategy {
     fn missed(&self, state: &mut Self::State) -> Option<Command> {
         let _ = state;
         None
+    }
+
+    /// The command of the last [`Strategy::step`] was not applied as requested: the guard's
+    /// set-point shaping ([`crate::safety::shaping`]) limited its `x_d`. Called by
+    /// [`crate::guard::Guarded`] right after that step, and only then (never on a sample whose
+    /// command passed unchanged, a held or a protective one), so that the strategy can condition
+    /// its state on the command that was actually applied (anti-windup,
+    /// [`crate::strategy::conditioning`]). Returns `true` if it did; the guard then takes the
+    /// applied command as the strategy's (its last good command and the follower's last
+    /// target, eq. C5 there). The default does nothing and returns `false`: the guard keeps
+    /// following the request as before, and such a strategy may wind up against binding
+    /// limits.
+    fn command_limited(&self, state: &mut Self::State, applied: &Applied) -> bool {
+        let _ = (state, applied);
+        false
     }
 }

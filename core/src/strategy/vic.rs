@@ -26,7 +26,7 @@ use crate::error::{non_negative_f32, positive_f32, ConfigError};
 use crate::estimator::{EnvironmentEstimator, EstimatorCoefficients, EstimatorConfig};
 use crate::impedance::{ImpedanceCoefficients, ImpedanceConfig, ImpedanceModel};
 use crate::strategy::loop_core::{LoopCore, LoopCoreState};
-use crate::strategy::{Command, Sample, Strategy};
+use crate::strategy::{Applied, Command, Sample, Strategy};
 
 /// Configuration of [`Vic`].
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -168,5 +168,17 @@ impl Strategy for Vic {
 
     fn initial_command(&self, f_r: f32) -> Command {
         self.core.initial_command(f_r)
+    }
+
+    /// The impedance state re-based on the applied command (eq. C1 of
+    /// [`crate::strategy::conditioning`]) and conditional integration of `bΦ` (eq. C4): the
+    /// error of the limited sample, which the next step would integrate, is dropped when it
+    /// pushes `bΦ` (and so `x_d`) further in the direction that was cut.
+    fn command_limited(&self, state: &mut VicState, applied: &Applied) -> bool {
+        self.core.command_limited(&mut state.core, applied);
+        if state.last_df * applied.cut() < 0.0 {
+            state.last_df = 0.0;
+        }
+        true
     }
 }

@@ -1,0 +1,345 @@
+//! Binding set-point limits inside the contact loop and the anti-windup that answers them
+//! (`foaic::strategy::conditioning`): the four strategies behind the guard with tight `x_d`
+//! velocity and acceleration limits, on the paper's 1-D loop with ideal position control (the
+//! tool is where the previous command put it) against the plane of Section 5.2.2
+//! (`x_e = 0.3` m, `k_e = 5000` N/m, `f_r = 12` N), each with and without its conditioning.
+//! The table of `ROBUSTNESS.md` ("Set-point shaping") is printed by
+//! `cargo test -p foaic --release --test guard_limits -- --nocapture`.
+
+#![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
+use foaic::guard::{GuardConfig, Guarded, GuardedState};
+use foaic::paper::{self, PaperSurface};
+use foaic::safety::ShapingConfig;
+use foaic::strategy::{Aic, Applied, Cic, Foaic, Vic};
+use foaic::{Command, Sample, Strategy};
+use std::cell::Cell;
+
+const T: f64 = paper::SAMPLE_PERIOD as f64;
+const X_E: f64 = 0.3;
+const K_E: f64 = 5000.0;
+const F_R: f64 = 12.0;
+/// Length of each run, s: the contact transient of every strategy is over within 1 s, so the
+/// last second shows what persists.
+const DURATION: f64 = 5.0;
+
+/// The binding settings measured, `(v_max m/s, a_max m/s²)`: the velocity limit of ISO
+/// 10218-1's reduced speed (0.25 m/s) with a moderate and a low acceleration limit, and a slow
+/// arm (0.05 m/s). The preset (1 m/s, 1000 m/s²) does not bind on this loop.
+const BINDING: [(f32, f32); 3] = [(0.25, 50.0), (0.25, 2.5), (0.05, 2.5)];
+
+/// A strategy with its conditioning switched off: `command_limited` is the trait's default,
+/// which does nothing and says so, so that the guard follows the requests as it did before the
+/// anti-windup (for comparison).
+#[derive(Debug, Clone, Copy)]
+struct Unconditioned<S>(S);
+
+impl<S: Strategy> Strategy for Unconditioned<S> {
+    type State = S::State;
+    fn step(&self, state: &mut S::State, sample: Sample) -> Command {
+        self.0.step(state, sample)
+    }
+    fn initial_command(&self, f_r: f32) -> Command {
+        self.0.initial_command(f_r)
+    }
+}
+
+/// A strategy that counts the guard's calls of `command_limited` before passing them on.
+#[derive(Debug)]
+struct Counting<'a, S>(S, &'a Cell<u32>);
+
+impl<S: Strategy> Strategy for Counting<'_, S> {
+    type State = S::State;
+    fn step(&self, state: &mut S::State, sample: Sample) -> Command {
+        self.0.step(state, sample)
+    }
+    fn initial_command(&self, f_r: f32) -> Command {
+        self.0.initial_command(f_r)
+    }
+    fn command_limited(&self, state: &mut S::State, applied: &Applied) -> bool {
+        self.1.set(self.1.get() + 1);
+        self.0.command_limited(state, applied)
+    }
+}
+
+/// Figures of one run.
+#[derive(Debug, Clone, Copy)]
+struct Figures {
+    /// Peak-to-peak of f_e over the last second, N.
+    p2p: f64,
+    /// Mean |f_e − f_r| over the run, N.
+    mae: f64,
+    /// Largest f_e − f_r, % of f_r (0 if f_e never exceeds f_r).
+    overshoot: f64,
+    /// Largest |f_e − f_r| over the last second, N.
+    final_error: f64,
+}
+
+/// The guard of the paper's scenarios with shaping `(v_max, a_max)` on `x_d` (or off) and the
+/// preset's `f_r` ramp; the retraction's limits brought inside the shaping ones (the guard
+/// requires it).
+fn guard(limits: Option<(f32, f32)>) -> GuardConfig {
+    let mut g = paper::guard();
+    if let Some((v, a)) = limits {
+        g.shaping = Some(ShapingConfig {
+            max_velocity: v,
+            max_acceleration: a,
+            ..paper::shaping()
+        });
+        g.retraction.speed = g.retraction.speed.min(v);
+        g.retraction.acceleration = g.retraction.acceleration.min(a);
+    }
+    g
+}
+
+/// `DURATION` s of the ideal 1-D loop on the plane, from rest at the initial command.
+fn run<S: Strategy>(s: &S) -> Figures {
+    let mut st = S::State::default();
+    let mut x = f64::from(s.initial_command(F_R as f32).x_d);
+    let n = (DURATION / T).round() as usize;
+    let last_second = n - (1.0 / T).round() as usize;
+    let (mut lo, mut hi, mut sum, mut peak, mut fin) = (f64::MAX, f64::MIN, 0.0, 0.0f64, 0.0f64);
+    for i in 0..n {
+        let f_e = (K_E * (x - X_E)).max(0.0);
+        let c = s.step(
+            &mut st,
+            Sample {
+                f_e: f_e as f32,
+                x: x as f32,
+                f_r: F_R as f32,
+            },
+        );
+        sum += (f_e - F_R).abs();
+        peak = peak.max(f_e - F_R);
+        if i >= last_second {
+            lo = lo.min(f_e);
+            hi = hi.max(f_e);
+            fin = fin.max((f_e - F_R).abs());
+        }
+        x = f64::from(c.x_d);
+    }
+    Figures {
+        p2p: hi - lo,
+        mae: sum / n as f64,
+        overshoot: 100.0 * peak / F_R,
+        final_error: fin,
+    }
+}
+
+/// The strategy behind the guard with `limits`, conditioned and not.
+fn both<S: Strategy + Copy>(s: S, limits: Option<(f32, f32)>) -> (Figures, Figures) {
+    let g = guard(limits);
+    (
+        run(&Guarded::new(s, &g).unwrap()),
+        run(&Guarded::new(Unconditioned(s), &g).unwrap()),
+    )
+}
+
+/// Runs `check(name, limits, conditioned, unconditioned)` for every strategy and setting.
+fn each(
+    limits: &[Option<(f32, f32)>],
+    mut check: impl FnMut(&str, Option<(f32, f32)>, Figures, Figures),
+) {
+    let cic = Cic::new(&paper::cic()).unwrap();
+    let aic = Aic::new(&paper::aic()).unwrap();
+    let vic = Vic::new(&paper::vic()).unwrap();
+    let fo = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
+    for &lim in limits {
+        let (c, u) = both(cic, lim);
+        check("CIC", lim, c, u);
+        let (c, u) = both(aic, lim);
+        check("AIC", lim, c, u);
+        let (c, u) = both(vic, lim);
+        check("VIC", lim, c, u);
+        let (c, u) = both(fo, lim);
+        check("FOAIC", lim, c, u);
+    }
+}
+
+#[test]
+fn table_of_binding_limits() {
+    println!(
+        "| strategy | x_d limits | p-p of f_e, last s (N) | MAE (N) | overshoot (%) | \
+         final |f_e − f_r| (N) |"
+    );
+    println!("|---|---|---|---|---|---|");
+    let mut settings = vec![None, Some((1.0, 1000.0))];
+    settings.extend(BINDING.iter().copied().map(Some));
+    each(&settings, |name, lim, c, u| {
+        let l = match lim {
+            None => "off".to_string(),
+            Some((v, a)) => format!("{v} m/s, {a} m/s²"),
+        };
+        println!(
+            "| {name} | {l} | {:.1e} ({:.2}) | {:.3} ({:.3}) | {:.1} ({:.1}) | {:.1e} ({:.1e}) |",
+            c.p2p, u.p2p, c.mae, u.mae, c.overshoot, u.overshoot, c.final_error, u.final_error
+        );
+    });
+    println!("(in brackets: without the conditioning)");
+}
+
+/// With binding limits every strategy settles without a sustained oscillation, and its
+/// overshoot is no larger than without the conditioning. Bounds:
+/// - peak-to-peak of f_e over the last second ≤ 0.01 N (1e-3 f_r). What is left there is
+///   FOAIC's algebraic tail drifting in one direction (measured ≤ 3.7e-3 N; the other three
+///   sit at one or two f32 steps of the position, k_e · 2^−25 m = 1.5e-4 N each); the limit
+///   cycle without the conditioning is 1.6 N peak to peak, 160 times the bound;
+/// - the final-second error inside the ±2 % settling band (0.24 N), the band of the settling
+///   metric and of the firmware checks;
+/// - the unconditioned FOAIC does oscillate (> 1 N peak to peak) at 2.5 m/s², so the
+///   comparison shows the conditioning at work, not a loop that never cycles.
+#[test]
+fn binding_limits_make_no_limit_cycle() {
+    let settings: Vec<_> = BINDING.iter().copied().map(Some).collect();
+    each(&settings, |name, lim, c, u| {
+        assert!(c.p2p <= 0.01, "{name} {lim:?}: {c:?}");
+        assert!(c.final_error <= 0.02 * F_R, "{name} {lim:?}: {c:?}");
+        assert!(c.overshoot <= u.overshoot, "{name} {lim:?}: {c:?} vs {u:?}");
+        if name == "FOAIC" && lim.is_some_and(|(_, a)| a == 2.5) {
+            assert!(u.p2p > 1.0, "{name} {lim:?} unconditioned: {u:?}");
+        }
+    });
+}
+
+/// The guard conditions the strategy only when the follower changed the command: never with
+/// the preset's limits on this loop (they do not bind, and the traces are the unconditioned
+/// ones bit for bit), on many samples with binding ones.
+#[test]
+fn the_strategy_is_told_only_when_the_command_was_limited() {
+    let fo = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
+    for (lim, binds) in [((1.0, 1000.0), false), ((0.25, 2.5), true)] {
+        let calls = Cell::new(0);
+        let counted = Guarded::new(Counting(fo, &calls), &guard(Some(lim))).unwrap();
+        let a = run(&counted);
+        let b = run(&Guarded::new(Unconditioned(fo), &guard(Some(lim))).unwrap());
+        if binds {
+            assert!(calls.get() > 100, "{lim:?}: {} calls", calls.get());
+        } else {
+            assert_eq!(calls.get(), 0, "{lim:?}");
+            assert_eq!(a.mae.to_bits(), b.mae.to_bits());
+        }
+    }
+}
+
+/// A sample in contact with a large force error, so that the commands move.
+fn pressing(x: f32) -> Sample {
+    Sample {
+        f_e: (K_E as f32) * (x - X_E as f32).max(0.0),
+        x,
+        f_r: 30.0,
+    }
+}
+
+/// After `command_limited` the strategy's next command starts from the applied one: the next
+/// request moves from the applied `x_d` as the unconditioned twin's moves from its own
+/// (unlimited) one. Tolerance 1.2e-7 m, four f32 steps of the position at 0.3 m (2^−25 m
+/// each): the roundings of `x_r + Δx` in the two requests compared and of the re-based `Δx`;
+/// the input C3/C4 drop changes `u` by ki·Δf·T-sized amounts, which move `x_d` by under
+/// 1e-10 m through `Γ₁` (≈ 6e-8 m/N).
+fn rebase_keeps_the_command_continuous<S: Strategy>(name: &str, s: &S) {
+    let mut st = S::State::default();
+    let mut x = 0.3004f32;
+    for _ in 0..200 {
+        x = s.step(&mut st, pressing(x)).x_d;
+    }
+    let c = s.step(&mut st, pressing(x));
+    let mut twin = st.clone();
+    let applied = c.x_d - 1e-3;
+    s.command_limited(
+        &mut st,
+        &Applied {
+            requested_x_d: c.x_d,
+            x_d: applied,
+        },
+    );
+    let next = s.step(&mut st, pressing(x));
+    let next_twin = s.step(&mut twin, pressing(x));
+    let moved = f64::from(next.x_d) - f64::from(applied);
+    let moved_twin = f64::from(next_twin.x_d) - f64::from(c.x_d);
+    assert!(
+        (moved - moved_twin).abs() <= 1.2e-7,
+        "{name}: conditioned moved {moved:e} m, twin {moved_twin:e} m"
+    );
+    // Unconditioned, the request would stay 1 mm ahead of what was applied.
+    assert!((f64::from(next_twin.x_d) - f64::from(applied)).abs() > 9e-4);
+}
+
+#[test]
+fn rebasing_keeps_x_d_continuous() {
+    rebase_keeps_the_command_continuous("CIC", &Cic::new(&paper::cic()).unwrap());
+    rebase_keeps_the_command_continuous("AIC", &Aic::new(&paper::aic()).unwrap());
+    rebase_keeps_the_command_continuous("VIC", &Vic::new(&paper::vic()).unwrap());
+    let fo = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
+    rebase_keeps_the_command_continuous("FOAIC", &fo);
+}
+
+/// A retune right after a limited sample is bumpless: FOAIC behind a guard whose limits bind
+/// (0.25 m/s, 2.5 m/s²), retuned from the plane's gains to the sine's at a sample where the
+/// follower limited the command (at the first contact, where the error changes fast). Bounds:
+/// the retuned `u` moves from the last applied one by no more than the unretuned step's own
+/// change plus the 0.05 N that `supervision.rs`'s retune test allows on a calm sample (the
+/// FOPID folds the output difference into its integral, so the retune itself adds no jump;
+/// what is left is each controller's response to one sample's change of the error); `x_d`
+/// within 1e-6 m of the unretuned next command (the impedance state is kept).
+#[test]
+fn retune_after_a_limited_sample_is_bumpless() {
+    let g = guard(Some((0.25, 2.5)));
+    let plane = Guarded::new(
+        Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap(),
+        &g,
+    )
+    .unwrap();
+    let sine = Guarded::new(
+        Foaic::<5>::new(&paper::foaic(PaperSurface::Sine)).unwrap(),
+        &g,
+    )
+    .unwrap();
+    let calls = Cell::new(0);
+    let counted = Guarded::new(
+        Counting(
+            Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap(),
+            &calls,
+        ),
+        &g,
+    )
+    .unwrap();
+    let mut st = GuardedState::default();
+    let mut counted_st = GuardedState::default();
+    let mut x = plane.initial_command(F_R as f32).x_d;
+    let mut last = Command::default();
+    let mut limited_at = None;
+    let sample = |x: f32| Sample {
+        f_e: ((K_E * (f64::from(x) - X_E)).max(0.0)) as f32,
+        x,
+        f_r: F_R as f32,
+    };
+    // Step until a sample in contact that the follower limited (the counting twin runs the
+    // same arithmetic and says which).
+    for k in 0..10_000 {
+        let before = calls.get();
+        last = plane.step(&mut st, sample(x));
+        counted.step(&mut counted_st, sample(x));
+        x = last.x_d;
+        if calls.get() > before && last.status.in_contact && k > 100 {
+            limited_at = Some(k);
+            break;
+        }
+    }
+    assert!(limited_at.is_some(), "no limited sample in contact");
+    let mut kept = st.clone();
+    plane.retune(&sine, &mut st);
+    let retuned = sine.step(&mut st, sample(x));
+    let unchanged = plane.step(&mut kept, sample(x));
+    println!(
+        "retune at sample {limited_at:?}: u {} -> {} (unretuned {}), x_d {} vs {}",
+        last.u, retuned.u, unchanged.u, retuned.x_d, unchanged.x_d
+    );
+    assert!(
+        (retuned.u - last.u).abs() <= (unchanged.u - last.u).abs() + 0.05,
+        "{} vs {} (unretuned {})",
+        retuned.u,
+        last.u,
+        unchanged.u
+    );
+    assert!((retuned.x_d - unchanged.x_d).abs() < 1e-6);
+}
