@@ -30,7 +30,11 @@
 //! confirmed reading above the threshold, or above `force_limit`, starts the protective
 //! retraction in this sample), the tare ([`crate::safety::tare`]: while it collects, the
 //! command holds the initial one), the bias correction and the low-pass, the strategy's step,
-//! and the shaping of `x_d` ([`crate::safety::shaping`]).
+//! and the shaping of `x_d` ([`crate::safety::shaping`]). When the shaping's follower changes
+//! the command (its limits bind), the strategy is told what was applied
+//! ([`Strategy::command_limited`]) and conditions its state on it, so that binding limits slow
+//! the loop down instead of winding it up into a limit cycle
+//! ([`crate::strategy::conditioning`]); the applied command is then the last good one.
 //!
 //! # Protective modes
 //!
@@ -475,24 +479,7 @@ impl<S: Strategy> Guarded<S> {
             state.inner = S::State::default();
             return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
         }
-        let mut cmd = cmd;
-        match &self.shaping {
-            Some(sh) => {
-                let x_d = sh.motion.step(&mut state.motion, cmd.x_d);
-                // The follower lands on a reachable target bit for bit: unequal means limited.
-                // A conditioned strategy's command is the applied one (its last good command);
-                // one that does not condition keeps its request as before.
-                if x_d != cmd.x_d && self.condition(state, cmd.x_d, x_d) {
-                    cmd.x_d = x_d;
-                }
-                state.last = cmd;
-                cmd.x_d = x_d;
-            }
-            None => {
-                self.retraction.motion.track(&mut state.motion, cmd.x_d);
-                state.last = cmd;
-            }
-        }
+        state.last = cmd;
         // transition(Approach | Contact, Stepped { in_contact }), without the general match.
         let next = if cmd.status.in_contact {
             Mode::Contact
@@ -510,30 +497,44 @@ impl<S: Strategy> Guarded<S> {
             );
         }
         state.mode = next;
+        let mut cmd = cmd;
+        match &self.shaping {
+            Some(sh) => {
+                let (x_d, landed) = sh.motion.step_landed(&mut state.motion, cmd.x_d);
+                if !landed {
+                    self.condition(state);
+                }
+                cmd.x_d = x_d;
+            }
+            None => self.retraction.motion.track(&mut state.motion, cmd.x_d),
+        }
         cmd.status.mode = Some(next);
         cmd
     }
 
-    /// The shaping applied `x_d` in place of the strategy's `requested` (m): the strategy
-    /// conditions its state on it ([`Strategy::command_limited`]); if it did, the follower
-    /// takes `x_d` as its last target, so that it reads the next request's velocity from the
-    /// applied position (eq. C5 of [`crate::strategy::conditioning`]). Returns whether the
-    /// strategy conditioned. Out of line: taken only while the limits bind, so a step whose
-    /// limits do not bind costs one compare.
-    #[cold]
-    #[inline(never)]
-    fn condition(&self, state: &mut GuardedState<S::State>, requested: f32, x_d: f32) -> bool {
+    /// The shaping follower did not land on the strategy's command: it applied `motion.x`
+    /// in place of the requested `motion.target` (m). The strategy conditions its state on
+    /// it ([`Strategy::command_limited`]); if it did, the applied command becomes the
+    /// strategy's: the follower's last target, so that it reads the next request's velocity
+    /// from the applied position, and the last good command that a rejected sample holds
+    /// (eq. C5 of [`crate::strategy::conditioning`]). Taken only while the limits bind: a
+    /// step whose limits do not bind tests the follower's flag and nothing else (measured on
+    /// the Cortex-M4F: 585 → 591 instructions for the supervised FOAIC's worst step, the
+    /// register allocation of the longer function; out of line, `#[cold]`, it was 592).
+    #[inline(always)]
+    fn condition(&self, state: &mut GuardedState<S::State>) {
+        let x_d = state.motion.x;
         let conditioned = self.inner.command_limited(
             &mut state.inner,
             &Applied {
-                requested_x_d: requested,
+                requested_x_d: state.motion.target,
                 x_d,
             },
         );
         if conditioned {
             state.motion.target = x_d;
+            state.last.x_d = x_d;
         }
-        conditioned
     }
 }
 

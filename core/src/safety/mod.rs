@@ -41,6 +41,12 @@
 //! Everything else keeps the mode: a rejected sample or a missed one below its limit in
 //! Approach or Contact (the command holds), any sample in ReleasedHolding or Faulted.
 //!
+//! With shaping, a normal-mode command whose `x_d` the follower changed (binding limits) is
+//! handed back to the strategy ([`Strategy::command_limited`](crate::Strategy::command_limited),
+//! anti-windup, [`crate::strategy::conditioning`]); a strategy that conditions on it makes the
+//! applied `x_d` its command, which a later rejected or missed sample then holds. The mode is
+//! not affected.
+//!
 //! Protective modes (Overload to Faulted) ignore the strategy: `u = 0`, `x_d` follows the
 //! retraction goal through [`motion::Follower`] at `retraction.speed` and
 //! `retraction.acceleration`, starting from the last command's position and velocity (the

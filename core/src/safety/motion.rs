@@ -107,6 +107,13 @@ impl Follower {
     /// One sample toward `target` (m, finite): returns the new position.
     #[inline(always)]
     pub fn step(&self, st: &mut FollowerState, target: f32) -> f32 {
+        self.step_landed(st, target).0
+    }
+
+    /// [`Follower::step`], also saying whether the follower landed on the target (rule 2:
+    /// the new position is `target` exactly) or was limited (`false`; rule 3).
+    #[inline(always)]
+    pub fn step_landed(&self, st: &mut FollowerState, target: f32) -> (f32, bool) {
         let v_r = super::limit_magnitude((target - st.target) * self.inv_t, self.v_max);
         st.target = target;
         let e = target - st.x;
@@ -117,7 +124,7 @@ impl Follower {
         if land >= lo && land <= hi && (land - v_r).abs() <= self.dv {
             st.x = target;
             st.v = land;
-            return target;
+            return (target, true);
         }
         let ahead = e - v_r * self.t;
         let d = ahead.abs();
@@ -132,7 +139,7 @@ impl Follower {
         );
         st.v = c;
         st.x += c * self.t;
-        st.x
+        (st.x, false)
     }
 
     /// Where the follower would stop if it braked at `a_max` from now, m.
