@@ -241,15 +241,11 @@ impl EnvironmentEstimator {
     /// One Euler step of eq. 23 with the measured force `f_e` (N) and position `x` (m), then the
     /// projection. Inputs whose model error `f̂_e − f_e` is not finite (a NaN or infinite `f_e`
     /// or `x`, or finite ones so large that `k̂_e (x − x̂_e) − f_e` overflows, |x| ≳ 1e33 m)
-    /// leave the state unchanged (the guard upstream rejects them). That error is not tested
-    /// on the common path: a non-finite error makes both increments and so the new `k̂_e`
-    /// non-finite, which fails the bounds test (the bounds are finite), and the cold
-    /// projection path then restores the state (measured: 4 instructions per step on the
-    /// Cortex-M4F, and 8 before that for a test of each input).
+    /// leave the state unchanged (the guard upstream rejects them). One test of that error
+    /// replaces a test of each input (measured: 8 instructions per step on the Cortex-M4F).
     #[inline(always)]
     pub fn step(&self, state: &mut EstimatorState, f_e: f32, x: f32) -> Estimate {
         let c = &self.c;
-        let entry = *state;
         let before = self.estimate(state);
         let in_contact = match c.contact_threshold {
             Some(th) => f_e > th,
@@ -258,7 +254,7 @@ impl EnvironmentEstimator {
         let gated = c.contact_threshold.is_some() && !in_contact;
         let (k, xe) = (before.k_e_hat, before.x_e_hat);
         let e = k * (x - xe) - f_e; // f̂_e − f_e (eq. 17)
-        if gated {
+        if gated || !e.is_finite() {
             return Estimate {
                 in_contact,
                 ..before
@@ -283,29 +279,16 @@ impl EnvironmentEstimator {
         }
         Estimate {
             in_contact,
-            ..self.project(state, entry, e, k_new, x_new)
+            ..self.project(state, k_new, x_new)
         }
     }
 
-    /// The end of [`EnvironmentEstimator::step`] for estimates `k_new`, `x_new` of which at
-    /// least one is outside its bounds or not finite: for a non-finite model error `e` the
-    /// state `entry` from before the step is restored (the sample is ignored); otherwise the
-    /// projection onto the bounds. Out of line and cold, as the impedance model's bounds (the
-    /// common case carries only the compares).
+    /// The projection of [`EnvironmentEstimator::step`] onto the bounds, for estimates `k_new`,
+    /// `x_new` of which at least one is outside its bounds (or not finite). Out of line and
+    /// cold, as the impedance model's bounds (the common case carries only the compares).
     #[cold]
     #[inline(never)]
-    fn project(
-        &self,
-        state: &mut EstimatorState,
-        entry: EstimatorState,
-        e: f32,
-        k_new: f32,
-        x_new: f32,
-    ) -> Estimate {
-        if !e.is_finite() {
-            *state = entry;
-            return self.estimate(state);
-        }
+    fn project(&self, state: &mut EstimatorState, k_new: f32, x_new: f32) -> Estimate {
         let c = &self.c;
         let (k_lo, k_hi) = c.k_e_bounds;
         if !(k_new >= k_lo && k_new <= k_hi) {
