@@ -1,5 +1,5 @@
 //! The `foaic-sim` command line (clap derive): `list`, `run` (in process or `--controller pil`), `pil`, `compare`, `operator`, `bode`,
-//! `scenario show`, `stability`, `tune`, `report`. Errors name the file, the key and the problem
+//! `scenario show`, `stability`, `tune`, `report`, `robustness`. Errors name the file, the key and the problem
 //! and exit non-zero.
 
 use crate::compare::{self, CompareOptions};
@@ -109,6 +109,13 @@ pub enum Command {
         /// (default: the repository root).
         #[arg(long)]
         out_dir: Option<PathBuf>,
+    },
+    /// Measure the fault and safety scenarios and rewrite the generated tables of
+    /// ROBUSTNESS.md (between its `<!-- generated: NAME -->` markers).
+    Robustness {
+        /// The document to update (default: ROBUSTNESS.md at the repository root).
+        #[arg(long)]
+        file: Option<PathBuf>,
     },
     /// Apply the core's f32 Oustaloup operator s^A to a test input; CSV t,u,y.
     Operator {
@@ -324,6 +331,19 @@ pub fn execute(cli: Cli, out: &mut (dyn Write + Send)) -> Result<()> {
                 r.wall_s,
                 r.path.display(),
                 opts.out_dir.join(crate::report::FIGURE_DIR).display()
+            )?;
+            Ok(())
+        }
+        Command::Robustness { file } => {
+            let path = file.unwrap_or_else(crate::robustness::default_path);
+            let g = crate::robustness::generate(&path)?;
+            writeln!(
+                out,
+                "{} runs in {:.1} s; wrote {} tables to {}",
+                g.runs,
+                g.wall_s,
+                g.blocks.len(),
+                path.display()
             )?;
             Ok(())
         }

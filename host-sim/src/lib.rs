@@ -10,7 +10,7 @@
 //! [`operator`] (fractional operators and Bode sweeps), [`pil`] (processor-in-the-loop: the
 //! firmware as the controller over a serial link), [`stability`] (Section 4.2 checks over
 //! stiffness ranges, boundaries, maps), [`tune`] (automatic FOPID tuning), [`report`]
-//! (`REPRODUCTION.md`), [`cli`], [`f64ref`] (the f64 references independent of the core:
+//! (`REPRODUCTION.md`), [`robustness`] (the measured tables of `ROBUSTNESS.md`), [`cli`], [`f64ref`] (the f64 references independent of the core:
 //! continuous-time strategies, exact fractional operators, fixtures).
 
 // Library functions write to a caller's `std::io::Write` and return; only the command layer
@@ -32,6 +32,7 @@ pub mod plant;
 pub mod plot;
 pub mod reference;
 pub mod report;
+pub mod robustness;
 pub mod scenario;
 pub mod sensor;
 pub mod servo;
