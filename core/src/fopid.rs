@@ -36,8 +36,8 @@
 //! holds inputs beyond its own input limit, and the split accumulator skips an overflowing
 //! update. If a finite but huge error (≳ f32::MAX/k_p) still makes the
 //! unsaturated sum non-finite, the previous output is returned with `saturated = true`; the
-//! operators keep that sample (finite), the last error, integral term and output are not
-//! updated. The state never holds a non-finite value.
+//! operators (and a literal integral's decaying retuning offset) keep that sample (finite),
+//! the last error, integral term and output are not updated. The state never holds a non-finite value.
 //!
 //! # Bumpless retuning
 //!
@@ -52,7 +52,9 @@
 //! with the same error returns the last output.
 
 use crate::error::{finite_f32, non_negative_f32, ordered_f32, positive_f32, ConfigError};
-use crate::fractional::oustaloup::{chain_limit, Band, Oustaloup, OustaloupForm, OustaloupState};
+use crate::fractional::oustaloup::{
+    chain_limit, Band, Differentiating, DifferentiatingState, Oustaloup, OustaloupForm,
+};
 use crate::fractional::section::Section;
 use crate::fractional::{
     FractionalIntegral, FractionalIntegralCoefficients, FractionalIntegralState,
@@ -144,7 +146,8 @@ pub struct Fopid<const S: usize> {
     ki: f32,
     kd: f32,
     integral: FractionalIntegral<S>,
-    derivative: Oustaloup<S>,
+    /// The Oustaloup of s^μ (μ > 0: always the differentiating form).
+    derivative: Differentiating<S>,
     rolloff: Option<Section>,
     lo: f32,
     hi: f32,
@@ -192,7 +195,7 @@ pub struct FopidCoefficients<const S: usize> {
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 pub struct FopidState<const S: usize> {
     integral: FractionalIntegralState<S>,
-    derivative: OustaloupState<S>,
+    derivative: DifferentiatingState<S>,
     /// Roll-off section state.
     rolloff: f32,
     /// Retuning offset of the literal integral, N.
@@ -223,8 +226,8 @@ impl<const S: usize> FopidState<S> {
 
 /// The input limit of the derivative chain, Oustaloup of s^μ then the roll-off (in f32, the
 /// same in [`Fopid::new`] and [`Fopid::from_coefficients`]); 0 if its bound overflows.
-fn error_limit<const S: usize>(derivative: &Oustaloup<S>, rolloff: Option<&Section>) -> f32 {
-    chain_limit(derivative.unit_bounds(), rolloff.copied())
+fn error_limit<const S: usize>(derivative: &Differentiating<S>, rolloff: Option<&Section>) -> f32 {
+    chain_limit(derivative.operator().unit_bounds(), rolloff.copied())
 }
 
 impl<const S: usize> Fopid<S> {
@@ -265,7 +268,9 @@ impl<const S: usize> Fopid<S> {
             IntegralRealization::Literal => integral.filter().slowest_pole_distance(),
             IntegralRealization::Split => 0.0,
         };
-        let derivative = Oustaloup::design(mu, &band, OustaloupForm::Xue);
+        // μ > 0: the design is in the differentiating form.
+        let derivative = Differentiating::new(Oustaloup::design(mu, &band, OustaloupForm::Xue))
+            .ok_or(ConfigError::OutOfRange("mu"))?;
         Ok(Self {
             kp,
             ki,
@@ -283,8 +288,8 @@ impl<const S: usize> Fopid<S> {
     /// Builds the controller from precomputed coefficients, checked in f32 without the f64
     /// design maths. Rejects: `kp`, `ki`, `kd` non-finite or negative; every error of
     /// [`FractionalIntegral::from_coefficients`] and [`Oustaloup::from_coefficients`]; a
-    /// derivative whose sample period differs from the integral's
-    /// (`OutOfRange("derivative")`); a roll-off section that is not finite and stable
+    /// derivative whose sample period differs from the integral's, or that is not in the
+    /// differentiating form (`OutOfRange("derivative")`: s^μ with μ > 0 always is); a roll-off section that is not finite and stable
     /// (`NonFinite`/`OutOfRange("rolloff")`), or one that makes the derivative chain's gain
     /// bound overflow (`OutOfRange("rolloff")`); non-finite or inverted `output_limits`;
     /// `offset_decay` outside [0, 2) (`OutOfRange("offset_decay")`).
@@ -293,8 +298,9 @@ impl<const S: usize> Fopid<S> {
         let ki = non_negative_f32(c.ki, "ki")?;
         let kd = non_negative_f32(c.kd, "kd")?;
         let integral = FractionalIntegral::from_coefficients(&c.integral)?;
-        let derivative = Oustaloup::from_coefficients(&c.derivative)?;
-        if derivative.sample_period() != integral.filter().sample_period() {
+        let derivative = Differentiating::new(Oustaloup::from_coefficients(&c.derivative)?)
+            .ok_or(ConfigError::OutOfRange("derivative"))?;
+        if derivative.operator().sample_period() != integral.filter().sample_period() {
             return Err(ConfigError::OutOfRange("derivative"));
         }
         let rolloff = match &c.rolloff {
@@ -332,7 +338,7 @@ impl<const S: usize> Fopid<S> {
             ki: self.ki,
             kd: self.kd,
             integral: self.integral.coefficients(),
-            derivative: self.derivative.coefficients(),
+            derivative: self.derivative.operator().coefficients(),
             rolloff: self.rolloff.as_ref().map(Section::coefficients),
             output_limits: (self.lo, self.hi),
             offset_decay: self.offset_decay,
@@ -355,7 +361,7 @@ impl<const S: usize> Fopid<S> {
 
     /// The Oustaloup operator of `s^μ`.
     pub fn derivative(&self) -> &Oustaloup<S> {
-        &self.derivative
+        self.derivative.operator()
     }
 
     /// (lower, upper) output limits, N.
@@ -427,7 +433,6 @@ impl<const S: usize> Fopid<S> {
             }
         };
         let p = self.kp * e;
-        let offset = state.offset - self.offset_decay * state.offset;
         let raw_d = self.derivative.step_accepted(&mut state.derivative, d_in);
         let d = self.kd
             * match &self.rolloff {
@@ -436,35 +441,44 @@ impl<const S: usize> Fopid<S> {
                 Some(sec) => sec.step(&mut state.rolloff, raw_d),
                 None => raw_d,
             };
-        // Room the limits leave for the integral term, given this sample's P and D.
-        let room_hi = self.hi - p - d - offset;
-        let room_lo = self.lo - p - d - offset;
-        let (raw_i, limited) = self.integral.step_limited(
-            &mut state.integral,
-            self.ki * e,
-            state.last_i - offset,
-            room_lo,
-            room_hi,
-        );
-        let i = raw_i + offset;
+        // The integral term within the room the limits leave for it, given this sample's P
+        // and D, and the retuning offset it includes.
+        let (i, limited) = match self.integral.realization() {
+            // The split form holds its retuning offset in the accumulator: `state.offset` is
+            // 0 (`retune` folds it in, and its decay distance is 0), so it is not read.
+            IntegralRealization::Split => self.integral.step_limited_split(
+                &mut state.integral,
+                self.ki * e,
+                state.last_i,
+                self.lo - p - d,
+                self.hi - p - d,
+            ),
+            IntegralRealization::Literal => {
+                // The offset decays with the operator states (kept even if the sum below is
+                // not finite, as they are).
+                let offset = state.offset - self.offset_decay * state.offset;
+                state.offset = offset;
+                let (raw_i, limited) = self.integral.step_limited_literal(
+                    &mut state.integral,
+                    self.ki * e,
+                    state.last_i - offset,
+                    self.lo - p - d - offset,
+                    self.hi - p - d - offset,
+                );
+                (raw_i + offset, limited)
+            }
+        };
         let unsat = p + i + d;
-        if !unsat.is_finite() {
-            return FopidOutput {
-                p: state.last_total - state.last_i,
-                i: state.last_i,
-                d: 0.0,
-                total: state.last_total,
-                saturated: true,
-            };
-        }
-        state.offset = offset;
-        // Clamp by compares (`f32::max/min` are library calls on ARMv7E-M); `unsat` is finite.
-        let (total, saturated) = if unsat > self.hi {
-            (self.hi, true)
-        } else if unsat < self.lo {
-            (self.lo, true)
-        } else {
+        // Clamp by compares (`f32::max/min` are library calls on ARMv7E-M). The common case,
+        // inside the (finite) limits, is two compares and implies a finite sum.
+        let (total, saturated) = if unsat >= self.lo && unsat <= self.hi {
             (unsat, limited)
+        } else if !unsat.is_finite() {
+            return Self::discarded(state);
+        } else if unsat > self.hi {
+            (self.hi, true)
+        } else {
+            (self.lo, true)
         };
         state.last_error = e;
         state.last_i = i;
@@ -476,6 +490,33 @@ impl<const S: usize> Fopid<S> {
             total,
             saturated,
         }
+    }
+
+    /// The output of a sample whose unsaturated sum is not finite: the last output, held
+    /// (see the module docs). Out of line and cold.
+    #[cold]
+    #[inline(never)]
+    fn discarded(state: &FopidState<S>) -> FopidOutput {
+        FopidOutput {
+            p: state.last_total - state.last_i,
+            i: state.last_i,
+            d: 0.0,
+            total: state.last_total,
+            saturated: true,
+        }
+    }
+
+    /// The output of the last [`Self::step`] drove a command that the guard's set-point
+    /// shaping limited by `cut` (`x_d − x_d^req`, m; the output raises `x_d`, eq. 37):
+    /// conditional integration ([`crate::strategy::conditioning`], eq. C3). The integral's
+    /// input of that sample is dropped if it pushed the output further in the direction that
+    /// was cut (for `cut < 0` a growing integral, for `cut > 0` a falling one); P, D and the
+    /// output of that sample stay as applied (`last_output` is what the impedance model
+    /// received). Constant time, no failure; see [`FractionalIntegral`] for the split and
+    /// literal forms.
+    #[inline]
+    pub fn command_limited(&self, state: &mut FopidState<S>, cut: f32) {
+        state.last_i += self.integral.drop_limited_input(&mut state.integral, cut);
     }
 
     /// Hands the running state over from `self` to `new` between two samples without an
@@ -542,10 +583,10 @@ impl<const S: usize> Fopid<S> {
             state.offset = 0.0;
         }
         if new.derivative != self.derivative {
-            state.derivative = new.derivative.steady_state(d_in);
+            state.derivative = Differentiating::steady_state(d_in);
         }
         if new.rolloff != self.rolloff || new.derivative != self.derivative {
-            let dc = new.derivative.dc_gain() * f64::from(d_in);
+            let dc = new.derivative.operator().dc_gain() * f64::from(d_in);
             state.rolloff = match &new.rolloff {
                 Some(sec) => sec.equilibrium(dc).1 as f32,
                 None => 0.0,
