@@ -512,26 +512,29 @@ impl<S: Strategy> Guarded<S> {
         cmd
     }
 
-    /// The shaping follower did not land on the strategy's command: it applied `motion.x`
-    /// in place of the requested `motion.target` (m). The strategy conditions its state on
-    /// it ([`Strategy::command_limited`]); if it did, the applied command becomes the
-    /// strategy's: the follower's last target, so that it reads the next request's velocity
-    /// from the applied position, and the last good command that a rejected sample holds
-    /// (eq. C5 of [`crate::strategy::conditioning`]). Taken only while the limits bind: a
-    /// step whose limits do not bind tests the follower's flag and nothing else (measured on
-    /// the Cortex-M4F: 585 → 591 instructions for the supervised FOAIC's worst step, the
-    /// register allocation of the longer function; out of line, `#[cold]`, it was 592).
-    #[inline(always)]
+    /// The shaping follower did not land on the strategy's command (`last`, this sample's):
+    /// it applied `motion.x` in its place. The strategy conditions its state on that
+    /// ([`Strategy::command_limited`]) and moves its command by the returned shift; the
+    /// shifted command becomes the strategy's: the follower's last target, so that it reads
+    /// the next request's velocity from there, and the last good command that a rejected
+    /// sample holds (eq. C5 of [`crate::strategy::conditioning`]). Out of line and taken only
+    /// while the limits bind: a step whose limits do not bind tests the follower's flag and
+    /// nothing else (measured on the Cortex-M4F, `tests/firmware/run`: the supervised FOAIC's
+    /// worst step 585 → 592 instructions, the guarded one without shaping 524 → 530, from the
+    /// register allocation of the function that holds the call; inlined, 594 and 532).
+    #[cold]
+    #[inline(never)]
     fn condition(&self, state: &mut GuardedState<S::State>) {
-        let x_d = state.motion.x;
-        let conditioned = self.inner.command_limited(
+        let requested = state.last;
+        let shift = self.inner.command_limited(
             &mut state.inner,
             &Applied {
-                requested_x_d: state.motion.target,
-                x_d,
+                requested,
+                x_d: state.motion.x,
             },
         );
-        if conditioned {
+        if shift != 0.0 {
+            let x_d = requested.x_d + shift;
             state.motion.target = x_d;
             state.last.x_d = x_d;
         }

@@ -56,7 +56,7 @@ impl<S: Strategy> Strategy for Counting<'_, S> {
     fn initial_command(&self, f_r: f32) -> Command {
         self.0.initial_command(f_r)
     }
-    fn command_limited(&self, state: &mut S::State, applied: &Applied) -> bool {
+    fn command_limited(&self, state: &mut S::State, applied: &Applied) -> f32 {
         self.1.set(self.1.get() + 1);
         self.0.command_limited(state, applied)
     }
@@ -221,56 +221,68 @@ fn the_strategy_is_told_only_when_the_command_was_limited() {
     }
 }
 
-/// A sample in contact with a large force error, so that the commands move.
-fn pressing(x: f32) -> Sample {
-    Sample {
-        f_e: (K_E as f32) * (x - X_E as f32).max(0.0),
-        x,
-        f_r: 30.0,
-    }
-}
+/// A sample in free space short of the plane (`f_e = 0`) with `f_r` = 30 N: the impedance
+/// drives the command toward the surface at about `Δf/b` = 0.1 m/s.
+const APPROACH: Sample = Sample {
+    f_e: 0.0,
+    x: 0.29,
+    f_r: 30.0,
+};
 
-/// After `command_limited` the strategy's next command starts from the applied one: the next
-/// request moves from the applied `x_d` as the unconditioned twin's moves from its own
-/// (unlimited) one. Tolerance 1.2e-7 m, four f32 steps of the position at 0.3 m (2^−25 m
-/// each): the roundings of `x_r + Δx` in the two requests compared and of the re-based `Δx`;
-/// the input C3/C4 drop changes `u` by ki·Δf·T-sized amounts, which move `x_d` by under
-/// 1e-10 m through `Γ₁` (≈ 6e-8 m/N).
-fn rebase_keeps_the_command_continuous<S: Strategy>(name: &str, s: &S) {
-    let mut st = S::State::default();
-    let mut x = 0.3004f32;
-    for _ in 0..200 {
-        x = s.step(&mut st, pressing(x)).x_d;
+/// After `command_limited` the strategy's next command continues from its shifted one: the
+/// next request moves from `x_d^req + shift` as the unconditioned twin's moves from `x_d^req`.
+/// Two cuts: half of the command's last step (the model's own motion covers it, so the shift
+/// is the whole cut and the command continues from the applied `x_d`), and 1 mm (more than
+/// one step: the shift is the model's own step undone, at most that step, and the rest is
+/// left to the follower). Tolerance 1.2e-7 m, four f32 steps of the position at 0.3 m
+/// (2^−25 m each): the roundings of `x_r + Δx` in the two requests compared and of the
+/// shifted `Δx`; the input that C3/C4 drop changes `u` by ki·Δf·T-sized amounts, which move
+/// `x_d` by under 1e-10 m through `Γ₁` (≈ 1.2e-7 m/N).
+fn conditioning_keeps_the_command_continuous<S: Strategy>(name: &str, s: &S) {
+    for big in [false, true] {
+        let mut st = S::State::default();
+        let mut last = s.initial_command(APPROACH.f_r);
+        for _ in 0..200 {
+            last = s.step(&mut st, APPROACH);
+        }
+        let c = s.step(&mut st, APPROACH);
+        let step = c.x_d - last.x_d;
+        assert!(
+            step > 1e-6,
+            "{name}: the command moves ({step:e} m per sample)"
+        );
+        let applied = Applied {
+            requested: c,
+            x_d: c.x_d + if big { -1e-3 } else { -0.5 * step },
+        };
+        // The cut as the strategy sees it, after the rounding of `x_d` (an f32 at 0.29 m).
+        let cut = applied.cut();
+        let mut twin = st.clone();
+        let shift = s.command_limited(&mut st, &applied);
+        if big {
+            // Part of the cut: the model's own step of about Δf·T/b = 2e-5 m, not 1 mm.
+            assert!(shift < 0.0 && shift > 0.1 * cut, "{name}: {shift:e}");
+        } else {
+            assert_eq!(shift, cut, "{name}");
+        }
+        let next = s.step(&mut st, APPROACH);
+        let next_twin = s.step(&mut twin, APPROACH);
+        let moved = f64::from(next.x_d) - (f64::from(c.x_d) + f64::from(shift));
+        let moved_twin = f64::from(next_twin.x_d) - f64::from(c.x_d);
+        assert!(
+            (moved - moved_twin).abs() <= 1.2e-7,
+            "{name}, cut {cut:e} m: conditioned moved {moved:e} m, twin {moved_twin:e} m"
+        );
     }
-    let c = s.step(&mut st, pressing(x));
-    let mut twin = st.clone();
-    let applied = c.x_d - 1e-3;
-    s.command_limited(
-        &mut st,
-        &Applied {
-            requested_x_d: c.x_d,
-            x_d: applied,
-        },
-    );
-    let next = s.step(&mut st, pressing(x));
-    let next_twin = s.step(&mut twin, pressing(x));
-    let moved = f64::from(next.x_d) - f64::from(applied);
-    let moved_twin = f64::from(next_twin.x_d) - f64::from(c.x_d);
-    assert!(
-        (moved - moved_twin).abs() <= 1.2e-7,
-        "{name}: conditioned moved {moved:e} m, twin {moved_twin:e} m"
-    );
-    // Unconditioned, the request would stay 1 mm ahead of what was applied.
-    assert!((f64::from(next_twin.x_d) - f64::from(applied)).abs() > 9e-4);
 }
 
 #[test]
-fn rebasing_keeps_x_d_continuous() {
-    rebase_keeps_the_command_continuous("CIC", &Cic::new(&paper::cic()).unwrap());
-    rebase_keeps_the_command_continuous("AIC", &Aic::new(&paper::aic()).unwrap());
-    rebase_keeps_the_command_continuous("VIC", &Vic::new(&paper::vic()).unwrap());
+fn conditioning_keeps_x_d_continuous() {
+    conditioning_keeps_the_command_continuous("CIC", &Cic::new(&paper::cic()).unwrap());
+    conditioning_keeps_the_command_continuous("AIC", &Aic::new(&paper::aic()).unwrap());
+    conditioning_keeps_the_command_continuous("VIC", &Vic::new(&paper::vic()).unwrap());
     let fo = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
-    rebase_keeps_the_command_continuous("FOAIC", &fo);
+    conditioning_keeps_the_command_continuous("FOAIC", &fo);
 }
 
 /// A retune right after a limited sample is bumpless: FOAIC behind a guard whose limits bind

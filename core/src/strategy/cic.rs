@@ -117,8 +117,7 @@ impl Strategy for Cic {
 
     /// The impedance state re-based on the applied command (eq. C1 of
     /// [`crate::strategy::conditioning`]); the impedance is the only integrator.
-    fn command_limited(&self, state: &mut CicState, applied: &Applied) -> bool {
-        self.core.command_limited(&mut state.core, applied);
-        true
+    fn command_limited(&self, state: &mut CicState, applied: &Applied) -> f32 {
+        self.core.command_limited(&mut state.core, applied)
     }
 }

@@ -23,8 +23,20 @@
 //! The controller's state is modified so that its output would have been the applied one.
 //! When the follower changed the command (and only then), right after that sample's step:
 //!
-//! - **C1** `Δx ← Δx + (x_d − x_d^req)`, so that `x_r + Δx = x_d`: eq. 3 holds for the applied
-//!   command ([`ImpedanceState::rebase`](crate::impedance::ImpedanceState::rebase));
+//! - **C1** the cut `x_d − x_d^req` is taken from the impedance model's own motion of that
+//!   sample and from nothing else ([`ImpedanceModel::condition`](crate::impedance::ImpedanceModel::condition)):
+//!   with `δ` the step's increment of `Δx`, `Δx ← Δx + s`, `s = cut` if `|cut| ≤ |δ|` (then
+//!   `x_r + Δx = x_d`: eq. 3 holds for the applied command), `s = −δ` if the cut is larger
+//!   (the step undone: `Δx` held, conditional integration of the model), `s = 0` if the model
+//!   moved the other way. The rest of the cut is the reference's own motion (`x_r` jumps by
+//!   millimetres in a few samples when the estimator adapts at a contact or a stiffness
+//!   change): it is not windup (no integrator holds it, and the follower catches up with it
+//!   once `x_r` stops), and absorbing it into `Δx` would turn a passing lag into a lasting
+//!   offset that the slow impedance must then work off. Measured against absorbing the whole
+//!   cut: FOAIC at 0.25 m/s, 2.5 m/s² ends 2.6e-4 N from `f_r` instead of 4.2e-3 N (MAE
+//!   0.176 instead of 0.194 N), at 0.05 m/s, 2.5 m/s² MAE 0.551 instead of 0.577 N; every
+//!   other figure of `core/tests/guard_limits.rs` and of the preset's `foaic-sim compare`
+//!   within 1 %;
 //! - **C2** `Δẋ` is kept. It is the model's velocity *relative to* `x_r`, and the applied
 //!   `ẋ_d` fixes only `ẋ_r + Δẋ`; `ẋ_r` over one sample is no guide (at a contact the
 //!   estimator moves `x_r` by millimetres in a sample, and C1 has already absorbed that
@@ -50,17 +62,18 @@
 //!   of the limit is kept;
 //! - **C4** VIC: conditional integration of `bΦ[n+1] = bΦ[n] + σ Δf[n]`: `Δf[n] ← 0` under the
 //!   same sign rule;
-//! - **C5** the guard takes `x_d` as the strategy's command: the follower's last target and
-//!   the last good command that a rejected sample holds ([`crate::guard`]; only for a
-//!   strategy that conditions, one that keeps the trait's default is shaped as before).
+//! - **C5** the guard takes `x_d^req + s` as the strategy's command: the follower's last
+//!   target and the last good command that a rejected sample holds ([`crate::guard`]; a
+//!   strategy that keeps the trait's default returns `s = 0` and is shaped as before).
 //!
 //! CIC and AIC have no integrator but the impedance model: C1–C2 are all they need.
 //!
 //! # Why the limit cycle goes
 //!
-//! After C1 and C5 the next request is `x_d^req = x_d + w T`, `w` the velocity the model
-//! commands from the applied state, and the follower's target velocity (its rule, step 1–3)
-//! is then exactly `w`: it lands when `|w − ẋ_d| ≤ a_max T` and `|w| ≤ v_max`, otherwise it
+//! When the model's own motion covers the cut (`s = cut`, the case of a loop that the
+//! impedance drives into the limits), after C1 and C5 the next request is `x_d^req = x_d + w T`,
+//! `w` the velocity the model commands from the applied state, and the follower's target
+//! velocity (its rule, step 1–3) is then exactly `w`: it lands when `|w − ẋ_d| ≤ a_max T` and `|w| ≤ v_max`, otherwise it
 //! applies `ẋ_d ← clamp(w, ẋ_d ± a_max T, ±v_max)`. The shaped loop is the unshaped one with
 //! its velocity rate- and magnitude-limited, not a loop with a lagging element inside. For
 //! AIC in contact, quasi-statically (`t ≫ m/b`), `w ≈ −K e` with `e = x − x*` the distance
@@ -75,21 +88,24 @@
 //!
 //! # Bumpless, and what it costs
 //!
-//! C1 makes the next request start from the applied command, so `x_d` stays continuous with
-//! or without limits. A retune keeps the impedance state and folds the FOPID's output
+//! C1 and C5 make the next request start from the shifted command, so `x_d` stays
+//! continuous with or without limits. A retune keeps the impedance state and folds the FOPID's output
 //! difference into its integral ([`crate::strategy::Foaic::retune`]): after a limited sample
 //! the next `u` is again the last one applied. The guard calls
 //! [`Strategy::command_limited`](super::Strategy::command_limited) out of line and only when
 //! the follower's output differs from the request (it lands on a reachable target bit for
 //! bit): a step whose limits do not bind pays one compare. No state is added.
 
+use super::Command;
+
 /// What the guard applied in place of a limited command
 /// ([`Strategy::command_limited`](super::Strategy::command_limited)).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
 #[cfg_attr(feature = "defmt", derive(defmt::Format))]
 pub struct Applied {
-    /// The position the strategy commanded, `x_d^req = x_r + Δx` (eq. 3), m.
-    pub requested_x_d: f32,
+    /// The strategy's command of that sample as it returned it: `x_d^req = x_r + Δx` (eq. 3),
+    /// its `x_r` and its impedance input `u`.
+    pub requested: Command,
     /// The position applied in its place (the follower's output), m.
     pub x_d: f32,
 }
@@ -98,6 +114,6 @@ impl Applied {
     /// `x_d − x_d^req`, m: negative when motion into the surface (growing `x`) was cut.
     #[inline(always)]
     pub fn cut(&self) -> f32 {
-        self.x_d - self.requested_x_d
+        self.x_d - self.requested.x_d
     }
 }

@@ -170,9 +170,8 @@ impl<const S: usize, const ON_MEASUREMENT: bool> Strategy for Foaic<S, ON_MEASUR
     /// The impedance state re-based on the applied command (eq. C1 of
     /// [`crate::strategy::conditioning`]) and conditional integration of the FOPID's
     /// fractional integral (eq. C3, [`Fopid::command_limited`]).
-    fn command_limited(&self, state: &mut FoaicState<S>, applied: &Applied) -> bool {
-        self.core.command_limited(&mut state.core, applied);
+    fn command_limited(&self, state: &mut FoaicState<S>, applied: &Applied) -> f32 {
         self.fopid.command_limited(&mut state.fopid, applied.cut());
-        true
+        self.core.command_limited(&mut state.core, applied)
     }
 }

@@ -148,10 +148,16 @@ impl<R: ReferenceSource> LoopCore<R> {
     }
 
     /// The guard applied `applied` in place of the last command: the impedance state
-    /// re-based on it (eq. C1 of [`crate::strategy::conditioning`]).
+    /// conditioned on it ([`ImpedanceModel::condition`], eq. C1 of
+    /// [`crate::strategy::conditioning`]). Returns the shift of the command, m.
     #[inline]
-    pub(crate) fn command_limited(&self, state: &mut LoopCoreState<R::State>, applied: &Applied) {
-        state.impedance.rebase(applied.cut());
+    pub(crate) fn command_limited(
+        &self,
+        state: &mut LoopCoreState<R::State>,
+        applied: &Applied,
+    ) -> f32 {
+        self.impedance
+            .condition(&mut state.impedance, applied.cut(), applied.requested.u)
     }
 
     /// The command at rest at t = 0: `x_d = x_r(0)`.

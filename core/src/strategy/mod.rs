@@ -131,13 +131,14 @@ pub trait Strategy {
     /// [`crate::guard::Guarded`] right after that step, and only then (never on a sample whose
     /// command passed unchanged, a held or a protective one), so that the strategy can condition
     /// its state on the command that was actually applied (anti-windup,
-    /// [`crate::strategy::conditioning`]). Returns `true` if it did; the guard then takes the
-    /// applied command as the strategy's (its last good command and the follower's last
-    /// target, eq. C5 there). The default does nothing and returns `false`: the guard keeps
-    /// following the request as before, and such a strategy may wind up against binding
-    /// limits.
-    fn command_limited(&self, state: &mut Self::State, applied: &Applied) -> bool {
+    /// [`crate::strategy::conditioning`]). Returns how far (m) it moved its command,
+    /// `requested.x_d` → `requested.x_d + shift`, toward the applied one (its state re-based);
+    /// the guard then takes the shifted command as the strategy's (its last good command and
+    /// the follower's last target, eq. C5 there). The default does nothing and returns 0: the
+    /// guard keeps following the request as before, and such a strategy may wind up against
+    /// binding limits.
+    fn command_limited(&self, state: &mut Self::State, applied: &Applied) -> f32 {
         let _ = (state, applied);
-        false
+        0.0
     }
 }

@@ -174,11 +174,10 @@ impl Strategy for Vic {
     /// [`crate::strategy::conditioning`]) and conditional integration of `bΦ` (eq. C4): the
     /// error of the limited sample, which the next step would integrate, is dropped when it
     /// pushes `bΦ` (and so `x_d`) further in the direction that was cut.
-    fn command_limited(&self, state: &mut VicState, applied: &Applied) -> bool {
-        self.core.command_limited(&mut state.core, applied);
+    fn command_limited(&self, state: &mut VicState, applied: &Applied) -> f32 {
         if state.last_df * applied.cut() < 0.0 {
             state.last_df = 0.0;
         }
-        true
+        self.core.command_limited(&mut state.core, applied)
     }
 }
