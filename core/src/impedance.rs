@@ -174,30 +174,14 @@ impl ImpedanceModel {
 
     /// Conditions the state on a command the guard applied in place of the requested one
     /// (anti-windup, eq. C1 of [`crate::strategy::conditioning`]), right after the step that
-    /// produced it with the input `u` (N): `cut = x_d − x_d^req` (m) is taken from the model's
-    /// own motion of that step, `δ = (Φ − I)₁₁ Δx + (Φ − I)₁₂ Δẋ + Γ₁ u` (the step's increment
-    /// of `Δx`, evaluated on the state after it: within the change of `Δẋ` over one sample
-    /// times `(Φ − I)₁₂`), and from nothing else: `Δx ← Δx + s` with `s = cut` if `|cut| ≤ |δ|`,
-    /// `s = −δ` (the step undone, `Δx` held) if the cut is larger, and `s = 0` if the model
-    /// moved the other way (the cut is then the reference's motion, which the follower
-    /// catches up with by itself). `Δẋ` is kept. Returns `s`, m. The compensation of `Δx` is
-    /// cleared when it moves (it belonged to the overwritten value).
+    /// produced it: `Δx ← Δx + cut` (`cut = x_d − x_d^req`, m), so that `x_r + Δx` is the
+    /// applied `x_d` (eq. 3). `Δẋ` is kept (eq. C2 there says why). The compensation of `Δx`
+    /// is cleared (it belonged to the overwritten value); the displacement bound is applied
+    /// by the next step. Returns the shift of the command, `cut`, m.
     #[inline]
-    pub fn condition(&self, state: &mut ImpedanceState, cut: f32, u: f32) -> f32 {
-        let c = &self.c;
-        let [[a11, a12], _] = c.phi_minus_i;
-        let own = a11 * state.dx.value() + a12 * state.dv + c.gamma[0] * u;
-        let shift = if !(own * cut < 0.0) {
-            0.0
-        } else if cut.abs() <= own.abs() {
-            cut
-        } else {
-            -own
-        };
-        if shift != 0.0 {
-            state.dx.set(state.dx.value() + shift);
-        }
-        shift
+    pub fn condition(&self, state: &mut ImpedanceState, cut: f32) -> f32 {
+        state.dx.set(state.dx.value() + cut);
+        cut
     }
 
     /// [`ImpedanceModel::step`] for an input the caller guarantees finite (FOAIC: the FOPID's

@@ -17,7 +17,10 @@ use std::cell::Cell;
 
 const T: f64 = paper::SAMPLE_PERIOD as f64;
 const X_E: f64 = 0.3;
+/// The paper's plane, N/m.
 const K_E: f64 = 5000.0;
+/// A plane ten times stiffer (the stiffness of `fault-stiffness-jump` after its jump), N/m.
+const K_STIFF: f64 = 50000.0;
 const F_R: f64 = 12.0;
 /// Length of each run, s: the contact transient of every strategy is over within 1 s, so the
 /// last second shows what persists.
@@ -92,15 +95,16 @@ fn guard(limits: Option<(f32, f32)>) -> GuardConfig {
     g
 }
 
-/// `DURATION` s of the ideal 1-D loop on the plane, from rest at the initial command.
-fn run<S: Strategy>(s: &S) -> Figures {
+/// `DURATION` s of the ideal 1-D loop on a plane of stiffness `k_e` (N/m), from rest at the
+/// initial command.
+fn run<S: Strategy>(s: &S, k_e: f64) -> Figures {
     let mut st = S::State::default();
     let mut x = f64::from(s.initial_command(F_R as f32).x_d);
     let n = (DURATION / T).round() as usize;
     let last_second = n - (1.0 / T).round() as usize;
     let (mut lo, mut hi, mut sum, mut peak, mut fin) = (f64::MAX, f64::MIN, 0.0, 0.0f64, 0.0f64);
     for i in 0..n {
-        let f_e = (K_E * (x - X_E)).max(0.0);
+        let f_e = (k_e * (x - X_E)).max(0.0);
         let c = s.step(
             &mut st,
             Sample {
@@ -126,18 +130,20 @@ fn run<S: Strategy>(s: &S) -> Figures {
     }
 }
 
-/// The strategy behind the guard with `limits`, conditioned and not.
-fn both<S: Strategy + Copy>(s: S, limits: Option<(f32, f32)>) -> (Figures, Figures) {
+/// The strategy behind the guard with `limits` on the plane `k_e`, conditioned and not.
+fn both<S: Strategy + Copy>(s: S, limits: Option<(f32, f32)>, k_e: f64) -> (Figures, Figures) {
     let g = guard(limits);
     (
-        run(&Guarded::new(s, &g).unwrap()),
-        run(&Guarded::new(Unconditioned(s), &g).unwrap()),
+        run(&Guarded::new(s, &g).unwrap(), k_e),
+        run(&Guarded::new(Unconditioned(s), &g).unwrap(), k_e),
     )
 }
 
-/// Runs `check(name, limits, conditioned, unconditioned)` for every strategy and setting.
+/// Runs `check(name, limits, conditioned, unconditioned)` for every strategy and setting on
+/// the plane `k_e` (N/m).
 fn each(
     limits: &[Option<(f32, f32)>],
+    k_e: f64,
     mut check: impl FnMut(&str, Option<(f32, f32)>, Figures, Figures),
 ) {
     let cic = Cic::new(&paper::cic()).unwrap();
@@ -145,60 +151,76 @@ fn each(
     let vic = Vic::new(&paper::vic()).unwrap();
     let fo = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
     for &lim in limits {
-        let (c, u) = both(cic, lim);
+        let (c, u) = both(cic, lim, k_e);
         check("CIC", lim, c, u);
-        let (c, u) = both(aic, lim);
+        let (c, u) = both(aic, lim, k_e);
         check("AIC", lim, c, u);
-        let (c, u) = both(vic, lim);
+        let (c, u) = both(vic, lim, k_e);
         check("VIC", lim, c, u);
-        let (c, u) = both(fo, lim);
+        let (c, u) = both(fo, lim, k_e);
         check("FOAIC", lim, c, u);
     }
 }
 
 #[test]
 fn table_of_binding_limits() {
-    println!(
-        "| strategy | x_d limits | p-p of f_e, last s (N) | MAE (N) | overshoot (%) | \
-         final |f_e − f_r| (N) |"
-    );
-    println!("|---|---|---|---|---|---|");
     let mut settings = vec![None, Some((1.0, 1000.0))];
     settings.extend(BINDING.iter().copied().map(Some));
-    each(&settings, |name, lim, c, u| {
-        let l = match lim {
-            None => "off".to_string(),
-            Some((v, a)) => format!("{v} m/s, {a} m/s²"),
-        };
+    for k_e in [K_E, K_STIFF] {
+        println!("plane k_e = {k_e} N/m");
         println!(
-            "| {name} | {l} | {:.1e} ({:.2}) | {:.3} ({:.3}) | {:.1} ({:.1}) | {:.1e} ({:.1e}) |",
-            c.p2p, u.p2p, c.mae, u.mae, c.overshoot, u.overshoot, c.final_error, u.final_error
+            "| strategy | x_d limits | p-p of f_e, last s (N) | MAE (N) | overshoot (%) | \
+             final |f_e − f_r| (N) |"
         );
-    });
+        println!("|---|---|---|---|---|---|");
+        each(&settings, k_e, |name, lim, c, u| {
+            let l = match lim {
+                None => "off".to_string(),
+                Some((v, a)) => format!("{v} m/s, {a} m/s²"),
+            };
+            println!(
+                "| {name} | {l} | {:.1e} ({:.2}) | {:.3} ({:.3}) | {:.1} ({:.1}) | {:.1e} ({:.1e}) |",
+                c.p2p, u.p2p, c.mae, u.mae, c.overshoot, u.overshoot, c.final_error, u.final_error
+            );
+        });
+    }
     println!("(in brackets: without the conditioning)");
 }
 
-/// With binding limits every strategy settles without a sustained oscillation, and its
+/// With binding limits every strategy settles without a sustained oscillation on the paper's
+/// plane, and CIC, AIC and VIC also on one ten times stiffer (FOAIC does not: it oscillates
+/// there with and without the conditioning, see `foaic::strategy::conditioning`); the
 /// overshoot is no larger than without the conditioning. Bounds:
 /// - peak-to-peak of f_e over the last second ≤ 0.01 N (1e-3 f_r). What is left there is
-///   FOAIC's algebraic tail drifting in one direction (measured ≤ 3.7e-3 N; the other three
-///   sit at one or two f32 steps of the position, k_e · 2^−25 m = 1.5e-4 N each); the limit
-///   cycle without the conditioning is 1.6 N peak to peak, 160 times the bound;
+///   FOAIC's algebraic tail drifting in one direction on 5000 N/m (measured ≤ 3.7e-3 N) and
+///   one to three f32 steps of the position (k_e · 2^−25 m: 1.5e-4 N on 5000 N/m, 1.5e-3 N
+///   on 50 000 N/m) for the others; the limit cycles without the conditioning are 1.6 N
+///   (FOAIC, 5000 N/m) to 47 N (CIC, 50 000 N/m) peak to peak;
 /// - the final-second error inside the ±2 % settling band (0.24 N), the band of the settling
 ///   metric and of the firmware checks;
-/// - the unconditioned FOAIC does oscillate (> 1 N peak to peak) at 2.5 m/s², so the
-///   comparison shows the conditioning at work, not a loop that never cycles.
+/// - unconditioned, FOAIC on 5000 N/m and CIC on 50 000 N/m do oscillate (> 1 N peak to
+///   peak) at 2.5 m/s², so the comparison shows the conditioning at work, not a loop that
+///   never cycles.
 #[test]
 fn binding_limits_make_no_limit_cycle() {
     let settings: Vec<_> = BINDING.iter().copied().map(Some).collect();
-    each(&settings, |name, lim, c, u| {
-        assert!(c.p2p <= 0.01, "{name} {lim:?}: {c:?}");
-        assert!(c.final_error <= 0.02 * F_R, "{name} {lim:?}: {c:?}");
-        assert!(c.overshoot <= u.overshoot, "{name} {lim:?}: {c:?} vs {u:?}");
-        if name == "FOAIC" && lim.is_some_and(|(_, a)| a == 2.5) {
-            assert!(u.p2p > 1.0, "{name} {lim:?} unconditioned: {u:?}");
-        }
-    });
+    for k_e in [K_E, K_STIFF] {
+        each(&settings, k_e, |name, lim, c, u| {
+            if name == "FOAIC" && k_e == K_STIFF {
+                return;
+            }
+            assert!(c.p2p <= 0.01, "{name} {lim:?} {k_e}: {c:?}");
+            assert!(c.final_error <= 0.02 * F_R, "{name} {lim:?} {k_e}: {c:?}");
+            assert!(
+                c.overshoot <= u.overshoot,
+                "{name} {lim:?} {k_e}: {c:?} vs {u:?}"
+            );
+            let cycles = (name == "FOAIC" && k_e == K_E) || (name == "CIC" && k_e == K_STIFF);
+            if cycles && lim.is_some_and(|(_, a)| a == 2.5) {
+                assert!(u.p2p > 1.0, "{name} {lim:?} {k_e} unconditioned: {u:?}");
+            }
+        });
+    }
 }
 
 /// The guard conditions the strategy only when the follower changed the command: never with
@@ -210,8 +232,11 @@ fn the_strategy_is_told_only_when_the_command_was_limited() {
     for (lim, binds) in [((1.0, 1000.0), false), ((0.25, 2.5), true)] {
         let calls = Cell::new(0);
         let counted = Guarded::new(Counting(fo, &calls), &guard(Some(lim))).unwrap();
-        let a = run(&counted);
-        let b = run(&Guarded::new(Unconditioned(fo), &guard(Some(lim))).unwrap());
+        let a = run(&counted, K_E);
+        let b = run(
+            &Guarded::new(Unconditioned(fo), &guard(Some(lim))).unwrap(),
+            K_E,
+        );
         if binds {
             assert!(calls.get() > 100, "{lim:?}: {} calls", calls.get());
         } else {
@@ -229,15 +254,13 @@ const APPROACH: Sample = Sample {
     f_r: 30.0,
 };
 
-/// After `command_limited` the strategy's next command continues from its shifted one: the
-/// next request moves from `x_d^req + shift` as the unconditioned twin's moves from `x_d^req`.
-/// Two cuts: half of the command's last step (the model's own motion covers it, so the shift
-/// is the whole cut and the command continues from the applied `x_d`), and 1 mm (more than
-/// one step: the shift is the model's own step undone, at most that step, and the rest is
-/// left to the follower). Tolerance 1.2e-7 m, four f32 steps of the position at 0.3 m
-/// (2^−25 m each): the roundings of `x_r + Δx` in the two requests compared and of the
-/// shifted `Δx`; the input that C3/C4 drop changes `u` by ki·Δf·T-sized amounts, which move
-/// `x_d` by under 1e-10 m through `Γ₁` (≈ 1.2e-7 m/N).
+/// After `command_limited` the strategy's next command continues from the applied one: the
+/// next request moves from the applied `x_d` as the unconditioned twin's moves from its own
+/// request, for a cut of half the command's last step and one of 1 mm. Tolerance 1.2e-7 m,
+/// four f32 steps of the position at 0.3 m (2^−25 m each): the roundings of `x_r + Δx` in the
+/// two requests compared and of the re-based `Δx`; the input that C3/C4 drop changes `u` by
+/// ki·Δf·T-sized amounts (FOAIC: 0.1 · 30 N · 2e-4 s), which move `x_d` by under 1e-10 m
+/// through `Γ₁` (≈ 1.2e-7 m/N).
 fn conditioning_keeps_the_command_continuous<S: Strategy>(name: &str, s: &S) {
     for big in [false, true] {
         let mut st = S::State::default();
@@ -259,12 +282,7 @@ fn conditioning_keeps_the_command_continuous<S: Strategy>(name: &str, s: &S) {
         let cut = applied.cut();
         let mut twin = st.clone();
         let shift = s.command_limited(&mut st, &applied);
-        if big {
-            // Part of the cut: the model's own step of about Δf·T/b = 2e-5 m, not 1 mm.
-            assert!(shift < 0.0 && shift > 0.1 * cut, "{name}: {shift:e}");
-        } else {
-            assert_eq!(shift, cut, "{name}");
-        }
+        assert_eq!(shift, cut, "{name}: the whole cut is taken");
         let next = s.step(&mut st, APPROACH);
         let next_twin = s.step(&mut twin, APPROACH);
         let moved = f64::from(next.x_d) - (f64::from(c.x_d) + f64::from(shift));

@@ -23,20 +23,15 @@
 //! The controller's state is modified so that its output would have been the applied one.
 //! When the follower changed the command (and only then), right after that sample's step:
 //!
-//! - **C1** the cut `x_d − x_d^req` is taken from the impedance model's own motion of that
-//!   sample and from nothing else ([`ImpedanceModel::condition`](crate::impedance::ImpedanceModel::condition)):
-//!   with `δ` the step's increment of `Δx`, `Δx ← Δx + s`, `s = cut` if `|cut| ≤ |δ|` (then
-//!   `x_r + Δx = x_d`: eq. 3 holds for the applied command), `s = −δ` if the cut is larger
-//!   (the step undone: `Δx` held, conditional integration of the model), `s = 0` if the model
-//!   moved the other way. The rest of the cut is the reference's own motion (`x_r` jumps by
-//!   millimetres in a few samples when the estimator adapts at a contact or a stiffness
-//!   change): it is not windup (no integrator holds it, and the follower catches up with it
-//!   once `x_r` stops), and absorbing it into `Δx` would turn a passing lag into a lasting
-//!   offset that the slow impedance must then work off. Measured against absorbing the whole
-//!   cut: FOAIC at 0.25 m/s, 2.5 m/s² ends 2.6e-4 N from `f_r` instead of 4.2e-3 N (MAE
-//!   0.176 instead of 0.194 N), at 0.05 m/s, 2.5 m/s² MAE 0.551 instead of 0.577 N; every
-//!   other figure of `core/tests/guard_limits.rs` and of the preset's `foaic-sim compare`
-//!   within 1 %;
+//! - **C1** `Δx ← Δx + (x_d − x_d^req)`, so that `x_r + Δx = x_d`: eq. 3 holds for the applied
+//!   command ([`ImpedanceModel::condition`](crate::impedance::ImpedanceModel::condition)).
+//!   The whole cut is taken, also the part that the reference's own motion caused (`x_r`
+//!   jumps by millimetres in a few samples when the estimator adapts at a contact). Taking
+//!   only the model's own step of that sample and leaving the reference's motion to the
+//!   follower was tried and measured worse where it matters: on a 50 000 N/m plane at
+//!   0.25 m/s, 2.5 m/s², AIC and VIC then oscillated (71 and 75 N peak to peak) where with
+//!   C1 as stated they settle (3e-3 N); on 5000 N/m it gained little (FOAIC at 0.25 m/s,
+//!   2.5 m/s²: final error 2.6e-4 against 4.2e-3 N, MAE 0.176 against 0.194 N);
 //! - **C2** `Δẋ` is kept. It is the model's velocity *relative to* `x_r`, and the applied
 //!   `ẋ_d` fixes only `ẋ_r + Δẋ`; `ẋ_r` over one sample is no guide (at a contact the
 //!   estimator moves `x_r` by millimetres in a sample, and C1 has already absorbed that
@@ -62,17 +57,17 @@
 //!   of the limit is kept;
 //! - **C4** VIC: conditional integration of `bΦ[n+1] = bΦ[n] + σ Δf[n]`: `Δf[n] ← 0` under the
 //!   same sign rule;
-//! - **C5** the guard takes `x_d^req + s` as the strategy's command: the follower's last
-//!   target and the last good command that a rejected sample holds ([`crate::guard`]; a
-//!   strategy that keeps the trait's default returns `s = 0` and is shaped as before).
+//! - **C5** the guard takes `x_d^req + s` as the strategy's command, `s` the shift the
+//!   strategy returns (the whole cut for the four built-in ones): the follower's last target
+//!   and the last good command that a rejected sample holds ([`crate::guard`]; a strategy
+//!   that keeps the trait's default returns `s = 0` and is shaped as before).
 //!
 //! CIC and AIC have no integrator but the impedance model: C1–C2 are all they need.
 //!
 //! # Why the limit cycle goes
 //!
-//! When the model's own motion covers the cut (`s = cut`, the case of a loop that the
-//! impedance drives into the limits), after C1 and C5 the next request is `x_d^req = x_d + w T`,
-//! `w` the velocity the model commands from the applied state, and the follower's target
+//! After C1 and C5 the next request is `x_d^req = x_d + w T`, `w` the velocity the model
+//! commands from the applied state (plus the reference's motion), and the follower's target
 //! velocity (its rule, step 1–3) is then exactly `w`: it lands when `|w − ẋ_d| ≤ a_max T` and `|w| ≤ v_max`, otherwise it
 //! applies `ẋ_d ← clamp(w, ẋ_d ± a_max T, ±v_max)`. The shaped loop is the unshaped one with
 //! its velocity rate- and magnitude-limited, not a loop with a lagging element inside. For
@@ -81,20 +76,30 @@
 //! gives `ë = −a_max sgn(ė + K e)`, the double integrator under relay feedback of a switching
 //! line of positive slope. Its trajectories reach the line and slide along it to `e = 0`
 //! once `K² |e| ≤ a_max` (the acceleration the line asks for); it has no periodic orbit. A
-//! binding velocity limit only caps `|ė|`. FOAIC's `w` adds the FOPID's P and D (a larger
-//! `K`, a lead) and, through C3, an integral that does not grow while limited. Measured
-//! (`core/tests/guard_limits.rs`): no sustained oscillation for any of the four strategies
-//! at the settings of `ROBUSTNESS.md`.
+//! binding velocity limit only caps `|ė|`. The argument needs the sliding segment to be
+//! reached before the loop's other dynamics (the estimator's `x_r`, the one-sample delay of
+//! the position loop, FOAIC's FOPID with its lead and fractional memory) matter: with `K`
+//! ten times larger on a stiff surface the segment `|e| ≤ a_max/K²` is a hundred times
+//! shorter. Measured (`core/tests/guard_limits.rs`, ideal 1-D loop, `f_r` = 12 N): on the
+//! paper's 5000 N/m plane no sustained oscillation for any of the four strategies at any of
+//! the settings of `ROBUSTNESS.md`; on a 50 000 N/m plane CIC, AIC and VIC settle too, but
+//! FOAIC still oscillates (59 N peak to peak at 0.25 m/s, 50 m/s²; 6 N at 2.5 m/s²), as it
+//! does unconditioned. That is not solved here: limits that tight on so stiff a contact need
+//! a FOAIC tuned slower than the paper's gains.
 //!
 //! # Bumpless, and what it costs
 //!
-//! C1 and C5 make the next request start from the shifted command, so `x_d` stays
-//! continuous with or without limits. A retune keeps the impedance state and folds the FOPID's output
-//! difference into its integral ([`crate::strategy::Foaic::retune`]): after a limited sample
-//! the next `u` is again the last one applied. The guard calls
+//! C1 and C5 make the next request start from the applied command, so `x_d` stays
+//! continuous with or without limits. A retune keeps the impedance state and folds the
+//! FOPID's output difference into its integral ([`crate::strategy::Foaic::retune`]): after a
+//! limited sample the next `u` is again the last one applied. The guard calls
 //! [`Strategy::command_limited`](super::Strategy::command_limited) out of line and only when
-//! the follower's output differs from the request (it lands on a reachable target bit for
-//! bit): a step whose limits do not bind pays one compare. No state is added.
+//! the follower did not land on the request
+//! ([`Follower::step_landed`](crate::safety::motion::Follower::step_landed)): a step whose
+//! limits do not bind tests one flag (measured on the Cortex-M4F: the supervised FOAIC's
+//! worst step 585 → 592 instructions, from the register allocation around the call). No
+//! state is added; with shaping off, or limits that do not bind, every trace is unchanged
+//! bit for bit.
 
 use super::Command;
 

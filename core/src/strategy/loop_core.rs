@@ -157,7 +157,7 @@ impl<R: ReferenceSource> LoopCore<R> {
         applied: &Applied,
     ) -> f32 {
         self.impedance
-            .condition(&mut state.impedance, applied.cut(), applied.requested.u)
+            .condition(&mut state.impedance, applied.cut())
     }
 
     /// The command at rest at t = 0: `x_d = x_r(0)`.
