@@ -237,10 +237,15 @@ pub fn missed() -> MissedConfig {
 ///   torques unsaturated and the peak at 1.006 f_r (`ROBUSTNESS.md`);
 /// - the limits on `x_d` are a guard rail against discontinuous commands, set above what the
 ///   strategies' commands do in the paper's scenarios (FOAIC at first contact: 0.42 m/s,
-///   176 m/s², `tests/loop1d` plane): limits that bind inside the contact loop make the
-///   follower's lag a limit cycle, because the strategy does not know its command was
-///   limited (measured on the ideal 1-D loop: ±6 N around 12 N at 0.25 m/s and 2.5 or 50 m/s²);
-///   1 m/s is the impedance's own velocity bound;
+///   176 m/s², `tests/loop1d` plane; 1000 m/s² binds only for a few samples at the steps of
+///   `stiffness-step` and `position-step`); 1 m/s is the impedance's own velocity bound.
+///   Tighter limits are handled: the guard hands a limited command back to the strategy,
+///   which conditions its state on it ([`crate::strategy::conditioning`]), so that binding
+///   limits slow the loop down instead of making the follower's lag a limit cycle (measured
+///   on the ideal 1-D loop, 5000 N/m plane, FOAIC at 0.25 m/s, 2.5 m/s²: 1.66 N peak to peak
+///   for ever without it, 8.9e-4 N with it, overshoot 111 % → 21 %; `ROBUSTNESS.md`). They
+///   are not the preset: with the paper's FOAIC gains a 50 000 N/m contact still oscillates at
+///   such limits, and the paper's metrics were not measured with them;
 /// - both must be at least the retraction's (0.2 m/s, 2 m/s²).
 pub fn shaping() -> ShapingConfig {
     ShapingConfig {
