@@ -471,7 +471,13 @@ impl<S: Strategy> Guarded<S> {
                 f_r: state.f_r,
             },
         );
-        if !(cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()) {
+        // For a strategy whose command is finite with its `x_d` (FOAIC), one test.
+        let finite = if S::FINITE_WHEN_X_D_IS {
+            cmd.x_d.is_finite()
+        } else {
+            cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()
+        };
+        if !finite {
             state.inner = S::State::default();
             return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
         }

@@ -65,6 +65,11 @@ macro_rules! via_export {
         impl Strategy for $name {
             type State = $state;
 
+            // The command is the wrapped FOAIC's (a failed call, impossible on these objects,
+            // leaves the all-zero default command, finite too).
+            const FINITE_WHEN_X_D_IS: bool =
+                <<$obj as Object>::Value as Strategy>::FINITE_WHEN_X_D_IS;
+
             #[inline(always)]
             fn step(&self, state: &mut $state, sample: Sample) -> Command {
                 let mut out = FoaicCommand::default();

@@ -147,6 +147,10 @@ impl<const S: usize, const ON_MEASUREMENT: bool> Foaic<S, ON_MEASUREMENT> {
 impl<const S: usize, const ON_MEASUREMENT: bool> Strategy for Foaic<S, ON_MEASUREMENT> {
     type State = FoaicState<S>;
 
+    /// The FOPID's output is finite for every input (clamped, or the last output held), and
+    /// `x_d = x_r + Δx` with the impedance model's bounded `Δx`.
+    const FINITE_WHEN_X_D_IS: bool = true;
+
     #[inline]
     fn step(&self, state: &mut FoaicState<S>, sample: Sample) -> Command {
         let fopid = &self.fopid;

@@ -111,6 +111,14 @@ pub trait Strategy {
     /// impedance at rest).
     type State: Default + Clone + core::fmt::Debug;
 
+    /// `true` if every command of [`Strategy::step`] is finite whenever its `x_d` is: its `u`
+    /// is finite for every input and `x_d = x_r + Δx` with a finite `Δx`, so a finite `x_d`
+    /// implies a finite `x_r`. The guard then tests `x_d` alone for its non-finite-command
+    /// fault (the same verdict, fewer instructions). `false` (the default): the guard tests
+    /// `x_d`, `x_r` and `u`. FOAIC: its FOPID's output is always finite (clamped, or the last
+    /// output held) and the impedance model's `Δx` is bounded by its displacement limit.
+    const FINITE_WHEN_X_D_IS: bool = false;
+
     /// Advances one sample period.
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command;
 
