@@ -138,9 +138,10 @@ impl Trig {
     /// The sines and cosines of configuration `q` from those of a nearby configuration `base`
     /// (this `Trig` is `Trig::new(base)`): each joint is rotated by δ = q − base with sin δ and
     /// cos δ from their Taylor series, exact to rounding for |δ| ≤ [`SMALL_ANGLE`]; farther away
-    /// it falls back to [`Trig::new`]. The RK4 stages of one servo sub-step move the joints by
+    /// it falls back to [`Trig::new`]. The integrator's stages of one servo sub-step move the joints by
     /// h·q̇ ≈ 1e-4 rad, so they need no `sincos` of their own (the simulator's hottest call).
     /// Agrees with `Trig::new(q)` within a few ulps (test `rotated_trig_matches_sincos`).
+    #[inline(always)]
     pub fn near(&self, base: Vec2, q: Vec2) -> Self {
         let (d1, d2) = (q[0] - base[0], q[1] - base[1]);
         if !(d1.abs() <= SMALL_ANGLE && d2.abs() <= SMALL_ANGLE) {
@@ -201,16 +202,55 @@ fn small_sin_cos(d: f64) -> (f64, f64) {
 }
 
 /// The two-link arm: its dynamics (eq. 44) and kinematics.
-#[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoLinkArm {
-    /// Mass and geometry.
-    pub params: ArmParams,
+    params: ArmParams,
+    /// The constant parts of M0, C0 and G0, formed once from `params`.
+    dynamics: Dynamics,
+}
+
+/// The parameter products of the dynamics terms, formed once by [`TwoLinkArm::new`] instead
+/// of at every evaluation (the integrator evaluates M0, C0 q̇ and G0 at every stage).
+/// ```text
+/// M11 = a + 2 b cos q2,   M12 = d + b cos q2,   M22 = d,   C0 q̇ = b sin q2 · [−(2 q̇1 q̇2 + q̇2²), q̇1²]
+/// a = m1 lc1² + m2 (l1² + lc2²) + I1 + I2,   b = m2 l1 lc2,   d = m2 lc2² + I2
+/// G0 = [g1 cos q1 + g2 cos(q1+q2), g2 cos(q1+q2)],   g1 = (m1 lc1 + m2 l1) g,   g2 = m2 lc2 g
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Dynamics {
+    a: f64,
+    b: f64,
+    two_b: f64,
+    d: f64,
+    g1: f64,
+    g2: f64,
+}
+
+impl Default for TwoLinkArm {
+    fn default() -> Self {
+        Self::new(ArmParams::default())
+    }
 }
 
 impl TwoLinkArm {
     /// An arm with the given parameters.
     pub const fn new(params: ArmParams) -> Self {
-        Self { params }
+        let p = &params;
+        let b = p.m2 * p.l1 * p.lc2;
+        let dynamics = Dynamics {
+            a: p.m1 * p.lc1 * p.lc1 + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2) + p.i1 + p.i2,
+            b,
+            two_b: 2.0 * b,
+            d: p.m2 * p.lc2 * p.lc2 + p.i2,
+            g1: (p.m1 * p.lc1 + p.m2 * p.l1) * p.g,
+            g2: p.m2 * p.lc2 * p.g,
+        };
+        Self { params, dynamics }
+    }
+
+    /// Mass and geometry.
+    pub const fn params(&self) -> &ArmParams {
+        &self.params
     }
 
     /// Inertia matrix M0(q), kg·m².
@@ -219,16 +259,11 @@ impl TwoLinkArm {
     }
 
     /// [`Self::inertia`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn inertia_t(&self, tr: &Trig) -> Mat2 {
-        let p = &self.params;
-        let c2 = tr.c2;
-        let m22 = p.m2 * p.lc2 * p.lc2 + p.i2;
-        let m12 = p.m2 * (p.lc2 * p.lc2 + p.l1 * p.lc2 * c2) + p.i2;
-        let m11 = p.m1 * p.lc1 * p.lc1
-            + p.m2 * (p.l1 * p.l1 + p.lc2 * p.lc2 + 2.0 * p.l1 * p.lc2 * c2)
-            + p.i1
-            + p.i2;
-        [[m11, m12], [m12, m22]]
+        let k = &self.dynamics;
+        let m12 = k.d + k.b * tr.c2;
+        [[k.a + k.two_b * tr.c2, m12], [m12, k.d]]
     }
 
     /// Coriolis and centrifugal torques C0(q, q̇) q̇, N·m.
@@ -237,9 +272,9 @@ impl TwoLinkArm {
     }
 
     /// [`Self::coriolis`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn coriolis_t(&self, tr: &Trig, qd: Vec2) -> Vec2 {
-        let p = &self.params;
-        let h = p.m2 * p.l1 * p.lc2 * tr.s2;
+        let h = self.dynamics.b * tr.s2;
         [
             -h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]),
             h * qd[0] * qd[0],
@@ -252,11 +287,11 @@ impl TwoLinkArm {
     }
 
     /// [`Self::gravity`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn gravity_t(&self, tr: &Trig) -> Vec2 {
-        let p = &self.params;
-        let (c1, c12) = (tr.c1, tr.c12);
-        let g2 = p.m2 * p.lc2 * p.g * c12;
-        [(p.m1 * p.lc1 + p.m2 * p.l1) * p.g * c1 + g2, g2]
+        let k = &self.dynamics;
+        let g2 = k.g2 * tr.c12;
+        [k.g1 * tr.c1 + g2, g2]
     }
 
     /// Tool-tip position (x, y), m.
@@ -265,6 +300,7 @@ impl TwoLinkArm {
     }
 
     /// [`Self::forward`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn forward_t(&self, tr: &Trig) -> Vec2 {
         let p = &self.params;
         [p.l1 * tr.c1 + p.l2 * tr.c12, p.l1 * tr.s1 + p.l2 * tr.s12]
@@ -276,6 +312,7 @@ impl TwoLinkArm {
     }
 
     /// [`Self::jacobian`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn jacobian_t(&self, tr: &Trig) -> Mat2 {
         let p = &self.params;
         let (s1, c1, s12, c12) = (tr.s1, tr.c1, tr.s12, tr.c12);
@@ -291,6 +328,7 @@ impl TwoLinkArm {
     }
 
     /// [`Self::jacobian_dot_qd`] from precomputed trigonometry.
+    #[inline(always)]
     pub fn jacobian_dot_qd_t(&self, tr: &Trig, qd: Vec2) -> Vec2 {
         let p = &self.params;
         let (s1, c1, s12, c12) = (tr.s1, tr.c1, tr.s12, tr.c12);
@@ -338,14 +376,20 @@ impl TwoLinkArm {
         self.forward_dynamics_t(&Trig::new(q), qd, tau)
     }
 
-    /// [`Self::forward_dynamics`] from precomputed trigonometry.
+    /// [`Self::forward_dynamics`] from precomputed trigonometry. M0 is symmetric and, for
+    /// positive masses, positive definite: `None` when its determinant is not above 1e-12 of the
+    /// product of its diagonal (degenerate parameters) or not a number.
     #[inline(always)]
     pub fn forward_dynamics_t(&self, tr: &Trig, qd: Vec2, tau: Vec2) -> Option<Vec2> {
         let c = self.coriolis_t(tr, qd);
         let g = self.gravity_t(tr);
-        solve2(
-            &self.inertia_t(tr),
-            [tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]],
-        )
+        let [[m11, m12], [_, m22]] = self.inertia_t(tr);
+        let det = m11 * m22 - m12 * m12;
+        if det.is_nan() || det <= 1e-12 * m11 * m22 {
+            return None;
+        }
+        let inv = 1.0 / det;
+        let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
+        Some([(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv])
     }
 }

@@ -1,6 +1,7 @@
 //! The plant seen by the force controller: either the ideal position loop of the paper's
 //! Sections 3–4 (x = x_d, held between samples) or the two-link arm of eq. 44 under its
-//! computed-torque inner loop, integrated with RK4 sub-steps inside each control period.
+//! computed-torque inner loop, integrated with one step of Kutta's third-order method per servo
+//! sub-step inside each control period (`crate::integrator`: why three stages suffice).
 //!
 //! Sampled data: the command x_d computed at t_k is held (zero-order hold) over [t_k, t_k + T).
 //! A non-finite x_d never reaches the servo: the drive keeps the last finite set-point (real
@@ -8,7 +9,8 @@
 
 use crate::arm::{mul2, mul2_t, ArmParams, Trig, TwoLinkArm, Vec2};
 use crate::contact::Environment;
-use crate::integrator::rk4_step;
+use crate::contact::SurfaceSample;
+use crate::integrator::{axpy, kutta3_combine, kutta3_third};
 use crate::servo::{ServoGains, TaskSpaceServo};
 use serde::{Deserialize, Serialize};
 
@@ -149,6 +151,9 @@ impl Plant {
 }
 
 impl TwoLinkPlant {
+    /// One control period: per servo sub-step the servo's torque (held over the sub-step), then
+    /// one step of Kutta's third-order method ([`crate::integrator::kutta3_step`]), whose
+    /// first stage shares the servo's trigonometry and kinematics.
     fn advance(&mut self, t: f64, dt: f64, x_d: f64, env: &Environment) {
         let x_d = if x_d.is_finite() { x_d } else { self.last_x_d };
         // Feed-forward velocity of the staircase set-point by a backward difference over one
@@ -160,37 +165,79 @@ impl TwoLinkPlant {
         self.last_x_d = x_d;
         let n = self.servo.gains.substeps.max(1);
         let h = dt / n as f64;
-        let arm = self.arm;
         self.torque_saturated = false;
-        // The surface at the last stage time: RK4's two midpoint stages share a time, and a
-        // sub-step's last stage is the next one's first.
-        let mut surface = env.at(t);
+        let mut stages = Stages {
+            arm: self.arm,
+            env,
+            surface: env.at(t),
+            tau: [0.0; 2],
+        };
+        // Stage times accumulate, so that a sub-step's last stage time is the next one's first
+        // and the surface is evaluated once for both.
+        let mut ts = t;
         for i in 0..n {
-            let ts = t + i as f64 * h;
             let base = self.trig;
             let q0 = [self.state[0], self.state[1]];
             let qd = [self.state[2], self.state[3]];
             let (tau, clipped) = self.servo.torque_t(&base, qd, x_d, v_d, 0.0);
             self.tau = tau;
             self.torque_saturated |= clipped;
-            let mut f = |tt: f64, s: &[f64; 4]| -> [f64; 4] {
-                let tr = base.near(q0, [s[0], s[1]]);
-                let qd = [s[2], s[3]];
-                let j = arm.jacobian_t(&tr);
-                let p = arm.forward_t(&tr);
-                let pd = mul2(&j, qd);
-                if surface.t != tt {
-                    surface = env.at(tt);
-                }
-                let fe = env.force_at(&surface, p[0], pd[0]);
-                let ext = mul2_t(&j, [-fe, 0.0]);
-                let qdd = arm
-                    .forward_dynamics_t(&tr, qd, [tau[0] + ext[0], tau[1] + ext[1]])
-                    .unwrap_or([f64::NAN, f64::NAN]);
-                [s[2], s[3], qdd[0], qdd[1]]
+            stages.tau = tau;
+            // Kutta's third-order step ([`crate::integrator::kutta3_step`]), written
+            // out: through a closure the stages were not inlined (measured 20 % slower).
+            let y = self.state;
+            let k1 = stages.slope(ts, &y, &base);
+            let y2 = axpy(&y, &k1, 0.5 * h);
+            let k2 = stages.slope(ts + 0.5 * h, &y2, &base.near(q0, [y2[0], y2[1]]));
+            let y3 = kutta3_third(&y, &k1, &k2, h);
+            let k3 = stages.slope(ts + h, &y3, &base.near(q0, [y3[0], y3[1]]));
+            self.state = kutta3_combine(&y, &k1, &k2, &k3, h);
+            // The next sub-step's trigonometry: rotated from this one's (the joints moved by
+            // h·q̇ ≈ 1e-4 rad), except at the period's end, where `sincos` resets any drift.
+            let q = [self.state[0], self.state[1]];
+            self.trig = if i + 1 < n {
+                base.near(q0, q)
+            } else {
+                Trig::new(q)
             };
-            self.state = rk4_step(&mut f, ts, &self.state, h);
-            self.trig = Trig::new([self.state[0], self.state[1]]);
+            ts += h;
         }
+    }
+}
+
+/// The right-hand side of the arm's equations of motion during one control period.
+struct Stages<'a> {
+    arm: TwoLinkArm,
+    env: &'a Environment,
+    /// The surface at the last stage time.
+    surface: SurfaceSample,
+    /// The torque held over the current sub-step, N·m.
+    tau: Vec2,
+}
+
+impl Stages<'_> {
+    /// The state derivative at stage state `s` (time `tt`) with trigonometry `tr`: the joint
+    /// rates and the accelerations under the held torque and the tip's contact force.
+    #[inline(always)]
+    fn slope(&mut self, tt: f64, s: &[f64; 4], tr: &Trig) -> [f64; 4] {
+        let arm = &self.arm;
+        let qd = [s[2], s[3]];
+        let j = arm.jacobian_t(tr);
+        let p = arm.forward_t(tr);
+        if self.surface.t != tt {
+            self.surface = self.env.at(tt);
+        }
+        // The contact's damping is the only use of the tip velocity.
+        let fe = if self.env.damping == 0.0 {
+            self.env.force_at(&self.surface, p[0], 0.0)
+        } else {
+            self.env.force_at(&self.surface, p[0], mul2(&j, qd)[0])
+        };
+        let ext = mul2_t(&j, [-fe, 0.0]);
+        let tau = self.tau;
+        let qdd = arm
+            .forward_dynamics_t(tr, qd, [tau[0] + ext[0], tau[1] + ext[1]])
+            .unwrap_or([f64::NAN, f64::NAN]);
+        [s[2], s[3], qdd[0], qdd[1]]
     }
 }

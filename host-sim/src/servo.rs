@@ -35,7 +35,8 @@ pub struct ServoGains {
     /// can reach). A step of x_r (f_r steps change x_r = x̂_e + f_r/k̂_e in one sample) would
     /// otherwise feed forward an impulse of tens of m/s.
     pub max_feedforward_speed: f64,
-    /// Servo updates (torque recomputed, then held, one RK4 step each) per control period
+    /// Servo updates (torque recomputed, then held, one step of the plant's integrator
+    /// each) per control period
     /// (default 4: 20 kHz, ω_n h = 0.1). Measured against 8: every paper scenario's FOAIC
     /// metrics change by < 0.5 %, except force-step's MAE (2.6 %, torque-saturated transient).
     pub substeps: usize,
@@ -72,6 +73,7 @@ impl TaskSpaceServo {
     }
 
     /// [`Self::torque`] from the precomputed trigonometry of q.
+    #[inline(always)]
     pub fn torque_t(&self, tr: &Trig, qd: Vec2, x_d: f64, v_d: f64, a_d: f64) -> (Vec2, bool) {
         let arm = &self.arm;
         let kp = self.gains.omega_n * self.gains.omega_n;

@@ -1,11 +1,13 @@
 //! Tests of the two-link arm model: energy conservation under RK4 (which fails if C0 is not
 //! consistent with M0), Jacobian and J̇q̇ against finite differences, inverse kinematics, and the
-//! workspace covering the contact axis, and the rotated trigonometry of the integrator stages.
+//! workspace covering the contact axis, the rotated trigonometry of the integrator stages, and
+//! the plant's three-stage integrator against a refined reference.
 
 #![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
 use foaic_sim::arm::{mul2, ArmParams, Trig, TwoLinkArm, SMALL_ANGLE};
-use foaic_sim::integrator::rk4_step;
+use foaic_sim::integrator::{kutta3_step, rk4_step};
+use foaic_sim::servo::{ServoGains, TaskSpaceServo};
 
 fn simulate_free(
     arm: &TwoLinkArm,
@@ -195,4 +197,95 @@ fn rotated_trig_matches_sincos() {
         Trig::new([0.4, 1.9]).near([0.4, 1.9], [0.4, 1.9]),
         Trig::new([0.4, 1.9])
     );
+}
+
+/// The tip's x over `periods` control periods of 0.2 ms: the servo's torque recomputed every
+/// 50 µs sub-step and held, the contact a spring of `k_e` N/m at x = 0.3 m, the set-point
+/// `x_d(t)` stepping 1 mm into the surface at t = 0 and moving with a 0.5 mm, 5 Hz sine, each
+/// sub-step integrated by `m` steps of h/m each of Kutta's third-order method (`kutta3`) or
+/// of RK4.
+fn servo_contact_run(k_e: f64, periods: usize, m: usize, kutta3: bool) -> Vec<f64> {
+    let arm = TwoLinkArm::new(ArmParams::lewis());
+    let servo = TaskSpaceServo {
+        arm,
+        gains: ServoGains::default(),
+        y_hold: -1.0,
+    };
+    let q = arm.inverse([0.299, -1.0], true).unwrap();
+    let mut s = [q[0], q[1], 0.0, 0.0];
+    let (dt, n) = (2e-4, 4);
+    let h = dt / n as f64;
+    let mut xs = vec![arm.forward(q)[0]];
+    let mut last = 0.299;
+    for k in 0..periods {
+        let t = k as f64 * dt;
+        let x_d = 0.301 + 5e-4 * (2.0 * std::f64::consts::PI * 5.0 * t).sin();
+        let v_d = ((x_d - last) / dt).clamp(-0.5, 0.5);
+        last = x_d;
+        for _ in 0..n {
+            let (tau, _) = servo.torque([s[0], s[1]], [s[2], s[3]], x_d, v_d, 0.0);
+            let mut f = |_t: f64, y: &[f64; 4]| {
+                let (q, qd) = ([y[0], y[1]], [y[2], y[3]]);
+                let f_e = k_e * (arm.forward(q)[0] - 0.3).max(0.0);
+                let j = arm.jacobian(q);
+                let qdd = arm
+                    .forward_dynamics(q, qd, [tau[0] - j[0][0] * f_e, tau[1] - j[0][1] * f_e])
+                    .unwrap();
+                [y[2], y[3], qdd[0], qdd[1]]
+            };
+            for _ in 0..m {
+                s = if kutta3 {
+                    kutta3_step(&mut f, 0.0, &s, h / m as f64)
+                } else {
+                    rk4_step(&mut f, 0.0, &s, h / m as f64)
+                };
+            }
+        }
+        xs.push(arm.forward([s[0], s[1]])[0]);
+    }
+    xs
+}
+
+#[test]
+fn three_stages_per_servo_sub_step_are_as_accurate_as_four() {
+    // The plant integrates each 50 µs sub-step (torque held) with one step of Kutta's
+    // third-order method instead of RK4. Reference: 16 RK4 steps per sub-step. Run: 0.2 s of a
+    // 1 mm press into the surface with a moving set-point (the contact transient and the
+    // tracking of the paper's scenarios). Inside a held sub-step only the contact spring
+    // (ω h ≈ 0.01 at 50 000 N/m) and the arm's own motion act, so both truncation errors,
+    // (ω h)⁴ and (ω h)⁵ relative per step, are tiny; what is left is the kink of the
+    // unilateral contact inside the sub-step where the tip reaches the surface (t ≈ 2 ms),
+    // where every explicit method drops to low order.
+    let window = |xs: &[f64], reference: &[f64], from: usize| {
+        xs.iter()
+            .zip(reference)
+            .skip(from)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    };
+    for k_e in [2000.0, 50_000.0] {
+        let reference = servo_contact_run(k_e, 1000, 16, false);
+        let rk4 = servo_contact_run(k_e, 1000, 1, false);
+        let kutta = servo_contact_run(k_e, 1000, 1, true);
+        let (e4, e3) = (window(&rk4, &reference, 0), window(&kutta, &reference, 0));
+        let (s4, s3) = (
+            window(&rk4, &reference, 250),
+            window(&kutta, &reference, 250),
+        );
+        println!(
+            "k_e = {k_e} N/m: max tip-x error vs 16 RK4 steps per sub-step: RK4 {e4:.2e} m, \
+             Kutta-3 {e3:.2e} m; after 0.05 s: RK4 {s4:.2e} m, Kutta-3 {s3:.2e} m"
+        );
+        // At the contact's kink both errors are of one size: measured Kutta / RK4 = 1.09
+        // (2000 N/m) and 1.24 (50 000 N/m); 1.5 separates "the same order" from a method that
+        // loses an order there.
+        assert!(
+            e3 <= 1.5 * e4,
+            "at contact: Kutta-3 {e3:e} m against RK4 {e4:e} m"
+        );
+        // In sustained contact the error is rounding: measured 8e-15 / 7.5e-14 m (RK4 7e-15 /
+        // 6e-15 m). 1e-12 m is 5e-8 N at 50 000 N/m, 200x below the fixtures' printed
+        // resolution (1e-5 N, 1e-9 m).
+        assert!(s3 < 1e-12, "in contact: Kutta-3 off by {s3:e} m");
+    }
 }
