@@ -187,3 +187,25 @@ fn the_force_ramp_limits_a_falling_set_point_too() {
         "reached 80 N on sample {reached}"
     );
 }
+
+#[test]
+fn the_last_force_error_is_of_the_tared_reading() {
+    // Guarded::last_force_error: f_r (after the ramp) − f_e (after the tare and the low-pass),
+    // what a bumpless retune needs. A two-sample tare at 0.5 N, then a reading of 10.5 N: the
+    // strategy saw 10 N, the error is 12 − 10 = 2 N.
+    let cfg = GuardConfig {
+        tare: Some(TareConfig {
+            samples: 2,
+            max_std: 0.5,
+        }),
+        ..paper::guard()
+    };
+    let g = guard(&cfg);
+    let mut st = GuardedState::default();
+    assert_eq!(g.last_force_error(&st), 0.0, "0 before the first accepted sample");
+    g.step(&mut st, sample(0.5));
+    g.step(&mut st, sample(0.5));
+    assert_eq!(st.bias(), 0.5);
+    g.step(&mut st, sample(10.5));
+    assert_eq!(g.last_force_error(&st), 2.0);
+}
