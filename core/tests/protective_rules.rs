@@ -202,7 +202,11 @@ fn the_last_force_error_is_of_the_tared_reading() {
     };
     let g = guard(&cfg);
     let mut st = GuardedState::default();
-    assert_eq!(g.last_force_error(&st), 0.0, "0 before the first accepted sample");
+    assert_eq!(
+        g.last_force_error(&st),
+        0.0,
+        "0 before the first accepted sample"
+    );
     g.step(&mut st, sample(0.5));
     g.step(&mut st, sample(0.5));
     assert_eq!(st.bias(), 0.5);
