@@ -213,3 +213,54 @@ fn the_last_force_error_is_of_the_tared_reading() {
     g.step(&mut st, sample(10.5));
     assert_eq!(g.last_force_error(&st), 2.0);
 }
+
+/// A probe whose initial command depends on the desired force: x_d = 0.2 m + f_r · 0.1 mm/N.
+#[derive(Debug, Clone, Copy)]
+struct Initial;
+
+impl Strategy for Initial {
+    type State = ();
+    fn step(&self, _: &mut (), s: Sample) -> Command {
+        self.initial_command(s.f_r)
+    }
+    fn initial_command(&self, f_r: f32) -> Command {
+        Command {
+            x_d: 0.2 + f_r * 1e-4,
+            ..Command::default()
+        }
+    }
+}
+
+#[test]
+fn a_first_sample_with_an_inadmissible_reference_starts_from_the_lowest_admissible_one() {
+    // The guard's first command is the strategy's initial command for the first f_r if it is
+    // admissible, else for the lowest admissible f_r (force_ref_bounds.0 = 0 N): a rejected
+    // reference must not shape the command.
+    let cfg = paper::guard();
+    let g = Guarded::new(Initial, &cfg).unwrap();
+    for bad in [600.0f32, -5.0, f32::NAN, f32::INFINITY] {
+        let mut st = GuardedState::default();
+        let c = g.step(
+            &mut st,
+            Sample {
+                f_e: 0.0,
+                x: 0.2,
+                f_r: bad,
+            },
+        );
+        assert!(c.status.rejected.is_some(), "f_r = {bad}");
+        assert_eq!(c.x_d, 0.2, "f_r = {bad}: the initial command of 0 N");
+    }
+    // An admissible first reference is the one the initial command is built for.
+    let mut st = GuardedState::default();
+    let c = g.step(
+        &mut st,
+        Sample {
+            f_e: 0.0,
+            x: 0.2,
+            f_r: 500.0,
+        },
+    );
+    assert_eq!(c.status.rejected, None);
+    assert!((c.x_d - 0.25).abs() < 1e-6, "{}", c.x_d);
+}
