@@ -264,3 +264,58 @@ fn a_first_sample_with_an_inadmissible_reference_starts_from_the_lowest_admissib
     assert_eq!(c.status.rejected, None);
     assert!((c.x_d - 0.25).abs() < 1e-6, "{}", c.x_d);
 }
+
+/// A probe whose command moves toward the surface at 0.5 m/s: x_d = 0.2 m + 0.5 m/s · n T.
+#[derive(Debug, Clone, Copy)]
+struct Advancing;
+
+impl Strategy for Advancing {
+    type State = u32;
+    fn step(&self, n: &mut u32, s: Sample) -> Command {
+        *n += 1;
+        Command {
+            x_d: 0.2 + 0.5 * T * *n as f32,
+            status: Status {
+                in_contact: s.f_e > 0.0,
+                ..Status::default()
+            },
+            ..Command::default()
+        }
+    }
+    fn initial_command(&self, _f_r: f32) -> Command {
+        Command {
+            x_d: 0.2,
+            ..Command::default()
+        }
+    }
+}
+
+#[test]
+fn an_unshaped_retraction_starts_from_the_command_velocity_clamped_to_the_retraction_speed() {
+    // safety/mod.rs: protective modes start from the last command's position and velocity,
+    // the velocity clamped to the retraction speed when the commands were not shaped. The
+    // command advances at 0.5 m/s when the overload comes: the first protective sample moves
+    // at 0.2 m/s (clamped) minus one acceleration step, a_max T = 0.4 mm/s, still inward.
+    let cfg = paper::guard();
+    let g = Guarded::new(Advancing, &cfg).unwrap();
+    let mut st = GuardedState::default();
+    let mut f = 11.0;
+    let mut last = g.step(&mut st, sample(f)).x_d;
+    let first = loop {
+        f += 9.0;
+        let c = g.step(&mut st, sample(f));
+        if c.status.safe_state() {
+            break c.x_d;
+        }
+        last = c.x_d;
+    };
+    assert_eq!(st.mode(), Mode::Overload);
+    let v = (f64::from(first) - f64::from(last)) / f64::from(T);
+    let dv = f64::from(cfg.retraction.acceleration * T);
+    let want = f64::from(cfg.retraction.speed) - dv;
+    // An f32 ulp of 0.2 m over T is 7.5e-5 m/s.
+    assert!(
+        (v - want).abs() < 2e-4,
+        "first protective velocity {v} m/s, want {want}"
+    );
+}
