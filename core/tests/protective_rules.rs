@@ -319,3 +319,22 @@ fn an_unshaped_retraction_starts_from_the_command_velocity_clamped_to_the_retrac
         "first protective velocity {v} m/s, want {want}"
     );
 }
+
+#[test]
+fn a_jump_is_confirmed_only_by_a_reading_within_max_force_step_of_it() {
+    // guard.rs, jump confirmation: a reading that jumps by more than max_force_step (10 N) is
+    // held back; the next one confirms the new level only if it lies within max_force_step of
+    // the held reading, else it is held back in turn.
+    use foaic::Rejection;
+    let g = guard(&paper::guard());
+    let mut st = GuardedState::default();
+    assert_eq!(g.step(&mut st, sample(11.0)).status.rejected, None);
+    let jump = Some(Rejection::ForceJump);
+    assert_eq!(g.step(&mut st, sample(100.0)).status.rejected, jump);
+    // 40 N from the held 100 N (and 49 N from the last accepted 11 N): not a confirmation.
+    assert_eq!(g.step(&mut st, sample(60.0)).status.rejected, jump);
+    // 2 N from the held 60 N: the new level is real.
+    let c = g.step(&mut st, sample(62.0));
+    assert_eq!(c.status.rejected, None);
+    assert_eq!(g.last_force_error(&st), 12.0 - 62.0);
+}
