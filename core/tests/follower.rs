@@ -219,3 +219,27 @@ fn tracking_an_unshaped_command_takes_its_position_and_velocity() {
         "tracking leaves the target to whoever steps next"
     );
 }
+
+#[test]
+fn a_landing_never_exceeds_the_speed_limit() {
+    // Rule 2 lands only on a velocity in the reachable range, which is inside ±v_max: a target
+    // one sample ahead at just over v_max · T (v_max + a_max T / 4) is not landed on from
+    // v_max − a_max T / 2, in either direction; the follower stays at or below the limit.
+    let f = follower(0.2, 2.0);
+    let (v_max, dv) = (f.max_velocity(), f.max_velocity_step());
+    for dir in [1.0f32, -1.0] {
+        let land = dir * (v_max + dv / 4.0);
+        let mut st = FollowerState {
+            x: 0.3,
+            v: dir * (v_max - dv / 2.0),
+            // The target moved at the landing velocity too (v_r within a_max T of it).
+            target: 0.3,
+        };
+        f.step(&mut st, 0.3 + land * T);
+        assert!(
+            st.v.abs() <= v_max * (1.0 + 1e-6),
+            "dir {dir}: landed at {} m/s above the {v_max} m/s limit",
+            st.v
+        );
+    }
+}
