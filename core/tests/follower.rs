@@ -243,3 +243,45 @@ fn a_landing_never_exceeds_the_speed_limit() {
         );
     }
 }
+
+#[test]
+fn once_on_a_target_moving_within_the_limits_the_follower_stays_on_it() {
+    // Rule 2 lands only where the next sample can match the target's velocity: after any
+    // landing on a target that keeps its velocity (≤ v_max), the next sample lands again.
+    // The target moves by 2^-16 m per sample (0.076 m/s), exact in f32 between 0.25 and 0.5 m,
+    // so its velocity is constant to the bit; met from either side, moving toward or away.
+    let f = follower(0.2, 2.0);
+    let step = 1.0 / 65_536.0f32;
+    for dir in [1.0f32, -1.0] {
+        let v_t = dir * step / T;
+        for (offset, v0) in [
+            (1.0f32, -1.0f32),
+            (-1.0, 1.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+            (0.5, 0.0),
+        ] {
+            let mut st = FollowerState {
+                x: 0.3 + dir * step + offset * step,
+                v: v0 * v_t,
+                target: 0.3,
+            };
+            let mut landed = false;
+            for k in 1..3_000 {
+                let target = 0.3 + dir * step * k as f32;
+                let x = f.step(&mut st, target);
+                if landed {
+                    assert_eq!(
+                        x, target,
+                        "dir {dir}, offset {offset}, v0 {v0}: left the target at sample {k}"
+                    );
+                }
+                landed = x == target;
+            }
+            assert!(
+                landed,
+                "dir {dir}, offset {offset}, v0 {v0}: never on the target"
+            );
+        }
+    }
+}

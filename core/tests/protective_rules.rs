@@ -338,3 +338,37 @@ fn a_jump_is_confirmed_only_by_a_reading_within_max_force_step_of_it() {
     assert_eq!(c.status.rejected, None);
     assert_eq!(g.last_force_error(&st), 12.0 - 62.0);
 }
+
+#[test]
+fn an_inward_retraction_start_brakes_through_zero_and_runs_to_the_maximum_distance() {
+    // The unshaped command advances at 0.5 m/s when a force that never falls below the release
+    // threshold arrives: the retraction first brakes the inward 0.2 m/s (its velocity passes
+    // through 0), then retracts to max_distance behind the point where it started, and only
+    // there faults (RetractionExhausted): a retraction ends at its goal, at rest, not where
+    // its velocity crosses zero.
+    let cfg = paper::guard();
+    let g = Guarded::new(Advancing, &cfg).unwrap();
+    let mut st = GuardedState::default();
+    let mut f = 11.0;
+    g.step(&mut st, sample(f));
+    let mut xs = Vec::new();
+    while !st.in_safe_state() {
+        f += 9.0;
+        xs.push(g.step(&mut st, sample(f)).x_d);
+    }
+    let start = xs[xs.len() - 2];
+    let mut samples = 0;
+    while st.mode() != Mode::Faulted {
+        xs.push(g.step(&mut st, sample(200.0)).x_d);
+        samples += 1;
+        assert!(samples < 100_000, "never exhausted");
+    }
+    let end = *xs.last().unwrap();
+    // The goal is max_distance behind the follower's position when the overload started.
+    assert!(
+        (f64::from(start) - f64::from(end) - f64::from(cfg.retraction.max_distance)).abs() < 1e-4,
+        "retracted {} m",
+        start - end
+    );
+    assert_eq!(st.fault(), Some(foaic::safety::Fault::RetractionExhausted));
+}
