@@ -87,6 +87,13 @@ fn the_release_comes_to_rest_the_clearance_beyond_its_stopping_point() {
         (held - want).abs() < 2e-5,
         "held at {held}, expected the stopping point {stop} minus the clearance: {want}"
     );
+    // The mode changes once the follower is at rest on its goal: the first released-holding
+    // command is the previous one again (the sample that landed on the goal still moved).
+    assert_eq!(
+        xs[xs.len() - 1],
+        xs[xs.len() - 2],
+        "released before coming to rest"
+    );
     // Far from the maximum distance's goal (0.3 − 50 mm): the clearance rule decided.
     assert!(held > 0.3 - f64::from(r.max_distance) + 0.04, "{held}");
 }
@@ -371,4 +378,10 @@ fn an_inward_retraction_start_brakes_through_zero_and_runs_to_the_maximum_distan
         start - end
     );
     assert_eq!(st.fault(), Some(foaic::safety::Fault::RetractionExhausted));
+    // At rest on the goal when it faults: the faulted command repeats the one before.
+    assert_eq!(
+        xs[xs.len() - 1],
+        xs[xs.len() - 2],
+        "faulted before coming to rest"
+    );
 }
