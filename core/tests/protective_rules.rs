@@ -87,6 +87,13 @@ fn the_release_comes_to_rest_the_clearance_beyond_its_stopping_point() {
         (held - want).abs() < 2e-5,
         "held at {held}, expected the stopping point {stop} minus the clearance: {want}"
     );
+    // The mode changes once the follower is at rest on its goal: the first released-holding
+    // command is the previous one again (the sample that landed on the goal still moved).
+    assert_eq!(
+        xs[xs.len() - 1],
+        xs[xs.len() - 2],
+        "released before coming to rest"
+    );
     // Far from the maximum distance's goal (0.3 − 50 mm): the clearance rule decided.
     assert!(held > 0.3 - f64::from(r.max_distance) + 0.04, "{held}");
 }
@@ -185,5 +192,196 @@ fn the_force_ramp_limits_a_falling_set_point_too() {
     assert!(
         (999..=1001).contains(&reached),
         "reached 80 N on sample {reached}"
+    );
+}
+
+#[test]
+fn the_last_force_error_is_of_the_tared_reading() {
+    // Guarded::last_force_error: f_r (after the ramp) − f_e (after the tare and the low-pass),
+    // what a bumpless retune needs. A two-sample tare at 0.5 N, then a reading of 10.5 N: the
+    // strategy saw 10 N, the error is 12 − 10 = 2 N.
+    let cfg = GuardConfig {
+        tare: Some(TareConfig {
+            samples: 2,
+            max_std: 0.5,
+        }),
+        ..paper::guard()
+    };
+    let g = guard(&cfg);
+    let mut st = GuardedState::default();
+    assert_eq!(
+        g.last_force_error(&st),
+        0.0,
+        "0 before the first accepted sample"
+    );
+    g.step(&mut st, sample(0.5));
+    g.step(&mut st, sample(0.5));
+    assert_eq!(st.bias(), 0.5);
+    g.step(&mut st, sample(10.5));
+    assert_eq!(g.last_force_error(&st), 2.0);
+}
+
+/// A probe whose initial command depends on the desired force: x_d = 0.2 m + f_r · 0.1 mm/N.
+#[derive(Debug, Clone, Copy)]
+struct Initial;
+
+impl Strategy for Initial {
+    type State = ();
+    fn step(&self, _: &mut (), s: Sample) -> Command {
+        self.initial_command(s.f_r)
+    }
+    fn initial_command(&self, f_r: f32) -> Command {
+        Command {
+            x_d: 0.2 + f_r * 1e-4,
+            ..Command::default()
+        }
+    }
+}
+
+#[test]
+fn a_first_sample_with_an_inadmissible_reference_starts_from_the_lowest_admissible_one() {
+    // The guard's first command is the strategy's initial command for the first f_r if it is
+    // admissible, else for the lowest admissible f_r (force_ref_bounds.0 = 0 N): a rejected
+    // reference must not shape the command.
+    let cfg = paper::guard();
+    let g = Guarded::new(Initial, &cfg).unwrap();
+    for bad in [600.0f32, -5.0, f32::NAN, f32::INFINITY] {
+        let mut st = GuardedState::default();
+        let c = g.step(
+            &mut st,
+            Sample {
+                f_e: 0.0,
+                x: 0.2,
+                f_r: bad,
+            },
+        );
+        assert!(c.status.rejected.is_some(), "f_r = {bad}");
+        assert_eq!(c.x_d, 0.2, "f_r = {bad}: the initial command of 0 N");
+    }
+    // An admissible first reference is the one the initial command is built for.
+    let mut st = GuardedState::default();
+    let c = g.step(
+        &mut st,
+        Sample {
+            f_e: 0.0,
+            x: 0.2,
+            f_r: 500.0,
+        },
+    );
+    assert_eq!(c.status.rejected, None);
+    assert!((c.x_d - 0.25).abs() < 1e-6, "{}", c.x_d);
+}
+
+/// A probe whose command moves toward the surface at 0.5 m/s: x_d = 0.2 m + 0.5 m/s · n T.
+#[derive(Debug, Clone, Copy)]
+struct Advancing;
+
+impl Strategy for Advancing {
+    type State = u32;
+    fn step(&self, n: &mut u32, s: Sample) -> Command {
+        *n += 1;
+        Command {
+            x_d: 0.2 + 0.5 * T * *n as f32,
+            status: Status {
+                in_contact: s.f_e > 0.0,
+                ..Status::default()
+            },
+            ..Command::default()
+        }
+    }
+    fn initial_command(&self, _f_r: f32) -> Command {
+        Command {
+            x_d: 0.2,
+            ..Command::default()
+        }
+    }
+}
+
+#[test]
+fn an_unshaped_retraction_starts_from_the_command_velocity_clamped_to_the_retraction_speed() {
+    // safety/mod.rs: protective modes start from the last command's position and velocity,
+    // the velocity clamped to the retraction speed when the commands were not shaped. The
+    // command advances at 0.5 m/s when the overload comes: the first protective sample moves
+    // at 0.2 m/s (clamped) minus one acceleration step, a_max T = 0.4 mm/s, still inward.
+    let cfg = paper::guard();
+    let g = Guarded::new(Advancing, &cfg).unwrap();
+    let mut st = GuardedState::default();
+    let mut f = 11.0;
+    let mut last = g.step(&mut st, sample(f)).x_d;
+    let first = loop {
+        f += 9.0;
+        let c = g.step(&mut st, sample(f));
+        if c.status.safe_state() {
+            break c.x_d;
+        }
+        last = c.x_d;
+    };
+    assert_eq!(st.mode(), Mode::Overload);
+    let v = (f64::from(first) - f64::from(last)) / f64::from(T);
+    let dv = f64::from(cfg.retraction.acceleration * T);
+    let want = f64::from(cfg.retraction.speed) - dv;
+    // An f32 ulp of 0.2 m over T is 7.5e-5 m/s.
+    assert!(
+        (v - want).abs() < 2e-4,
+        "first protective velocity {v} m/s, want {want}"
+    );
+}
+
+#[test]
+fn a_jump_is_confirmed_only_by_a_reading_within_max_force_step_of_it() {
+    // guard.rs, jump confirmation: a reading that jumps by more than max_force_step (10 N) is
+    // held back; the next one confirms the new level only if it lies within max_force_step of
+    // the held reading, else it is held back in turn.
+    use foaic::Rejection;
+    let g = guard(&paper::guard());
+    let mut st = GuardedState::default();
+    assert_eq!(g.step(&mut st, sample(11.0)).status.rejected, None);
+    let jump = Some(Rejection::ForceJump);
+    assert_eq!(g.step(&mut st, sample(100.0)).status.rejected, jump);
+    // 40 N from the held 100 N (and 49 N from the last accepted 11 N): not a confirmation.
+    assert_eq!(g.step(&mut st, sample(60.0)).status.rejected, jump);
+    // 2 N from the held 60 N: the new level is real.
+    let c = g.step(&mut st, sample(62.0));
+    assert_eq!(c.status.rejected, None);
+    assert_eq!(g.last_force_error(&st), 12.0 - 62.0);
+}
+
+#[test]
+fn an_inward_retraction_start_brakes_through_zero_and_runs_to_the_maximum_distance() {
+    // The unshaped command advances at 0.5 m/s when a force that never falls below the release
+    // threshold arrives: the retraction first brakes the inward 0.2 m/s (its velocity passes
+    // through 0), then retracts to max_distance behind the point where it started, and only
+    // there faults (RetractionExhausted): a retraction ends at its goal, at rest, not where
+    // its velocity crosses zero.
+    let cfg = paper::guard();
+    let g = Guarded::new(Advancing, &cfg).unwrap();
+    let mut st = GuardedState::default();
+    let mut f = 11.0;
+    g.step(&mut st, sample(f));
+    let mut xs = Vec::new();
+    while !st.in_safe_state() {
+        f += 9.0;
+        xs.push(g.step(&mut st, sample(f)).x_d);
+    }
+    let start = xs[xs.len() - 2];
+    let mut samples = 0;
+    while st.mode() != Mode::Faulted {
+        xs.push(g.step(&mut st, sample(200.0)).x_d);
+        samples += 1;
+        assert!(samples < 100_000, "never exhausted");
+    }
+    let end = *xs.last().unwrap();
+    // The goal is max_distance behind the follower's position when the overload started.
+    assert!(
+        (f64::from(start) - f64::from(end) - f64::from(cfg.retraction.max_distance)).abs() < 1e-4,
+        "retracted {} m",
+        start - end
+    );
+    assert_eq!(st.fault(), Some(foaic::safety::Fault::RetractionExhausted));
+    // At rest on the goal when it faults: the faulted command repeats the one before.
+    assert_eq!(
+        xs[xs.len() - 1],
+        xs[xs.len() - 2],
+        "faulted before coming to rest"
     );
 }
