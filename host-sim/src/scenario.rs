@@ -8,6 +8,8 @@ use crate::reference::{ForceReference, ForceShape};
 use crate::sensor::{Fault, SensorConfig};
 use crate::servo::ServoGains;
 use crate::surface::{Schedule, Step, SurfaceShape};
+use foaic::paper;
+use foaic::safety::{Shaping, ShapingConfig};
 use serde::{Deserialize, Serialize};
 use std::path::Path;
 
@@ -122,6 +124,18 @@ pub struct ControllerSection {
     /// limits, f_r ramp); default false, the paper's configuration.
     #[serde(default, skip_serializing_if = "is_false")]
     pub shaping: bool,
+    /// The shaping's largest |ẋ_d|, m/s (> 0, at least the retraction's speed); absent: the
+    /// preset's. Only with `shaping = true`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaping_max_velocity: Option<f64>,
+    /// The shaping's largest |ẍ_d|, m/s² (> 0, at least the retraction's acceleration);
+    /// absent: the preset's. Only with `shaping = true`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaping_max_acceleration: Option<f64>,
+    /// The shaping's largest |ḟ_r|, N/s (> 0); absent: the preset's. Only with
+    /// `shaping = true`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaping_force_rate: Option<f64>,
     /// The guard's tare in free space before the first contact (`foaic::paper::tare`);
     /// default false.
     #[serde(default, skip_serializing_if = "is_false")]
@@ -131,6 +145,38 @@ pub struct ControllerSection {
     pub force_low_pass: Option<f64>,
     /// FOAIC's FOPID gains (`[controller.fopid]`).
     pub fopid: Gains,
+}
+
+impl ControllerSection {
+    /// The guard's set-point shaping: `None` when `shaping` is false, else
+    /// `foaic::paper::shaping()` with the `shaping_*` limits that are set (validated by
+    /// [`Scenario::from_toml`] through `foaic::safety::Shaping::new`).
+    pub fn shaping_config(&self) -> Option<ShapingConfig> {
+        let preset = paper::shaping();
+        self.shaping.then(|| ShapingConfig {
+            max_velocity: self
+                .shaping_max_velocity
+                .map_or(preset.max_velocity, |v| v as f32),
+            max_acceleration: self
+                .shaping_max_acceleration
+                .map_or(preset.max_acceleration, |v| v as f32),
+            force_rate: self
+                .shaping_force_rate
+                .map_or(preset.force_rate, |v| v as f32),
+        })
+    }
+
+    /// The `shaping_*` keys with their values, as `controller.<key>`.
+    fn shaping_limits(&self) -> [(&'static str, Option<f64>); 3] {
+        [
+            ("controller.shaping_max_velocity", self.shaping_max_velocity),
+            (
+                "controller.shaping_max_acceleration",
+                self.shaping_max_acceleration,
+            ),
+            ("controller.shaping_force_rate", self.shaping_force_rate),
+        ]
+    }
 }
 
 /// A derivative roll-off setting: a corner frequency (rad/s) or the word `"none"`.
@@ -473,6 +519,56 @@ impl Scenario {
                 ))
             }
             _ => {}
+        }
+        if let Some(shaping) = c.shaping_config() {
+            // The core's constructor is the check; its field `shaping.<f>` is the key
+            // `controller.shaping_<f>`.
+            Shaping::new(&shaping, file.sample_period as f32).map_err(|e| {
+                let key = format!("controller.{}", e.field().replace('.', "_"));
+                let value = c
+                    .shaping_limits()
+                    .into_iter()
+                    .find(|(k, _)| *k == key)
+                    .and_then(|(_, v)| v);
+                let got =
+                    value.map_or_else(|| "the preset's value".to_owned(), |v| format!("{v:?}"));
+                invalid(
+                    &key,
+                    format!("rejected by the core ({e}; its limits are f32), got {got}"),
+                )
+            })?;
+            // The guard runs its protective retraction through the same follower, so the
+            // core requires the retraction's limits inside the shaping ones.
+            let r = paper::guard().retraction;
+            for (key, v, min, unit) in [
+                (
+                    "controller.shaping_max_velocity",
+                    shaping.max_velocity,
+                    r.speed,
+                    "m/s",
+                ),
+                (
+                    "controller.shaping_max_acceleration",
+                    shaping.max_acceleration,
+                    r.acceleration,
+                    "m/s²",
+                ),
+            ] {
+                if v < min {
+                    return Err(invalid(
+                        key,
+                        format!(
+                            "must be at least the protective retraction's {min} {unit} \
+                             (`foaic::paper::retraction`, which runs through the same limits), got {v}"
+                        ),
+                    ));
+                }
+            }
+        } else if let Some((key, _)) = c.shaping_limits().into_iter().find(|(_, v)| v.is_some()) {
+            return Err(invalid(
+                key,
+                "has no effect unless `controller.shaping = true`".into(),
+            ));
         }
         if let Some(sig) = c.vic_sigma {
             finite("controller.vic_sigma", sig)?;

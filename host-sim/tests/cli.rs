@@ -449,3 +449,111 @@ fn operator_order_and_bode_figure_errors_name_the_flag_and_the_problem() {
     let o = sim(["bode", "--order", "0.5", "--plot", "x.jpg"]);
     assert_clean_failure(&o, &["x.jpg", ".png or .svg"]);
 }
+
+/// The shaping limits are `controller.shaping_*` keys: with `controller.shaping = true` they
+/// replace the preset's limits (0.25 m/s, 2.5 m/s² bind on the plane: a later first contact and
+/// a larger peak than with the preset, which does not bind there), and a bad value is an error
+/// naming the origin, the key and what the core's `Shaping::new` (or the guard's retraction
+/// rule) says is wrong, from `--set` and from a file.
+#[test]
+fn shaping_limits_are_keys_checked_by_the_core() {
+    let run = |sets: &[&str]| {
+        let mut args = vec![
+            "run",
+            "--scenario",
+            "plane-constant",
+            "--strategy",
+            "foaic",
+            "--plant",
+            "ideal",
+            "--set",
+            "duration=1",
+        ];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        sim(args)
+    };
+    let first_contact = |o: &Output| -> f64 {
+        assert!(o.status.success(), "{}", stderr(o));
+        let out = String::from_utf8_lossy(&o.stdout).into_owned();
+        let line = out
+            .lines()
+            .find(|l| l.contains("time to first contact"))
+            .expect("the run prints the time to first contact");
+        line.split_whitespace().nth(4).unwrap().parse().unwrap()
+    };
+    let preset = first_contact(&run(&["controller.shaping=true"]));
+    let limited = first_contact(&run(&[
+        "controller.shaping=true",
+        "controller.shaping_max_velocity=0.25",
+        "controller.shaping_max_acceleration=2.5",
+        "controller.shaping_force_rate=50",
+    ]));
+    assert!(limited > preset, "{limited} vs {preset}");
+    for (sets, must) in [
+        (
+            &[
+                "controller.shaping=true",
+                "controller.shaping_max_velocity=0",
+            ][..],
+            &[
+                "--set controller.shaping_max_velocity=0",
+                "key `controller.shaping_max_velocity`",
+                "must be > 0",
+                "got 0.0",
+            ][..],
+        ),
+        (
+            &[
+                "controller.shaping=true",
+                "controller.shaping_force_rate=nan",
+            ],
+            &["key `controller.shaping_force_rate`", "is not finite"],
+        ),
+        (
+            &[
+                "controller.shaping=true",
+                "controller.shaping_max_velocity=1e300",
+            ],
+            &["key `controller.shaping_max_velocity`", "f32", "got 1e300"],
+        ),
+        (
+            &[
+                "controller.shaping=true",
+                "controller.shaping_max_acceleration=1",
+            ],
+            &[
+                "key `controller.shaping_max_acceleration`",
+                "retraction's 2 m/s²",
+                "got 1",
+            ],
+        ),
+        (
+            &["controller.shaping_max_velocity=0.5"],
+            &[
+                "key `controller.shaping_max_velocity`",
+                "no effect unless `controller.shaping = true`",
+            ],
+        ),
+    ] {
+        assert_clean_failure(&run(sets), must);
+    }
+    let dir = tempfile::tempdir().unwrap();
+    let file = edited(dir.path(), "slow.toml", |t| {
+        t.replace(
+            "[controller]\n",
+            "[controller]\nshaping = true\nshaping_max_velocity = 0.1\n",
+        )
+    });
+    let o = sim(["run", "--scenario", &file, "--strategy", "foaic"]);
+    assert_clean_failure(
+        &o,
+        &[
+            &format!("scenario file `{file}`"),
+            "key `controller.shaping_max_velocity`",
+            "retraction's 0.2 m/s",
+            "got 0.1",
+        ],
+    );
+}

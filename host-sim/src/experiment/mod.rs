@@ -1,7 +1,8 @@
 //! The typed experiment layer: which built-in scenario ([`builtin`]), what drives the plant
 //! ([`controller`]: the [`Controller`] trait and the in-process adapter), how a scenario and a
 //! strategy choice become a controller ([`strategy`], the one builder), the one closed loop
-//! ([`run()`]) and its barest ideal-plant form for tests ([`ideal`]), its record ([`trace`]), the FOPID gain set ([`gains`]) and the stiffness range
+//! ([`run()`]) and its barest ideal-plant form for tests ([`ideal`]), its record ([`trace`]), a strategy without its anti-windup for comparison
+//! ([`unconditioned`]), the FOPID gain set ([`gains`]) and the stiffness range
 //! the stability checks and the tuner share ([`stiffness`]).
 
 pub mod builtin;
@@ -12,6 +13,7 @@ pub mod run;
 pub mod stiffness;
 pub mod strategy;
 pub mod trace;
+pub mod unconditioned;
 
 pub use builtin::{BuiltinScenario, PaperFigure, PaperTable};
 pub use controller::{Controller, ControllerError, InProcess};
@@ -24,3 +26,4 @@ pub use strategy::{
     FoaicSections, RunOn, StrategyKind, UseController, FOAIC_SECTIONS,
 };
 pub use trace::{Row, Trace};
+pub use unconditioned::Unconditioned;

@@ -17,6 +17,7 @@
 use super::controller::{Controller, InProcess};
 use super::run::{run, RunError};
 use super::trace::Trace;
+use super::unconditioned::Unconditioned;
 use crate::plant::PlantKind;
 use crate::scenario::{DerivativeInputChoice, IntegralChoice, Rolloff, Scenario};
 use anyhow::{anyhow, Result};
@@ -147,7 +148,7 @@ pub fn configs(scenario: &Scenario) -> Configs {
         },
         guard: GuardConfig {
             sample_period: t,
-            shaping: c.shaping.then(paper::shaping),
+            shaping: c.shaping_config(),
             tare: c.tare.then(paper::tare),
             force_low_pass: c.force_low_pass.map(|w| w as f32),
             ..paper::guard()
@@ -184,11 +185,15 @@ pub struct Choice {
     pub sections: FoaicSections,
     /// Behind the core's input guard.
     pub guarded: bool,
+    /// Conditioned on the commands the guard's shaping limited (the anti-windup of
+    /// `foaic::strategy::conditioning`); false only to measure it ([`Unconditioned`]). No
+    /// effect unguarded or without shaping.
+    pub conditioned: bool,
 }
 
 impl Choice {
     /// `kind` as `scenario` asks for it: its `controller.derivative_input` (default: the
-    /// error, the paper's) and `controller.guard`, N = 5.
+    /// error, the paper's) and `controller.guard`, N = 5, conditioned.
     pub fn of(scenario: &Scenario, kind: StrategyKind) -> Self {
         let c = &scenario.file.controller;
         Self {
@@ -196,6 +201,7 @@ impl Choice {
             derivative_input: c.derivative_input.unwrap_or(DerivativeInputChoice::Error),
             sections: FoaicSections::Five,
             guarded: c.guard,
+            conditioned: true,
         }
     }
 }
@@ -241,10 +247,12 @@ impl UseController for RunOn<'_> {
     }
 }
 
-/// `strategy` in process, behind the guard `guard` if given, handed to `user`.
+/// `strategy` in process, behind the guard `guard` if given (without its anti-windup unless
+/// `conditioned`), handed to `user`.
 fn in_process<S, U>(
     strategy: S,
     guard: Option<&GuardConfig>,
+    conditioned: bool,
     user: U,
 ) -> Result<U::Output, ConfigError>
 where
@@ -253,7 +261,8 @@ where
     U: UseController,
 {
     Ok(match guard {
-        Some(g) => user.apply(InProcess::new(Guarded::new(strategy, g)?)),
+        Some(g) if conditioned => user.apply(InProcess::new(Guarded::new(strategy, g)?)),
+        Some(g) => user.apply(InProcess::new(Guarded::new(Unconditioned(strategy), g)?)),
         None => user.apply(InProcess::new(strategy)),
     })
 }
@@ -273,23 +282,26 @@ pub fn build_with<U: UseController>(
     user: U,
 ) -> Result<U::Output> {
     let guard = choice.guarded.then_some(&cfg.guard);
+    let on = choice.conditioned;
     let built = match choice.kind {
-        StrategyKind::Cic => Cic::new(&cfg.cic).and_then(|s| in_process(s, guard, user)),
-        StrategyKind::Aic => Aic::new(&cfg.aic).and_then(|s| in_process(s, guard, user)),
-        StrategyKind::Vic => Vic::new(&cfg.vic).and_then(|s| in_process(s, guard, user)),
+        StrategyKind::Cic => Cic::new(&cfg.cic).and_then(|s| in_process(s, guard, on, user)),
+        StrategyKind::Aic => Aic::new(&cfg.aic).and_then(|s| in_process(s, guard, on, user)),
+        StrategyKind::Vic => Vic::new(&cfg.vic).and_then(|s| in_process(s, guard, on, user)),
         StrategyKind::Foaic => match (choice.derivative_input, choice.sections) {
             (DerivativeInputChoice::Error, FoaicSections::Five) => {
-                Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic).and_then(|s| in_process(s, guard, user))
+                Foaic::<FOAIC_SECTIONS>::new(&cfg.foaic)
+                    .and_then(|s| in_process(s, guard, on, user))
             }
             (DerivativeInputChoice::Error, FoaicSections::Nine) => {
-                Foaic::<9>::new(&cfg.foaic).and_then(|s| in_process(s, guard, user))
+                Foaic::<9>::new(&cfg.foaic).and_then(|s| in_process(s, guard, on, user))
             }
             (DerivativeInputChoice::Measurement, FoaicSections::Five) => {
                 FoaicOnMeasurement::<FOAIC_SECTIONS>::new(&cfg.foaic)
-                    .and_then(|s| in_process(s, guard, user))
+                    .and_then(|s| in_process(s, guard, on, user))
             }
             (DerivativeInputChoice::Measurement, FoaicSections::Nine) => {
-                FoaicOnMeasurement::<9>::new(&cfg.foaic).and_then(|s| in_process(s, guard, user))
+                FoaicOnMeasurement::<9>::new(&cfg.foaic)
+                    .and_then(|s| in_process(s, guard, on, user))
             }
         },
     };
