@@ -3,8 +3,10 @@
 //! velocity and acceleration limits, on the paper's 1-D loop with ideal position control (the
 //! tool is where the previous command put it) against the plane of Section 5.2.2
 //! (`x_e = 0.3` m, `k_e = 5000` N/m, `f_r = 12` N), each with and without its conditioning.
-//! The table of `ROBUSTNESS.md` ("Set-point shaping") is printed by
-//! `cargo test -p foaic --release --test guard_limits -- --nocapture`.
+//! The table of `ROBUSTNESS.md` ("Binding `x_d` limits, measured") is generated from the same
+//! loop and settings by `cargo run --release -p foaic-sim -- robustness`
+//! (`host-sim/src/robustness/limits.rs`); `table_of_binding_limits` prints it here too, with
+//! the 50 000 N/m plane (`cargo test -p foaic --release --test guard_limits -- --nocapture`).
 
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
 

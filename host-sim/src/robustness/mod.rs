@@ -11,8 +11,10 @@
 //! error naming it (a table must not silently stop being regenerated). CI runs [`COMMAND`] and
 //! `git diff --exit-code -- ROBUSTNESS.md`, as for `REPRODUCTION.md`. The figures are those of
 //! [`measure`], whose requirement checks (`meets`) the tests in `tests/tests/supervision.rs`
-//! and `tests/tests/faults.rs` assert.
+//! and `tests/tests/faults.rs` assert, and of [`limits`] (binding set-point limits and their
+//! anti-windup), whose ideal 1-D loop `core/tests/guard_limits.rs` asserts.
 
+pub mod limits;
 pub mod measure;
 pub mod tables;
 
@@ -114,6 +116,15 @@ pub fn blocks() -> Result<(Vec<Block>, usize)> {
     let off = compare::run_all(&off_scenarios, &PLANTS, &ProgressBar::hidden())?;
     let on = compare::run_all(&on_scenarios, &PLANTS, &ProgressBar::hidden())?;
     let (sentence, shaping) = tables::shaping(&off_scenarios, &off, &on);
+    let ideal = limits::ideal_rows()?;
+    let limited_scenarios = load(&limits::compare_overrides())?;
+    let (with, without) = rayon::join(
+        || limits::compare(&limited_scenarios, &PLANTS, true),
+        || limits::compare(&limited_scenarios, &PLANTS, false),
+    );
+    let (with, without) = (with?, without?);
+    let (limited, limited_sentence, limited_rows) =
+        limits::compare_tables(&off_scenarios, &off, &with, &without);
 
     let runs = overload.len()
         + bias.len() * measure::SENSOR_BIAS_VARIANTS.len()
@@ -121,7 +132,10 @@ pub fn blocks() -> Result<(Vec<Block>, usize)> {
         + 2 * step.len()
         + 5 * faults.len()
         + off.len()
-        + on.len();
+        + on.len()
+        + 2 * ideal.len()
+        + with.len()
+        + without.len();
     let blocks = vec![
         Block {
             name: "faults",
@@ -146,6 +160,18 @@ pub fn blocks() -> Result<(Vec<Block>, usize)> {
         Block {
             name: "shaping-metrics",
             markdown: format!("{sentence}\n\n{}", shaping.markdown()),
+        },
+        Block {
+            name: "binding-limits-ideal",
+            markdown: limits::ideal_table(&ideal).markdown(),
+        },
+        Block {
+            name: "binding-limits-compare",
+            markdown: format!(
+                "{}\n{limited_sentence}\n\n{}",
+                limited.markdown(),
+                limited_rows.markdown()
+            ),
         },
     ];
     Ok((blocks, runs))

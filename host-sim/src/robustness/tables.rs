@@ -21,7 +21,8 @@ pub struct Table {
 }
 
 impl Table {
-    fn new(header: &[&str]) -> Self {
+    /// A table with these header cells and no rows.
+    pub fn new(header: &[&str]) -> Self {
         Self {
             header: header.iter().map(|s| (*s).to_owned()).collect(),
             rows: Vec::new(),
