@@ -5,7 +5,10 @@
 //! 5 % above the Rust firmware's step) needs it inlined there, so the guarded and Cartesian
 //! objects do not call the core's step themselves: they hold each FOAIC (and its state) in the
 //! layout of the C object (tag word, then the value) and step it by calling
-//! `foaic_foaic_step` / `foaic_foaic_meas_step`, the one call site.
+//! `foaic_foaic_step` / `foaic_foaic_meas_step`, the one call site. Every other method of
+//! `Strategy` (the initial command, the anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`)
+//! is the wrapped FOAIC's: a default method left unforwarded here would silently change what
+//! the guard does (the missed-sample rule `missed` is the guard's own, `None` for FOAIC).
 #![allow(unsafe_code)]
 
 use crate::controllers::{foaic_foaic_meas_step, foaic_foaic_step};
@@ -13,6 +16,7 @@ use crate::objects::{FoaicFoaic, FoaicFoaicMeas, FoaicFoaicMeasState, FoaicFoaic
 use crate::sample::FoaicCommand;
 use crate::storage::{layout_matches, Object};
 use core::mem::{align_of, size_of};
+use foaic::strategy::Applied;
 use foaic::{Command, Sample, Strategy};
 
 macro_rules! via_export {
@@ -89,6 +93,13 @@ macro_rules! via_export {
 
             fn initial_command(&self, f_r: f32) -> Command {
                 self.value.initial_command(f_r)
+            }
+
+            // The guard's set-point shaping limited the last command: the wrapped FOAIC
+            // re-bases its state on the applied one (anti-windup, the core's
+            // `strategy::conditioning`). Out of the step's path, so called directly.
+            fn command_limited(&self, state: &mut $state, applied: &Applied) -> f32 {
+                self.value.command_limited(&mut state.value, applied)
             }
         }
     };

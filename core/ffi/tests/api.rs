@@ -168,3 +168,94 @@ fn guarded_step_and_missed_call_equal_the_rust_supervisor() {
     }
     assert_eq!(cmd.status.mode, FoaicMode::Faulted);
 }
+
+/// FOAIC without the anti-windup: steps, starts and is finite as FOAIC, but keeps the trait's
+/// default `command_limited` (do nothing), as the C interface's wrapper did before it forwarded
+/// the method. The reference the C path must *differ* from, so that the test below can fail.
+struct WithoutAntiWindup(Foaic<5>);
+
+impl Strategy for WithoutAntiWindup {
+    type State = <Foaic<5> as Strategy>::State;
+    const FINITE_WHEN_X_D_IS: bool = <Foaic<5> as Strategy>::FINITE_WHEN_X_D_IS;
+    fn step(&self, state: &mut Self::State, sample: Sample) -> foaic::Command {
+        self.0.step(state, sample)
+    }
+    fn initial_command(&self, f_r: f32) -> foaic::Command {
+        self.0.initial_command(f_r)
+    }
+}
+
+#[test]
+fn guarded_c_step_with_binding_shaping_keeps_the_anti_windup() {
+    use foaic::guard::{GuardConfig, Guarded};
+    use foaic::safety::ShapingConfig;
+    use foaic_ffi::guard::FoaicGuardConfig;
+    use foaic_ffi::objects::{FoaicFoaicGuarded, FoaicFoaicGuardedState};
+    use foaic_ffi::presets::FOAIC_PAPER_PLANE;
+    use foaic_loop1d::scenario::PLANE_CONSTANT as SCENARIO;
+    // Shaping limits that bind on the approach and in contact: 0.25 m/s and 2.5 m/s² (the
+    // paper's FOAIC asks for faster x_d; ROBUSTNESS.md measures these limits). The paper's
+    // retraction (0.2 m/s, 2 m/s²) stays within them, as `Guarded::new` requires.
+    let rust_guard = GuardConfig {
+        shaping: Some(ShapingConfig {
+            max_velocity: 0.25,
+            max_acceleration: 2.5,
+            ..paper::shaping()
+        }),
+        ..paper::guard()
+    };
+    let guard = FoaicGuardConfig::from(&rust_guard);
+    let mut config: Box<FoaicFoaicConfig> = zeroed();
+    let mut ctl: Box<FoaicFoaicGuarded> = zeroed();
+    let mut st: Box<FoaicFoaicGuardedState> = zeroed();
+    // SAFETY: valid, exclusive pointers to zero-initialised storage of the right types.
+    unsafe {
+        ok(foaic_paper_foaic(FOAIC_PAPER_PLANE, &mut *config));
+        ok(foaic_foaic_guarded_new(&mut *ctl, &*config, &guard));
+        ok(foaic_foaic_guarded_reset(&mut *st));
+    }
+    let foaic = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).expect("paper preset");
+    let rust = Guarded::new(foaic, &rust_guard).expect("valid guard");
+    let without = Guarded::new(WithoutAntiWindup(foaic), &rust_guard).expect("valid guard");
+    let (mut rust_state, mut without_state) = (Default::default(), Default::default());
+    // The 1-D loop with an ideal position loop: x = the last x_d, f_e = k_e·max(x − x_e, 0).
+    let mut cmd = FoaicCommand::default();
+    // SAFETY: as above.
+    ok(unsafe { foaic_foaic_guarded_initial_command(&*ctl, SCENARIO.f_r, &mut cmd) });
+    let (mut x, mut x_without) = (cmd.x_d, cmd.x_d);
+    let mut differs = 0u32;
+    // 5 s at the paper's 0.2 ms: the approach, the contact transient and the settling.
+    for k in 0..25_000u32 {
+        let sample = Sample {
+            f_e: SCENARIO.force(k, x),
+            x,
+            f_r: SCENARIO.f_r,
+        };
+        // SAFETY: as above.
+        ok(unsafe {
+            foaic_foaic_guarded_step(&*ctl, &mut *st, FoaicSample::from(sample), &mut cmd)
+        });
+        let expected = rust.step(&mut rust_state, sample);
+        let bits = |c: &FoaicCommand| [c.x_d, c.x_r, c.k_e_hat, c.x_e_hat, c.u].map(f32::to_bits);
+        let expected = FoaicCommand::from(expected);
+        assert_eq!(bits(&cmd), bits(&expected), "sample {k}");
+        assert_eq!(cmd.status, expected.status, "sample {k}");
+        x = cmd.x_d;
+        let w = without.step(
+            &mut without_state,
+            Sample {
+                f_e: SCENARIO.force(k, x_without),
+                x: x_without,
+                f_r: SCENARIO.f_r,
+            },
+        );
+        differs += u32::from(w.x_d.to_bits() != cmd.x_d.to_bits());
+        x_without = w.x_d;
+    }
+    // The limits did bind and the anti-windup acted: without it the loop runs differently
+    // (a C wrapper that dropped `command_limited` would give the `without` trace).
+    assert!(
+        differs > 1000,
+        "only {differs} of 25000 samples differ from the run without anti-windup"
+    );
+}
