@@ -24,7 +24,7 @@ fn finite_f_r(f_r: f32) -> Result<f32, FoaicError> {
 }
 
 /// The error of a [`step`] whose pointers failed its combined test (see
-/// [`storage::object_fault`]); `OK` if they are all usable after all.
+/// [`storage::object_fault`]); `OK` if they are all usable after all (then the step runs).
 ///
 /// # Safety
 /// As [`step`].
@@ -69,22 +69,31 @@ where
     C::Value: Strategy<State = St::Value>,
 {
     // One combined test on the success path (the three pointers non-null and aligned, then
-    // both tags); the exact error is found out of line.
+    // both tags); the exact error is found out of line. The verdict is the return value from
+    // here on (returned at once on an error, at the end on success): written to the caller's
+    // return slot before the step, so that its pointer is not held in a register across it
+    // (one callee-saved register and the stack padding it forced: 3 instructions per call).
     // SAFETY: the tags are read only once both pointers are non-null and aligned
     // (short-circuit); readable by the forwarded contract.
-    if !(storage::usable3(controller, state, command)
-        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
+    let verdict = if storage::usable3(controller, state, command)
+        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) }
     {
+        FoaicError::OK
+    } else {
         // SAFETY: forwarded contract.
-        return unsafe { step_error(controller, state, command) };
+        unsafe { step_error(controller, state, command) }
+    };
+    if !matches!(verdict.code, FoaicCode::Ok) {
+        return verdict;
     }
-    // SAFETY: both objects checked non-null, aligned and constructed (tag) just above; the
-    // contract makes them readable, `state` exclusively writable.
+    // SAFETY: both objects checked non-null, aligned and constructed (tag) just above (by
+    // the combined test, or one by one in `step_error`); the contract makes them readable,
+    // `state` exclusively writable.
     let (c, s) = unsafe { (storage::value(controller), storage::value_mut(state)) };
     let out = c.step(s, sample.into()).into();
     // SAFETY: `command` checked non-null and aligned, writable by the contract.
     unsafe { command.write(out) };
-    FoaicError::OK
+    verdict
 }
 
 /// No new sample arrived in this period: the guarded controller's missed-sample rule
