@@ -24,7 +24,9 @@ fn finite_f_r(f_r: f32) -> Result<f32, FoaicError> {
 }
 
 /// The error of a [`step`] whose pointers failed its combined test (see
-/// [`storage::object_fault`]); `OK` if they are all usable after all (then the step runs).
+/// [`storage::object_fault`]): the same tests one by one, so one of them fails (the fallback,
+/// `NOT_CONSTRUCTED("controller")` as in `storage::get`, is never taken; never `OK`, which
+/// would report a step that did not run).
 ///
 /// # Safety
 /// As [`step`].
@@ -38,7 +40,7 @@ unsafe fn step_error<C: Object, St: Object>(
     unsafe { storage::fault_of(controller, "controller") }
         .or_else(|| unsafe { storage::fault_of(state.cast_const(), "state") })
         .or_else(|| storage::check(command, "command").err())
-        .unwrap_or(FoaicError::OK)
+        .unwrap_or(FoaicError::new(FoaicCode::NotConstructed, "controller"))
 }
 
 /// Resets (or initialises) the state object `state` to its t = 0 value.
@@ -69,30 +71,27 @@ where
     C::Value: Strategy<State = St::Value>,
 {
     // One combined test on the success path (the three pointers non-null and aligned, then
-    // both tags); the exact error is found out of line. The verdict is the return value from
-    // here on (returned at once on an error, at the end on success): written to the caller's
-    // return slot before the step, so that its pointer is not held in a register across it
-    // (one callee-saved register and the stack padding it forced: 3 instructions per call).
+    // both tags); the exact error is found out of line. `verdict` is the return value, set
+    // before the test and overwritten only by an error, which returns at once: the compiler
+    // writes it to the caller's return slot first, so neither that slot's pointer nor the
+    // sample is held across the step or the error call (one callee-saved register less, no
+    // stack padding, no copy of `f_r`: 3 instructions per call on the M4F).
     // SAFETY: the tags are read only once both pointers are non-null and aligned
     // (short-circuit); readable by the forwarded contract.
-    let verdict = if storage::usable3(controller, state, command)
-        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) }
+    let mut verdict = FoaicError::OK;
+    if !(storage::usable3(controller, state, command)
+        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
     {
-        FoaicError::OK
-    } else {
         // SAFETY: forwarded contract.
-        unsafe { step_error(controller, state, command) }
-    };
-    if !matches!(verdict.code, FoaicCode::Ok) {
+        verdict = unsafe { step_error(controller, state, command) };
         return verdict;
     }
-    // SAFETY: both objects checked non-null, aligned and constructed (tag) just above (by
-    // the combined test, or one by one in `step_error`); the contract makes them readable,
-    // `state` exclusively writable.
+    // SAFETY: both objects checked non-null, aligned and constructed (tag) just above; the
+    // contract makes them readable, `state` exclusively writable.
     let (c, s) = unsafe { (storage::value(controller), storage::value_mut(state)) };
-    let out = c.step(s, sample.into()).into();
+    let out = FoaicCommand::from(c.step(s, sample.into()));
     // SAFETY: `command` checked non-null and aligned, writable by the contract.
-    unsafe { command.write(out) };
+    unsafe { out.write_to(command) };
     verdict
 }
 

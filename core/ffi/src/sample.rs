@@ -1,7 +1,8 @@
 //! The per-sample exchange with the position loop: [`FoaicSample`] in, [`FoaicCommand`] out
 //! (the C mirrors of `foaic::Sample` and `foaic::Command`, same fields, same units).
 
-use crate::status::FoaicStatus;
+use crate::status::{FoaicMode, FoaicStatus};
+use core::mem::{align_of, offset_of, size_of};
 use foaic::{Command, Sample};
 
 /// One control sample (`foaic::Sample`): what the controller reads from the sensors and the
@@ -34,6 +35,53 @@ pub struct FoaicCommand {
     pub u: f32,
     /// Flags of this sample.
     pub status: FoaicStatus,
+}
+
+// `FoaicCommand::write_to` stores the status's first four bytes as one aligned word.
+const _: () = assert!(
+    offset_of!(FoaicCommand, status) % align_of::<u32>() == 0
+        && align_of::<FoaicCommand>() >= align_of::<u32>()
+        && offset_of!(FoaicStatus, in_contact) == 0
+        && offset_of!(FoaicStatus, saturated) == 1
+        && offset_of!(FoaicStatus, safe_state) == 2
+        && offset_of!(FoaicStatus, rejection) == 3
+        && offset_of!(FoaicStatus, mode) == 4
+        && size_of::<FoaicMode>() == 1
+);
+
+// The one raw write of this crate outside `storage.rs`: a command through a checked pointer.
+#[allow(unsafe_code)]
+impl FoaicCommand {
+    /// Writes the command to `out`: the five floats, then the status as one 32-bit word of its
+    /// first four bytes (`in_contact`, `saturated`, `safe_state`, `rejection`, in memory order
+    /// on either endianness) and the `mode` byte. The same bytes as `out.write(self)`, in two
+    /// stores for the status instead of the compiler's one per flag: the plain step's budget
+    /// (`tests/run`) counts every instruction.
+    ///
+    /// # Safety
+    /// `out` is non-null, aligned and writable for a `FoaicCommand`.
+    #[inline(always)]
+    pub(crate) unsafe fn write_to(self, out: *mut FoaicCommand) {
+        let s = self.status;
+        let flags = u32::from_ne_bytes([
+            u8::from(s.in_contact),
+            u8::from(s.saturated),
+            u8::from(s.safe_state),
+            s.rejection as u8,
+        ]);
+        // SAFETY: `out` is valid for writes (the contract); every place is a field of it,
+        // the status word at an offset aligned for a `u32` (the assertion above) and
+        // covering exactly the status's first four fields, each a byte.
+        unsafe {
+            (&raw mut (*out).x_d).write(self.x_d);
+            (&raw mut (*out).x_r).write(self.x_r);
+            (&raw mut (*out).k_e_hat).write(self.k_e_hat);
+            (&raw mut (*out).x_e_hat).write(self.x_e_hat);
+            (&raw mut (*out).u).write(self.u);
+            (&raw mut (*out).status).cast::<u32>().write(flags);
+            (&raw mut (*out).status.mode).write(s.mode);
+        }
+    }
 }
 
 impl From<FoaicSample> for Sample {
