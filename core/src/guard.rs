@@ -289,17 +289,40 @@ impl<S: Strategy> Guarded<S> {
         }
     }
 
-    /// First call: the initial command, the follower at rest there, the ramp at `f_r`.
+    /// First call on a state not built by [`Strategy::initial_state`] (a `Default` one, or
+    /// one after [`GuardedState::reset`]): [`Guarded::begin`] with this sample's `f_r`.
     #[inline(always)]
     fn start(&self, state: &mut GuardedState<S::State>, f_r: f32) {
         if !state.started {
-            let f_r = self.reference_or_lowest(f_r);
-            let c = self.inner.initial_command(f_r);
-            state.started = true;
-            state.last = c;
-            state.motion = FollowerState::at_rest(c.x_d);
-            state.f_r = f_r;
-            state.tared = self.config.tare.is_none();
+            self.begin(state, f_r);
+        }
+    }
+
+    /// The first step's own work: the initial command for `f_r` (the lowest admissible one
+    /// when `f_r` is outside `force_ref_bounds`), the follower at rest there, the ramp at
+    /// `f_r`. Out of line: done once, by [`Strategy::initial_state`] or by the first step.
+    #[cold]
+    #[inline(never)]
+    fn begin(&self, state: &mut GuardedState<S::State>, f_r: f32) {
+        let f_r = self.reference_or_lowest(f_r);
+        let c = self.inner.initial_command(f_r);
+        state.started = true;
+        state.last = c;
+        state.motion = FollowerState::at_rest(c.x_d);
+        state.f_r = f_r;
+        state.tared = self.config.tare.is_none();
+    }
+
+    /// One sample in a protective mode: the retraction goes on (Overload, Retracting) or holds
+    /// (ReleasedHolding, Faulted). Out of line: the normal modes' step does not carry it.
+    #[inline(never)]
+    fn step_protective(&self, state: &mut GuardedState<S::State>, sample: Sample) -> Command {
+        match state.mode {
+            Mode::Overload | Mode::Retracting => {
+                let f = sample.f_e - state.bias;
+                self.retracting(state, f.is_finite().then_some(f))
+            }
+            _ => self.protective(state),
         }
     }
 
@@ -314,8 +337,42 @@ impl<S: Strategy> Guarded<S> {
         }
     }
 
+    /// The plausibility checks. The common case first: with a last accepted reading (finite,
+    /// as every accepted one), a reading within `max_force_step` of it is finite too, so its
+    /// finiteness test is implied (the first reading has none: it is tested for finiteness);
+    /// when these six compares pass, every check of [`Guarded::check_in_order`] passes and it
+    /// would change no state. Otherwise that one decides, in the documented order.
     #[inline(always)]
     fn check(&self, state: &mut GuardedState<S::State>, s: &Sample) -> Result<(), Rejection> {
+        let c = &self.config;
+        let in_range = s.f_r >= c.force_ref_bounds.0
+            && s.f_r <= c.force_ref_bounds.1
+            && s.x >= c.position_bounds.0
+            && s.x <= c.position_bounds.1
+            && s.f_e >= -c.force_limit;
+        match state.last_sample {
+            Some(prev) => {
+                if in_range && (s.f_e - prev.f_e).abs() <= c.max_force_step {
+                    return Ok(());
+                }
+            }
+            None => {
+                if in_range && s.f_e.is_finite() {
+                    return Ok(());
+                }
+            }
+        }
+        self.check_in_order(state, s)
+    }
+
+    /// The plausibility checks in the order of the module's table (the first failing one is
+    /// the rejection); a jump is held back for confirmation here.
+    #[inline(never)]
+    fn check_in_order(
+        &self,
+        state: &mut GuardedState<S::State>,
+        s: &Sample,
+    ) -> Result<(), Rejection> {
         let c = &self.config;
         if !(s.f_r >= c.force_ref_bounds.0 && s.f_r <= c.force_ref_bounds.1) {
             return Err(Rejection::ReferenceOutOfRange);
@@ -440,32 +497,14 @@ impl<S: Strategy> Guarded<S> {
         if f > self.config.overload.threshold(state.f_r) || s.f_e > self.config.force_limit {
             return self.protect(state, Event::Overload);
         }
-        if !state.tared {
-            if let Some(t) = &self.config.tare {
-                match state.tare.add(t, s.f_e) {
-                    TareStep::Collecting => {}
-                    TareStep::Bias(b) => {
-                        state.bias = b;
-                        state.tared = true;
-                    }
-                    TareStep::Refused => {
-                        return self.protect(state, Event::Fault(Fault::TareRefused));
-                    }
-                }
-                return self.hold(state);
+        // Tared (or no tare) and no low-pass: the reading goes to the strategy as it is.
+        let f = if state.tared && self.low_pass.is_none() {
+            f
+        } else {
+            match self.tare_and_filter(state, s.f_e, f) {
+                Ok(f) => f,
+                Err(cmd) => return cmd,
             }
-        }
-        let f = match &self.low_pass {
-            Some(lp) => {
-                state.filtered = if state.filter_started {
-                    lp.step(state.filtered, f)
-                } else {
-                    f
-                };
-                state.filter_started = true;
-                state.filtered
-            }
-            None => f,
         };
         let cmd = self.inner.step(
             &mut state.inner,
@@ -506,16 +545,65 @@ impl<S: Strategy> Guarded<S> {
         let mut cmd = cmd;
         match &self.shaping {
             Some(sh) => {
-                let (x_d, landed) = sh.motion.step_landed(&mut state.motion, cmd.x_d);
-                if !landed {
-                    self.condition(state);
+                if !sh.motion.land(&mut state.motion, cmd.x_d) {
+                    cmd.x_d = self.follow_limited(sh, state, cmd.x_d);
                 }
-                cmd.x_d = x_d;
             }
             None => self.retraction.motion.track(&mut state.motion, cmd.x_d),
         }
         cmd.status.mode = Some(next);
         cmd
+    }
+
+    /// The tare while it collects (`Err`: the command of this sample, held or protective) and
+    /// the low-pass: the force `f` (N, the reading `f_e` less the bias) the strategy is given.
+    /// Out of line: a tared guard without a low-pass does not carry it.
+    #[inline(never)]
+    fn tare_and_filter(
+        &self,
+        state: &mut GuardedState<S::State>,
+        f_e: f32,
+        f: f32,
+    ) -> Result<f32, Command> {
+        if !state.tared {
+            if let Some(t) = &self.config.tare {
+                match state.tare.add(t, f_e) {
+                    TareStep::Collecting => {}
+                    TareStep::Bias(b) => {
+                        state.bias = b;
+                        state.tared = true;
+                    }
+                    TareStep::Refused => {
+                        return Err(self.protect(state, Event::Fault(Fault::TareRefused)));
+                    }
+                }
+                return Err(self.hold(state));
+            }
+        }
+        Ok(match &self.low_pass {
+            Some(lp) => {
+                state.filtered = if state.filter_started {
+                    lp.step(state.filtered, f)
+                } else {
+                    f
+                };
+                state.filter_started = true;
+                state.filtered
+            }
+            None => f,
+        })
+    }
+
+    /// The shaping follower's step by its full rule, when its common landing did not apply
+    /// ([`crate::safety::Follower::land`]): the applied `x_d` (m); when the follower did not
+    /// land on `target`, the strategy is conditioned on it ([`Guarded::condition`]).
+    #[inline(never)]
+    fn follow_limited(&self, sh: &Shaping, state: &mut GuardedState<S::State>, target: f32) -> f32 {
+        let (x_d, landed) = sh.motion.step_general(&mut state.motion, target);
+        if !landed {
+            self.condition(state);
+        }
+        x_d
     }
 
     /// The shaping follower did not land on the strategy's command (`last`, this sample's):
@@ -570,30 +658,39 @@ impl<S: Strategy> Strategy for Guarded<S> {
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command {
         self.start(state, sample.f_r);
         state.missed_run = 0;
-        match state.mode {
-            Mode::Approach | Mode::Contact => match self.check(state, &sample) {
-                Ok(()) => {
-                    state.rejected_run = 0;
-                    state.pending = None;
-                    state.last_sample = Some(sample);
-                    self.accepted(state, sample)
-                }
-                Err(why) => {
-                    state.rejected_run = state.rejected_run.saturating_add(1);
-                    if state.rejected_run >= self.config.max_rejected {
-                        return self.protect(state, Event::Fault(Fault::RejectedSamples));
-                    }
-                    let mut cmd = self.hold(state);
-                    cmd.status.rejected = Some(why);
-                    cmd
-                }
-            },
-            Mode::Overload | Mode::Retracting => {
-                let f = sample.f_e - state.bias;
-                self.retracting(state, f.is_finite().then_some(f))
-            }
-            Mode::ReleasedHolding | Mode::Faulted => self.protective(state),
+        if state.mode.is_protective() {
+            return self.step_protective(state, sample);
         }
+        match self.check(state, &sample) {
+            Ok(()) => {
+                state.rejected_run = 0;
+                state.pending = None;
+                state.last_sample = Some(sample);
+                self.accepted(state, sample)
+            }
+            Err(why) => {
+                state.rejected_run = state.rejected_run.saturating_add(1);
+                if state.rejected_run >= self.config.max_rejected {
+                    return self.protect(state, Event::Fault(Fault::RejectedSamples));
+                }
+                let mut cmd = self.hold(state);
+                cmd.status.rejected = Some(why);
+                cmd
+            }
+        }
+    }
+
+    /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
+    /// step's own work done ([`Guarded::begin`]: the initial command, the follower at rest, the
+    /// ramp at `f_r`), so that no step carries it. For the first sample's `f_r` the commands
+    /// are those of a `Default` state (whose first step does that work).
+    fn initial_state(&self, f_r: f32) -> Self::State {
+        let mut state = GuardedState {
+            inner: self.inner.initial_state(f_r),
+            ..GuardedState::default()
+        };
+        self.begin(&mut state, f_r);
+        state
     }
 
     fn initial_command(&self, f_r: f32) -> Command {

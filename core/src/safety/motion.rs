@@ -114,6 +114,45 @@ impl Follower {
     /// the new position is `target` exactly) or was limited (`false`; rule 3).
     #[inline(always)]
     pub fn step_landed(&self, st: &mut FollowerState, target: f32) -> (f32, bool) {
+        if self.land(st, target) {
+            return (target, true);
+        }
+        self.step_general(st, target)
+    }
+
+    /// The common case of [`Follower::step_landed`] alone: lands on `target` and returns
+    /// `true` when that is rule 2's outcome and is seen without rule 1's range; otherwise
+    /// returns `false` and changes nothing (then [`Follower::step_landed`] decides). A `true`
+    /// also proves `target` finite (`|(target − x)/T| ≤ v_max` with a finite `x`).
+    #[inline(always)]
+    pub fn land(&self, st: &mut FollowerState, target: f32) -> bool {
+        // The common case first: a landing inside the plain limits. `|v_target| ≤ v_max`
+        // makes the clamp of rule 3's `v_r` a no-op, `v − a_max T ≤ e/T ≤ v + a_max T` and
+        // `|e/T| ≤ v_max` put `e/T` inside the reachable range of rule 1 (whose bounds are
+        // `min(v + a_max T, max(v_max, v − a_max T))` and its mirror), so this is rule 2's
+        // landing, bit for bit, without computing that range's four compare-selects.
+        let v_target = (target - st.target) * self.inv_t;
+        let land = (target - st.x) * self.inv_t;
+        let v = st.v;
+        if land <= v + self.dv
+            && land >= v - self.dv
+            && land.abs() <= self.v_max
+            && v_target.abs() <= self.v_max
+            && (land - v_target).abs() <= self.dv
+        {
+            st.target = target;
+            st.x = target;
+            st.v = land;
+            return true;
+        }
+        false
+    }
+
+    /// [`Follower::step_landed`] by the full rule: the landing test against the reachable
+    /// range, else the braking aim. Out of line: taken while the limits bind or the follower
+    /// is about to land after a limited sample.
+    #[inline(never)]
+    pub(crate) fn step_general(&self, st: &mut FollowerState, target: f32) -> (f32, bool) {
         let v_r = super::limit_magnitude((target - st.target) * self.inv_t, self.v_max);
         st.target = target;
         let e = target - st.x;

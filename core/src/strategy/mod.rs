@@ -126,6 +126,17 @@ pub trait Strategy {
     /// measurement (x_d = x_r(0)): where a simulation starts the arm at rest.
     fn initial_command(&self, f_r: f32) -> Command;
 
+    /// The state at t = 0 for the desired force `f_r` (N), ready for the first
+    /// [`Strategy::step`]. The default is `Self::State::default()`; a strategy whose first step
+    /// does work of its own on a default state (the guard: the initial command, the follower
+    /// at rest, the ramp's start) does it here instead, so that no step carries it, with the
+    /// same commands when `f_r` is the first sample's. Not for the control period: call it
+    /// when the axis starts.
+    fn initial_state(&self, f_r: f32) -> Self::State {
+        let _ = f_r;
+        Self::State::default()
+    }
+
     /// No new sample arrived in this period. `None` (the default, every bare strategy): no
     /// missed-sample rule, the caller holds its last command. The guard answers with its rule
     /// ([`crate::guard::Guarded::step_missed`]: coast, hold, then the faulted retraction).

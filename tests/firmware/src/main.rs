@@ -64,7 +64,7 @@ impl CaseVisitor for Runner {
         );
         // Stack of one step call: paint below the current stack pointer, call once, scan.
         // The first sample of the loop, computed outside the measurement.
-        let mut state = S::State::default();
+        let mut state = strategy.initial_state(case.scenario.f_r);
         let x = strategy.initial_command(case.scenario.f_r).x_d;
         let sample = core::hint::black_box(Sample {
             f_e: case.scenario.force(0, x),

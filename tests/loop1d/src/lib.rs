@@ -91,7 +91,7 @@ impl core::fmt::Display for ResultLine<'_> {
 }
 
 /// Runs `strategy` on `scenario` for [`STEPS`] samples, starting at rest at
-/// `x(0) = x_d(0) = strategy.initial_command(f_r).x_d`.
+/// `x(0) = x_d(0) = strategy.initial_command(f_r).x_d`, from `strategy.initial_state(f_r)`.
 ///
 /// At sample k (t = k·T): the surface is at `x_e(t)`, the sensor reads
 /// `f_e = k_e · max(x_k − x_e, 0)`, the strategy is stepped with `(f_e, x_k, f_r)` through
@@ -104,7 +104,7 @@ where
     F: FnMut(&S, &mut S::State, Sample) -> Command,
 {
     let f_r = scenario.f_r;
-    let mut state = S::State::default();
+    let mut state = strategy.initial_state(f_r);
     let mut x = strategy.initial_command(f_r).x_d;
     let mut checksum = TraceChecksum::new();
     let mut outcome = Outcome {
