@@ -385,3 +385,89 @@ fn an_inward_retraction_start_brakes_through_zero_and_runs_to_the_maximum_distan
         "faulted before coming to rest"
     );
 }
+
+/// Steps `g` from `from` to `to` N in increments of at most 9 N (below max_force_step), the
+/// last reading exactly `to`; returns the mode after each reading.
+fn ramp_to(
+    g: &Guarded<Still>,
+    st: &mut GuardedState<()>,
+    from: f32,
+    to: f32,
+    f_r: f32,
+) -> Vec<Mode> {
+    let mut modes = Vec::new();
+    let mut f = from;
+    loop {
+        f = (f + 9.0).min(to);
+        g.step(
+            st,
+            Sample {
+                f_e: f,
+                x: 0.3,
+                f_r,
+            },
+        );
+        modes.push(st.mode());
+        if f == to {
+            return modes;
+        }
+    }
+}
+
+#[test]
+fn a_reading_at_the_overload_threshold_is_not_an_overload_one_above_it_is() {
+    // overload.rs: an overload is a plausible reading that *exceeds* the threshold
+    // min(400 N, 4 f_r + 100 N): 148 N at f_r = 12 N, exact in f32.
+    let g = guard(&paper::guard());
+    let mut st = GuardedState::default();
+    g.step(&mut st, sample(11.0));
+    let modes = ramp_to(&g, &mut st, 11.0, 148.0, 12.0);
+    assert!(modes.iter().all(|m| !m.is_protective()), "{modes:?}");
+    g.step(&mut st, sample(148.5));
+    assert_eq!(st.mode(), Mode::Overload);
+}
+
+#[test]
+fn a_raw_reading_above_force_limit_is_an_overload_even_when_the_tared_one_is_not() {
+    // guard.rs: a confirmed reading above force_limit is an overload, whatever the tare
+    // removes. With force_limit 500 N, an absolute threshold of 400 N and a 150 N bias, the
+    // raw 500 N (tared 350 N) is below both; the raw 501 N (tared 351 N) exceeds force_limit.
+    let cfg = GuardConfig {
+        force_limit: 500.0,
+        overload: foaic::safety::OverloadConfig {
+            absolute: 400.0,
+            relative: 4.0,
+            margin: 100.0,
+        },
+        tare: Some(TareConfig {
+            samples: 2,
+            max_std: 0.5,
+        }),
+        ..paper::guard()
+    };
+    let g = guard(&cfg);
+    let mut st = GuardedState::default();
+    let f_r = 100.0;
+    for _ in 0..2 {
+        g.step(
+            &mut st,
+            Sample {
+                f_e: 150.0,
+                x: 0.3,
+                f_r,
+            },
+        );
+    }
+    assert_eq!(st.bias(), 150.0);
+    let modes = ramp_to(&g, &mut st, 150.0, 500.0, f_r);
+    assert!(modes.iter().all(|m| !m.is_protective()), "{modes:?}");
+    g.step(
+        &mut st,
+        Sample {
+            f_e: 501.0,
+            x: 0.3,
+            f_r,
+        },
+    );
+    assert_eq!(st.mode(), Mode::Overload);
+}
