@@ -6,9 +6,9 @@
 //! objects do not call the core's step themselves: they hold each FOAIC (and its state) in the
 //! layout of the C object (tag word, then the value) and step it by calling
 //! `foaic_foaic_step` / `foaic_foaic_meas_step`, the one call site. Every other method of
-//! `Strategy` (the initial command, the anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`)
-//! is the wrapped FOAIC's: a default method left unforwarded here would silently change what
-//! the guard does (the missed-sample rule `missed` is the guard's own, `None` for FOAIC).
+//! `Strategy` (the initial command and state, `missed`, the anti-windup `command_limited`,
+//! `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default method left unforwarded here would
+//! silently change what the guard does.
 #![allow(unsafe_code)]
 
 use crate::controllers::{foaic_foaic_meas_step, foaic_foaic_step};
@@ -93,6 +93,17 @@ macro_rules! via_export {
 
             fn initial_command(&self, f_r: f32) -> Command {
                 self.value.initial_command(f_r)
+            }
+
+            fn initial_state(&self, f_r: f32) -> $state {
+                $state {
+                    tag: <$state_obj as Object>::TAG,
+                    value: self.value.initial_state(f_r),
+                }
+            }
+
+            fn missed(&self, state: &mut $state) -> Option<Command> {
+                self.value.missed(&mut state.value)
             }
 
             // The guard's set-point shaping limited the last command: the wrapped FOAIC
