@@ -471,3 +471,49 @@ fn a_raw_reading_above_force_limit_is_an_overload_even_when_the_tared_one_is_not
     );
     assert_eq!(st.mode(), Mode::Overload);
 }
+
+/// A probe whose impedance input echoes the force: u = f_e.
+#[derive(Debug, Clone, Copy)]
+struct EchoU;
+
+impl Strategy for EchoU {
+    type State = ();
+    fn step(&self, _: &mut (), s: Sample) -> Command {
+        Command {
+            x_d: 0.3,
+            u: s.f_e,
+            status: Status {
+                in_contact: s.f_e > 0.0,
+                ..Status::default()
+            },
+            ..Command::default()
+        }
+    }
+    fn initial_command(&self, _f_r: f32) -> Command {
+        Command {
+            x_d: 0.3,
+            ..Command::default()
+        }
+    }
+}
+
+#[test]
+fn protective_commands_have_no_impedance_input() {
+    // safety/mod.rs: protective modes ignore the strategy: u = 0, whatever the last command's.
+    let g = Guarded::new(EchoU, &paper::guard()).unwrap();
+    let mut st = GuardedState::default();
+    let mut f = 11.0;
+    assert_eq!(g.step(&mut st, sample(f)).u, 11.0);
+    loop {
+        f += 9.0;
+        let c = g.step(&mut st, sample(f));
+        if c.status.safe_state() {
+            assert_eq!(c.u, 0.0, "the overload sample");
+            break;
+        }
+        assert_eq!(c.u, f);
+    }
+    for _ in 0..100 {
+        assert_eq!(g.step(&mut st, sample(f)).u, 0.0);
+    }
+}
