@@ -30,7 +30,11 @@
 //! confirmed reading above the threshold, or above `force_limit`, starts the protective
 //! retraction in this sample), the tare ([`crate::safety::tare`]: while it collects, the
 //! command holds the initial one), the bias correction and the low-pass, the strategy's step,
-//! and the shaping of `x_d` ([`crate::safety::shaping`]).
+//! and the shaping of `x_d` ([`crate::safety::shaping`]). When the shaping's follower changes
+//! the command (its limits bind), the strategy is told what was applied
+//! ([`Strategy::command_limited`]) and conditions its state on it, so that binding limits slow
+//! the loop down instead of winding it up into a limit cycle
+//! ([`crate::strategy::conditioning`]); the applied command is then the last good one.
 //!
 //! # Protective modes
 //!
@@ -285,17 +289,40 @@ impl<S: Strategy> Guarded<S> {
         }
     }
 
-    /// First call: the initial command, the follower at rest there, the ramp at `f_r`.
+    /// First call on a state not built by [`Strategy::initial_state`] (a `Default` one, or
+    /// one after [`GuardedState::reset`]): [`Guarded::begin`] with this sample's `f_r`.
     #[inline(always)]
     fn start(&self, state: &mut GuardedState<S::State>, f_r: f32) {
         if !state.started {
-            let f_r = self.reference_or_lowest(f_r);
-            let c = self.inner.initial_command(f_r);
-            state.started = true;
-            state.last = c;
-            state.motion = FollowerState::at_rest(c.x_d);
-            state.f_r = f_r;
-            state.tared = self.config.tare.is_none();
+            self.begin(state, f_r);
+        }
+    }
+
+    /// The first step's own work: the initial command for `f_r` (the lowest admissible one
+    /// when `f_r` is outside `force_ref_bounds`), the follower at rest there, the ramp at
+    /// `f_r`. Out of line: done once, by [`Strategy::initial_state`] or by the first step.
+    #[cold]
+    #[inline(never)]
+    fn begin(&self, state: &mut GuardedState<S::State>, f_r: f32) {
+        let f_r = self.reference_or_lowest(f_r);
+        let c = self.inner.initial_command(f_r);
+        state.started = true;
+        state.last = c;
+        state.motion = FollowerState::at_rest(c.x_d);
+        state.f_r = f_r;
+        state.tared = self.config.tare.is_none();
+    }
+
+    /// One sample in a protective mode: the retraction goes on (Overload, Retracting) or holds
+    /// (ReleasedHolding, Faulted). Out of line: the normal modes' step does not carry it.
+    #[inline(never)]
+    fn step_protective(&self, state: &mut GuardedState<S::State>, sample: Sample) -> Command {
+        match state.mode {
+            Mode::Overload | Mode::Retracting => {
+                let f = sample.f_e - state.bias;
+                self.retracting(state, f.is_finite().then_some(f))
+            }
+            _ => self.protective(state),
         }
     }
 
@@ -310,8 +337,42 @@ impl<S: Strategy> Guarded<S> {
         }
     }
 
+    /// The plausibility checks. The common case first: with a last accepted reading (finite,
+    /// as every accepted one), a reading within `max_force_step` of it is finite too, so its
+    /// finiteness test is implied (the first reading has none: it is tested for finiteness);
+    /// when these six compares pass, every check of [`Guarded::check_in_order`] passes and it
+    /// would change no state. Otherwise that one decides, in the documented order.
     #[inline(always)]
     fn check(&self, state: &mut GuardedState<S::State>, s: &Sample) -> Result<(), Rejection> {
+        let c = &self.config;
+        let in_range = s.f_r >= c.force_ref_bounds.0
+            && s.f_r <= c.force_ref_bounds.1
+            && s.x >= c.position_bounds.0
+            && s.x <= c.position_bounds.1
+            && s.f_e >= -c.force_limit;
+        match state.last_sample {
+            Some(prev) => {
+                if in_range && (s.f_e - prev.f_e).abs() <= c.max_force_step {
+                    return Ok(());
+                }
+            }
+            None => {
+                if in_range && s.f_e.is_finite() {
+                    return Ok(());
+                }
+            }
+        }
+        self.check_in_order(state, s)
+    }
+
+    /// The plausibility checks in the order of the module's table (the first failing one is
+    /// the rejection); a jump is held back for confirmation here.
+    #[inline(never)]
+    fn check_in_order(
+        &self,
+        state: &mut GuardedState<S::State>,
+        s: &Sample,
+    ) -> Result<(), Rejection> {
         let c = &self.config;
         if !(s.f_r >= c.force_ref_bounds.0 && s.f_r <= c.force_ref_bounds.1) {
             return Err(Rejection::ReferenceOutOfRange);
@@ -436,32 +497,14 @@ impl<S: Strategy> Guarded<S> {
         if f > self.config.overload.threshold(state.f_r) || s.f_e > self.config.force_limit {
             return self.protect(state, Event::Overload);
         }
-        if !state.tared {
-            if let Some(t) = &self.config.tare {
-                match state.tare.add(t, s.f_e) {
-                    TareStep::Collecting => {}
-                    TareStep::Bias(b) => {
-                        state.bias = b;
-                        state.tared = true;
-                    }
-                    TareStep::Refused => {
-                        return self.protect(state, Event::Fault(Fault::TareRefused));
-                    }
-                }
-                return self.hold(state);
+        // Tared (or no tare) and no low-pass: the reading goes to the strategy as it is.
+        let f = if state.tared && self.low_pass.is_none() {
+            f
+        } else {
+            match self.tare_and_filter(state, s.f_e, f) {
+                Ok(f) => f,
+                Err(cmd) => return cmd,
             }
-        }
-        let f = match &self.low_pass {
-            Some(lp) => {
-                state.filtered = if state.filter_started {
-                    lp.step(state.filtered, f)
-                } else {
-                    f
-                };
-                state.filter_started = true;
-                state.filtered
-            }
-            None => f,
         };
         let cmd = self.inner.step(
             &mut state.inner,
@@ -471,28 +514,17 @@ impl<S: Strategy> Guarded<S> {
                 f_r: state.f_r,
             },
         );
-        if !(cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()) {
+        // For a strategy whose command is finite with its `x_d` (FOAIC), one test.
+        let finite = if S::FINITE_WHEN_X_D_IS {
+            cmd.x_d.is_finite()
+        } else {
+            cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()
+        };
+        if !finite {
             state.inner = S::State::default();
             return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
         }
-        let mut cmd = cmd;
-        match &self.shaping {
-            Some(sh) => {
-                let x_d = sh.motion.step(&mut state.motion, cmd.x_d);
-                // The follower lands on a reachable target bit for bit: unequal means limited.
-                // A conditioned strategy's command is the applied one (its last good command);
-                // one that does not condition keeps its request as before.
-                if x_d != cmd.x_d && self.condition(state, cmd.x_d, x_d) {
-                    cmd.x_d = x_d;
-                }
-                state.last = cmd;
-                cmd.x_d = x_d;
-            }
-            None => {
-                self.retraction.motion.track(&mut state.motion, cmd.x_d);
-                state.last = cmd;
-            }
-        }
+        state.last = cmd;
         // transition(Approach | Contact, Stepped { in_contact }), without the general match.
         let next = if cmd.status.in_contact {
             Mode::Contact
@@ -510,30 +542,96 @@ impl<S: Strategy> Guarded<S> {
             );
         }
         state.mode = next;
+        let mut cmd = cmd;
+        match &self.shaping {
+            Some(sh) => {
+                if !sh.motion.land(&mut state.motion, cmd.x_d) {
+                    cmd.x_d = self.follow_limited(sh, state, cmd.x_d);
+                }
+            }
+            None => self.retraction.motion.track(&mut state.motion, cmd.x_d),
+        }
         cmd.status.mode = Some(next);
         cmd
     }
 
-    /// The shaping applied `x_d` in place of the strategy's `requested` (m): the strategy
-    /// conditions its state on it ([`Strategy::command_limited`]); if it did, the follower
-    /// takes `x_d` as its last target, so that it reads the next request's velocity from the
-    /// applied position (eq. C5 of [`crate::strategy::conditioning`]). Returns whether the
-    /// strategy conditioned. Out of line: taken only while the limits bind, so a step whose
-    /// limits do not bind costs one compare.
+    /// The tare while it collects (`Err`: the command of this sample, held or protective) and
+    /// the low-pass: the force `f` (N, the reading `f_e` less the bias) the strategy is given.
+    /// Out of line: a tared guard without a low-pass does not carry it.
+    #[inline(never)]
+    fn tare_and_filter(
+        &self,
+        state: &mut GuardedState<S::State>,
+        f_e: f32,
+        f: f32,
+    ) -> Result<f32, Command> {
+        if !state.tared {
+            if let Some(t) = &self.config.tare {
+                match state.tare.add(t, f_e) {
+                    TareStep::Collecting => {}
+                    TareStep::Bias(b) => {
+                        state.bias = b;
+                        state.tared = true;
+                    }
+                    TareStep::Refused => {
+                        return Err(self.protect(state, Event::Fault(Fault::TareRefused)));
+                    }
+                }
+                return Err(self.hold(state));
+            }
+        }
+        Ok(match &self.low_pass {
+            Some(lp) => {
+                state.filtered = if state.filter_started {
+                    lp.step(state.filtered, f)
+                } else {
+                    f
+                };
+                state.filter_started = true;
+                state.filtered
+            }
+            None => f,
+        })
+    }
+
+    /// The shaping follower's step by its full rule, when its common landing did not apply
+    /// ([`crate::safety::Follower::land`]): the applied `x_d` (m); when the follower did not
+    /// land on `target`, the strategy is conditioned on it ([`Guarded::condition`]).
+    #[inline(never)]
+    fn follow_limited(&self, sh: &Shaping, state: &mut GuardedState<S::State>, target: f32) -> f32 {
+        let (x_d, landed) = sh.motion.step_general(&mut state.motion, target);
+        if !landed {
+            self.condition(state);
+        }
+        x_d
+    }
+
+    /// The shaping follower did not land on the strategy's command (`last`, this sample's):
+    /// it applied `motion.x` in its place. The strategy conditions its state on that
+    /// ([`Strategy::command_limited`]) and moves its command by the returned shift; the
+    /// shifted command becomes the strategy's: the follower's last target, so that it reads
+    /// the next request's velocity from there, and the last good command that a rejected
+    /// sample holds (eq. C5 of [`crate::strategy::conditioning`]). Out of line and taken only
+    /// while the limits bind: a step whose limits do not bind tests the follower's flag and
+    /// nothing else (measured on the Cortex-M4F, `tests/firmware/run`: the supervised FOAIC's
+    /// worst step 585 → 592 instructions, the guarded one without shaping 524 → 530, from the
+    /// register allocation of the function that holds the call; inlined, 594 and 532).
     #[cold]
     #[inline(never)]
-    fn condition(&self, state: &mut GuardedState<S::State>, requested: f32, x_d: f32) -> bool {
-        let conditioned = self.inner.command_limited(
+    fn condition(&self, state: &mut GuardedState<S::State>) {
+        let requested = state.last;
+        let shift = self.inner.command_limited(
             &mut state.inner,
             &Applied {
-                requested_x_d: requested,
-                x_d,
+                requested,
+                x_d: state.motion.x,
             },
         );
-        if conditioned {
+        if shift != 0.0 {
+            let x_d = requested.x_d + shift;
             state.motion.target = x_d;
+            state.last.x_d = x_d;
         }
-        conditioned
     }
 }
 
@@ -560,30 +658,39 @@ impl<S: Strategy> Strategy for Guarded<S> {
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command {
         self.start(state, sample.f_r);
         state.missed_run = 0;
-        match state.mode {
-            Mode::Approach | Mode::Contact => match self.check(state, &sample) {
-                Ok(()) => {
-                    state.rejected_run = 0;
-                    state.pending = None;
-                    state.last_sample = Some(sample);
-                    self.accepted(state, sample)
-                }
-                Err(why) => {
-                    state.rejected_run = state.rejected_run.saturating_add(1);
-                    if state.rejected_run >= self.config.max_rejected {
-                        return self.protect(state, Event::Fault(Fault::RejectedSamples));
-                    }
-                    let mut cmd = self.hold(state);
-                    cmd.status.rejected = Some(why);
-                    cmd
-                }
-            },
-            Mode::Overload | Mode::Retracting => {
-                let f = sample.f_e - state.bias;
-                self.retracting(state, f.is_finite().then_some(f))
-            }
-            Mode::ReleasedHolding | Mode::Faulted => self.protective(state),
+        if state.mode.is_protective() {
+            return self.step_protective(state, sample);
         }
+        match self.check(state, &sample) {
+            Ok(()) => {
+                state.rejected_run = 0;
+                state.pending = None;
+                state.last_sample = Some(sample);
+                self.accepted(state, sample)
+            }
+            Err(why) => {
+                state.rejected_run = state.rejected_run.saturating_add(1);
+                if state.rejected_run >= self.config.max_rejected {
+                    return self.protect(state, Event::Fault(Fault::RejectedSamples));
+                }
+                let mut cmd = self.hold(state);
+                cmd.status.rejected = Some(why);
+                cmd
+            }
+        }
+    }
+
+    /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
+    /// step's own work done ([`Guarded::begin`]: the initial command, the follower at rest, the
+    /// ramp at `f_r`), so that no step carries it. For the first sample's `f_r` the commands
+    /// are those of a `Default` state (whose first step does that work).
+    fn initial_state(&self, f_r: f32) -> Self::State {
+        let mut state = GuardedState {
+            inner: self.inner.initial_state(f_r),
+            ..GuardedState::default()
+        };
+        self.begin(&mut state, f_r);
+        state
     }
 
     fn initial_command(&self, f_r: f32) -> Command {

@@ -89,16 +89,6 @@ impl ImpedanceState {
     pub fn dv(&self) -> f32 {
         self.dv
     }
-
-    /// Re-bases the state on a command the guard applied in place of the requested one
-    /// (anti-windup, [`crate::strategy::conditioning`], eq. C1 there): `Δx ← Δx + cut`
-    /// (`cut = x_d − x_d^req`, m), so that `x_r + Δx` is the applied `x_d` (eq. 3). `Δẋ` is
-    /// kept (eq. C2 there says why). The compensation of `Δx` is cleared (it belonged to the
-    /// overwritten value); the displacement bound is applied by the next step.
-    #[inline]
-    pub fn rebase(&mut self, cut: f32) {
-        self.dx.set(self.dx.value() + cut);
-    }
 }
 
 /// Output of one impedance step.
@@ -180,6 +170,18 @@ impl ImpedanceModel {
     pub fn step(&self, state: &mut ImpedanceState, u: f32) -> ImpedanceOutput {
         let u = if u.is_finite() { u } else { 0.0 };
         self.step_finite(state, u)
+    }
+
+    /// Conditions the state on a command the guard applied in place of the requested one
+    /// (anti-windup, eq. C1 of [`crate::strategy::conditioning`]), right after the step that
+    /// produced it: `Δx ← Δx + cut` (`cut = x_d − x_d^req`, m), so that `x_r + Δx` is the
+    /// applied `x_d` (eq. 3). `Δẋ` is kept (eq. C2 there says why). The compensation of `Δx`
+    /// is cleared (it belonged to the overwritten value); the displacement bound is applied
+    /// by the next step. Returns the shift of the command, `cut`, m.
+    #[inline]
+    pub fn condition(&self, state: &mut ImpedanceState, cut: f32) -> f32 {
+        state.dx.set(state.dx.value() + cut);
+        cut
     }
 
     /// [`ImpedanceModel::step`] for an input the caller guarantees finite (FOAIC: the FOPID's

@@ -147,6 +147,10 @@ impl<const S: usize, const ON_MEASUREMENT: bool> Foaic<S, ON_MEASUREMENT> {
 impl<const S: usize, const ON_MEASUREMENT: bool> Strategy for Foaic<S, ON_MEASUREMENT> {
     type State = FoaicState<S>;
 
+    /// The FOPID's output is finite for every input (clamped, or the last output held), and
+    /// `x_d = x_r + Δx` with the impedance model's bounded `Δx`.
+    const FINITE_WHEN_X_D_IS: bool = true;
+
     #[inline]
     fn step(&self, state: &mut FoaicState<S>, sample: Sample) -> Command {
         let fopid = &self.fopid;
@@ -170,9 +174,8 @@ impl<const S: usize, const ON_MEASUREMENT: bool> Strategy for Foaic<S, ON_MEASUR
     /// The impedance state re-based on the applied command (eq. C1 of
     /// [`crate::strategy::conditioning`]) and conditional integration of the FOPID's
     /// fractional integral (eq. C3, [`Fopid::command_limited`]).
-    fn command_limited(&self, state: &mut FoaicState<S>, applied: &Applied) -> bool {
-        self.core.command_limited(&mut state.core, applied);
+    fn command_limited(&self, state: &mut FoaicState<S>, applied: &Applied) -> f32 {
         self.fopid.command_limited(&mut state.fopid, applied.cut());
-        true
+        self.core.command_limited(&mut state.core, applied)
     }
 }

@@ -111,12 +111,31 @@ pub trait Strategy {
     /// impedance at rest).
     type State: Default + Clone + core::fmt::Debug;
 
+    /// `true` if every command of [`Strategy::step`] is finite whenever its `x_d` is: its `u`
+    /// is finite for every input and `x_d = x_r + Δx` with a finite `Δx`, so a finite `x_d`
+    /// implies a finite `x_r`. The guard then tests `x_d` alone for its non-finite-command
+    /// fault (the same verdict, fewer instructions). `false` (the default): the guard tests
+    /// `x_d`, `x_r` and `u`. FOAIC: its FOPID's output is always finite (clamped, or the last
+    /// output held) and the impedance model's `Δx` is bounded by its displacement limit.
+    const FINITE_WHEN_X_D_IS: bool = false;
+
     /// Advances one sample period.
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command;
 
     /// The command the strategy would issue at t = 0 for the desired force `f_r` before any
     /// measurement (x_d = x_r(0)): where a simulation starts the arm at rest.
     fn initial_command(&self, f_r: f32) -> Command;
+
+    /// The state at t = 0 for the desired force `f_r` (N), ready for the first
+    /// [`Strategy::step`]. The default is `Self::State::default()`; a strategy whose first step
+    /// does work of its own on a default state (the guard: the initial command, the follower
+    /// at rest, the ramp's start) does it here instead, so that no step carries it, with the
+    /// same commands when `f_r` is the first sample's. Not for the control period: call it
+    /// when the axis starts.
+    fn initial_state(&self, f_r: f32) -> Self::State {
+        let _ = f_r;
+        Self::State::default()
+    }
 
     /// No new sample arrived in this period. `None` (the default, every bare strategy): no
     /// missed-sample rule, the caller holds its last command. The guard answers with its rule
@@ -131,13 +150,14 @@ pub trait Strategy {
     /// [`crate::guard::Guarded`] right after that step, and only then (never on a sample whose
     /// command passed unchanged, a held or a protective one), so that the strategy can condition
     /// its state on the command that was actually applied (anti-windup,
-    /// [`crate::strategy::conditioning`]). Returns `true` if it did; the guard then takes the
-    /// applied command as the strategy's (its last good command and the follower's last
-    /// target, eq. C5 there). The default does nothing and returns `false`: the guard keeps
-    /// following the request as before, and such a strategy may wind up against binding
-    /// limits.
-    fn command_limited(&self, state: &mut Self::State, applied: &Applied) -> bool {
+    /// [`crate::strategy::conditioning`]). Returns how far (m) it moved its command,
+    /// `requested.x_d` → `requested.x_d + shift`, toward the applied one (its state re-based);
+    /// the guard then takes the shifted command as the strategy's (its last good command and
+    /// the follower's last target, eq. C5 there). The default does nothing and returns 0: the
+    /// guard keeps following the request as before, and such a strategy may wind up against
+    /// binding limits.
+    fn command_limited(&self, state: &mut Self::State, applied: &Applied) -> f32 {
         let _ = (state, applied);
-        false
+        0.0
     }
 }
