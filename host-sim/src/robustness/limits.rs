@@ -222,7 +222,7 @@ pub fn compare(
 /// A reporting threshold of the compare table's sentence, N: MAE differences below it are
 /// counted, not listed (0.01 N is 0.1 % of the paper's 12 N and a fifth of the mean-error goal
 /// of 0.05 N).
-const MAE_LISTED_ABOVE: f64 = 0.01;
+pub const MAE_LISTED_ABOVE: f64 = 0.01;
 
 /// The compare tables: per plant and strategy, the largest contact overshoot and the MAE on
 /// `plane-constant` and averaged over the scenarios (unlimited / without / with the
