@@ -25,7 +25,10 @@ pub fn serve<L: Read + Write, C: CycleClock>(link: &mut L, clock: C) -> ! {
         // The frame up to the delimiter this loop found (not scanned again), then whatever
         // the last read brought after it (the start of the next frame, or garbage).
         device.receive_delimited(frame, &mut send);
-        device.receive(rest.get_mut(..n - frame.len()).unwrap_or_default(), &mut send);
+        device.receive(
+            rest.get_mut(..n - frame.len()).unwrap_or_default(),
+            &mut send,
+        );
     }
 }
 
