@@ -17,7 +17,9 @@ fn f32_at(data: &[u8], i: usize) -> f32 {
 }
 
 fuzz_target!(|data: &[u8]| {
-    let Some((&edits, rest)) = data.split_first() else { return };
+    let Some((&edits, rest)) = data.split_first() else {
+        return;
+    };
     let mut cfg = paper::foaic(PaperSurface::Sine);
     let mut guard = paper::guard();
     // Up to 3 field edits of 5 bytes: selector + f32.
@@ -44,7 +46,11 @@ fuzz_target!(|data: &[u8]| {
         .get(n_edits * 5..)
         .unwrap_or(&[])
         .chunks_exact(12)
-        .map(|c| Sample { f_e: f32_at(c, 0), x: f32_at(c, 4), f_r: f32_at(c, 8) })
+        .map(|c| Sample {
+            f_e: f32_at(c, 0),
+            x: f32_at(c, 4),
+            f_r: f32_at(c, 8),
+        })
         .collect();
     if let Ok(fo) = Foaic::<5>::new(&cfg).and_then(|f| Guarded::new(f, &guard)) {
         let mut st = Default::default();
