@@ -234,7 +234,8 @@ pub fn missed() -> MissedConfig {
 /// Set-point shaping: |ẋ_d| ≤ 1 m/s, |ẍ_d| ≤ 1000 m/s², |ḟ_r| ≤ 100 N/s. Chosen, not in the
 /// paper, each measured:
 /// - 100 N/s turns the Table 1 step of 50 N into a 0.5 s ramp, which keeps the two-link arm's
-///   torques unsaturated and the peak at 1.006 f_r (`ROBUSTNESS.md`);
+///   torques unsaturated and the peak within 1.25 f_r for every strategy on both plants (the
+///   generated force-step table of `ROBUSTNESS.md`, checked by `tests/tests/supervision.rs`);
 /// - the limits on `x_d` are a guard rail against discontinuous commands, set above what the
 ///   strategies' commands do in the paper's scenarios (FOAIC at first contact: 0.42 m/s,
 ///   176 m/s², `tests/loop1d` plane; 1000 m/s² binds only for a few samples at the steps of
@@ -242,8 +243,9 @@ pub fn missed() -> MissedConfig {
 ///   Tighter limits are handled: the guard hands a limited command back to the strategy,
 ///   which conditions its state on it ([`crate::strategy::conditioning`]), so that binding
 ///   limits slow the loop down instead of making the follower's lag a limit cycle (measured
-///   on the ideal 1-D loop, 5000 N/m plane, FOAIC at 0.25 m/s, 2.5 m/s²: 1.66 N peak to peak
-///   for ever without it, 8.9e-4 N with it, overshoot 111 % → 21 %; `ROBUSTNESS.md`). They
+///   on the ideal 1-D loop and in the paper's scenarios at 0.25 m/s, 2.5 m/s², with and
+///   without it: the generated binding-limits tables of `ROBUSTNESS.md`; the bound on the
+///   remaining oscillation is asserted by `core/tests/guard_limits.rs`). They
 ///   are not the preset: with the paper's FOAIC gains a 50 000 N/m contact still oscillates at
 ///   such limits, and the paper's metrics were not measured with them;
 /// - both must be at least the retraction's (0.2 m/s, 2 m/s²).
