@@ -514,15 +514,26 @@ impl<S: Strategy> Guarded<S> {
                 f_r: state.f_r,
             },
         );
-        // For a strategy whose command is finite with its `x_d` (FOAIC), one test.
-        let finite = if S::FINITE_WHEN_X_D_IS {
-            cmd.x_d.is_finite()
-        } else {
-            cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()
-        };
-        if !finite {
-            state.inner = S::State::default();
-            return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
+        // Shaped, with a strategy whose command is finite with its `x_d` (FOAIC): the follower's
+        // common landing ([`crate::safety::Follower::land`]) proves `x_d` finite, so that
+        // landing comes first and stands for the finiteness test; it changes nothing when it
+        // does not apply, and the full path below follows.
+        let landed = S::FINITE_WHEN_X_D_IS
+            && match &self.shaping {
+                Some(sh) => sh.motion.land(&mut state.motion, cmd.x_d),
+                None => false,
+            };
+        if !landed {
+            // For a strategy whose command is finite with its `x_d` (FOAIC), one test.
+            let finite = if S::FINITE_WHEN_X_D_IS {
+                cmd.x_d.is_finite()
+            } else {
+                cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()
+            };
+            if !finite {
+                state.inner = S::State::default();
+                return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
+            }
         }
         state.last = cmd;
         // transition(Approach | Contact, Stepped { in_contact }), without the general match.
@@ -543,13 +554,15 @@ impl<S: Strategy> Guarded<S> {
         }
         state.mode = next;
         let mut cmd = cmd;
-        match &self.shaping {
-            Some(sh) => {
-                if !sh.motion.land(&mut state.motion, cmd.x_d) {
-                    cmd.x_d = self.follow_limited(sh, state, cmd.x_d);
+        if !landed {
+            match &self.shaping {
+                Some(sh) => {
+                    if !sh.motion.land(&mut state.motion, cmd.x_d) {
+                        cmd.x_d = self.follow_limited(sh, state, cmd.x_d);
+                    }
                 }
+                None => self.retraction.motion.track(&mut state.motion, cmd.x_d),
             }
-            None => self.retraction.motion.track(&mut state.motion, cmd.x_d),
         }
         cmd.status.mode = Some(next);
         cmd
@@ -683,7 +696,9 @@ impl<S: Strategy> Strategy for Guarded<S> {
     /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
     /// step's own work done ([`Guarded::begin`]: the initial command, the follower at rest, the
     /// ramp at `f_r`), so that no step carries it. For the first sample's `f_r` the commands
-    /// are those of a `Default` state (whose first step does that work).
+    /// are those of a `Default` state (whose first step does that work). Out of line, so that
+    /// its temporaries do not stay in the frame of the caller's control loop.
+    #[inline(never)]
     fn initial_state(&self, f_r: f32) -> Self::State {
         let mut state = GuardedState {
             inner: self.inner.initial_state(f_r),
