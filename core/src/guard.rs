@@ -694,8 +694,8 @@ impl<S: Strategy> Strategy for Guarded<S> {
     }
 
     /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
-    /// step's own work done ([`Guarded::begin`]: the initial command, the follower at rest, the
-    /// ramp at `f_r`), so that no step carries it. For the first sample's `f_r` the commands
+    /// step's own work done (the initial command, the follower at rest there, the ramp at
+    /// `f_r`), so that no step carries it. For the first sample's `f_r` the commands
     /// are those of a `Default` state (whose first step does that work). Out of line, so that
     /// its temporaries do not stay in the frame of the caller's control loop.
     #[inline(never)]
