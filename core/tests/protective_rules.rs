@@ -517,3 +517,45 @@ fn protective_commands_have_no_impedance_input() {
         assert_eq!(g.step(&mut st, sample(f)).u, 0.0);
     }
 }
+
+#[test]
+fn the_release_is_judged_on_the_tared_reading() {
+    // guard.rs: in Overload and Retracting the release rule sees `f_e − bias`, as every other
+    // rule does. A 0.8 N bias; after an overload, raw readings of 1.5 N (tared 0.7 N, below
+    // the 1 N release force) release, raw readings of 2.0 N (tared 1.2 N) do not: that
+    // retraction runs to its maximum distance (50 mm, within the 1 s held) and faults.
+    let cfg = GuardConfig {
+        tare: Some(TareConfig {
+            samples: 2,
+            max_std: 0.5,
+        }),
+        ..paper::guard()
+    };
+    let release_force = cfg.retraction.release_force;
+    let g = guard(&cfg);
+    let overloaded = |raw_after: f32| {
+        let mut st = GuardedState::default();
+        g.step(&mut st, sample(0.8));
+        g.step(&mut st, sample(0.8));
+        assert!((st.bias() - 0.8).abs() < 1e-6, "bias {}", st.bias());
+        let mut f = 0.8;
+        while !st.in_safe_state() {
+            f += 9.0;
+            g.step(&mut st, sample(f));
+            assert!(f < 1000.0, "no overload");
+        }
+        assert_eq!(st.mode(), Mode::Overload);
+        // Down to the raw level in steps below the jump limit, then held there for 1 s.
+        while f > raw_after {
+            f = (f - 9.0).max(raw_after);
+            g.step(&mut st, sample(f));
+        }
+        for _ in 0..(1.0 / T) as usize {
+            g.step(&mut st, sample(raw_after));
+        }
+        st.mode()
+    };
+    assert!(1.5 - 0.8 < release_force && 2.0 - 0.8 >= release_force);
+    assert_eq!(overloaded(1.5), Mode::ReleasedHolding);
+    assert_eq!(overloaded(2.0), Mode::Faulted);
+}
