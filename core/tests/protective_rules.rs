@@ -559,3 +559,22 @@ fn the_release_is_judged_on_the_tared_reading() {
     assert_eq!(overloaded(1.5), Mode::ReleasedHolding);
     assert_eq!(overloaded(2.0), Mode::Faulted);
 }
+
+#[test]
+fn a_jump_across_zero_is_held_back_like_any_other() {
+    // guard.rs: the jump test is on the change |f_e − f_prev| > max_force_step (10 N), whatever
+    // the signs: 6 N → −5 N is an 11 N jump, held back (its sum, 1 N, is no measure of it); the
+    // common-case fast path must not accept it.
+    use foaic::Rejection;
+    let g = guard(&paper::guard());
+    let mut st = GuardedState::default();
+    assert_eq!(g.step(&mut st, sample(6.0)).status.rejected, None);
+    assert_eq!(
+        g.step(&mut st, sample(-5.0)).status.rejected,
+        Some(Rejection::ForceJump)
+    );
+    // 6 N → −4 N is a change of exactly 10 N: accepted.
+    let mut st = GuardedState::default();
+    g.step(&mut st, sample(6.0));
+    assert_eq!(g.step(&mut st, sample(-4.0)).status.rejected, None);
+}
