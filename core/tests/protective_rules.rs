@@ -578,3 +578,72 @@ fn a_jump_across_zero_is_held_back_like_any_other() {
     g.step(&mut st, sample(6.0));
     assert_eq!(g.step(&mut st, sample(-4.0)).status.rejected, None);
 }
+
+/// A probe that always asks for 0.31 m (10 mm from its start) and, when `CONDITIONS`, takes
+/// the whole cut into its state as the built-in strategies do (`command_limited` returns it).
+#[derive(Debug, Clone, Copy)]
+struct FarRequest<const CONDITIONS: bool>;
+
+impl<const CONDITIONS: bool> Strategy for FarRequest<CONDITIONS> {
+    type State = ();
+    fn step(&self, _: &mut (), _: Sample) -> Command {
+        Command {
+            x_d: 0.31,
+            ..Command::default()
+        }
+    }
+    fn initial_command(&self, _f_r: f32) -> Command {
+        Command {
+            x_d: 0.3,
+            ..Command::default()
+        }
+    }
+    fn command_limited(&self, _: &mut (), applied: &foaic::strategy::Applied) -> f32 {
+        if CONDITIONS {
+            applied.cut()
+        } else {
+            0.0
+        }
+    }
+}
+
+#[test]
+fn a_conditioned_limited_command_is_the_one_a_rejected_sample_holds() {
+    // conditioning.rs, C5: when the strategy takes the cut into its state, the guard takes the
+    // applied x_d as the strategy's command, so a rejected sample right after holds that
+    // position; without conditioning it keeps following the request (10 mm away).
+    let cfg = GuardConfig {
+        shaping: Some(foaic::safety::ShapingConfig {
+            max_velocity: 0.25,
+            max_acceleration: 2.5,
+            force_rate: 100.0,
+        }),
+        ..paper::guard()
+    };
+    let hold_after_limited = |conditions: bool| {
+        let (applied, held) = if conditions {
+            let g = Guarded::new(FarRequest::<true>, &cfg).unwrap();
+            let mut st = GuardedState::default();
+            let a = g.step(&mut st, sample(1.0)).x_d;
+            (a, g.step(&mut st, sample(f32::NAN)))
+        } else {
+            let g = Guarded::new(FarRequest::<false>, &cfg).unwrap();
+            let mut st = GuardedState::default();
+            let a = g.step(&mut st, sample(1.0)).x_d;
+            (a, g.step(&mut st, sample(f32::NAN)))
+        };
+        assert_eq!(held.status.rejected, Some(foaic::Rejection::ForceNotFinite));
+        assert!(applied > 0.3 && applied < 0.3001, "limited: {applied}");
+        (applied, held.x_d)
+    };
+    let (applied, held) = hold_after_limited(true);
+    assert_eq!(
+        held, applied,
+        "conditioned: the hold stays on the applied x_d"
+    );
+    let (applied, held) = hold_after_limited(false);
+    assert!(
+        held > applied,
+        "unconditioned: still moving toward the request"
+    );
+}
