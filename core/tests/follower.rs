@@ -285,3 +285,25 @@ fn once_on_a_target_moving_within_the_limits_the_follower_stays_on_it() {
         }
     }
 }
+
+#[test]
+fn a_target_that_jumps_back_onto_the_follower_is_taken_as_moving_at_the_limit() {
+    // motion.rs, rule: the target's velocity is its last change over T, clamped to ±v_max. A
+    // target that was 10 mm ahead and jumps back onto the follower at rest moves at −50 m/s,
+    // taken as −v_max: the follower does not land on it (|e/T − v_r| = v_max > a_max T) but
+    // starts moving the jump's way at its largest velocity step.
+    let f = follower(0.25, 2.5);
+    let mut st = FollowerState {
+        x: 0.3,
+        v: 0.0,
+        target: 0.31,
+    };
+    let x = f.step(&mut st, 0.3);
+    assert!(
+        (st.v + f.max_velocity_step()).abs() <= ROUND * f.max_velocity_step(),
+        "v {}",
+        st.v
+    );
+    assert!(x < 0.3, "x {x}");
+    assert_eq!(st.target, 0.3);
+}
