@@ -307,3 +307,45 @@ fn a_target_that_jumps_back_onto_the_follower_is_taken_as_moving_at_the_limit() 
     assert!(x < 0.3, "x {x}");
     assert_eq!(st.target, 0.3);
 }
+
+#[test]
+fn a_target_reversing_onto_the_follower_at_a_reachable_speed_is_not_landed_on() {
+    // motion.rs, rule 2: landing needs the next sample able to match the target's velocity,
+    // |e/T − v_r| ≤ a_max T. The follower at rest on 0.3 m, the target last at 0.3 m + 0.2 m/s·T
+    // and now back at 0.3 m: e = 0 but the target moves at −0.2 m/s (inside v_max), so no
+    // landing: the follower starts the target's way at its largest velocity step.
+    let f = follower(0.25, 2.5);
+    let mut st = FollowerState {
+        x: 0.3,
+        v: 0.0,
+        target: 0.3 + 0.2 * T,
+    };
+    let x = f.step(&mut st, 0.3);
+    assert!(
+        (st.v + f.max_velocity_step()).abs() <= ROUND * f.max_velocity_step(),
+        "v {}",
+        st.v
+    );
+    assert!(x < 0.3, "x {x}");
+}
+
+#[test]
+fn a_landing_just_above_the_speed_limit_is_refused() {
+    // motion.rs, rule 1: the reachable velocities are clamped to ±v_max. Cruising at v_max
+    // behind a target that moves at v_max − 0.3 a_max T and is (v_max + 0.4 a_max T)·T ahead:
+    // landing would need a velocity above v_max, so the follower stays at v_max and does not
+    // land. Near x = 0.01 m, where an f32 ulp of the position (1e-9 m) over T is 5e-6 m/s,
+    // well below the 0.3 a_max T = 1.5e-4 m/s margins of the construction.
+    let f = follower(0.25, 2.5);
+    let dv = f.max_velocity_step();
+    let x0 = 0.01f32;
+    let target = x0 + (0.25 + 0.4 * dv) * T;
+    let mut st = FollowerState {
+        x: x0,
+        v: 0.25,
+        target: target - (0.25 - 0.3 * dv) * T,
+    };
+    let x = f.step(&mut st, target);
+    assert!(st.v <= 0.25, "v {} above the limit", st.v);
+    assert!(x < target, "landed at {x}");
+}
