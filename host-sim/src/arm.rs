@@ -176,8 +176,8 @@ impl Trig {
 pub const SMALL_ANGLE: f64 = 1e-2;
 
 /// Below this |δ| (rad) the short series suffice: the first omitted terms, δ⁵/120 relative to
-/// δ⁴/120 ≤ 8.4e-19 of sin δ and δ⁶/720 ≤ 1.4e-27 of cos δ, are below half an ulp. The RK4
-/// stages of one servo sub-step (h = 50 µs) move the joints by about 1e-4 rad at 2 rad/s.
+/// δ⁴/120 ≤ 8.4e-19 of sin δ and δ⁶/720 ≤ 1.4e-27 of cos δ, are below half an ulp. The
+/// integrator's stages of one servo sub-step (h = 50 µs) move the joints by about 1e-4 rad at 2 rad/s.
 const TINY_ANGLE: f64 = 1e-4;
 
 /// sin δ and cos δ for |δ| ≤ [`SMALL_ANGLE`] by their Taylor series (through δ³ and δ⁴ below

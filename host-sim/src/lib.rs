@@ -1,7 +1,7 @@
 //! `foaic-sim`: the host harness of the `foaic` core — a two-link arm in f64, contact surfaces,
 //! the paper's Section 5 scenarios, metrics, plots, and the command-line interface.
 //!
-//! One concept per module: [`arm`] (dynamics and kinematics of eq. 44), [`integrator`] (RK4),
+//! One concept per module: [`arm`] (dynamics and kinematics of eq. 44), [`integrator`] (RK4, Kutta-3),
 //! [`servo`] (inner computed-torque loop), [`plant`] (ideal or two-link), [`surface`] and
 //! [`contact`] (environment), [`reference`](mod@reference) (desired force), [`sensor`] (noise, bias, delay,
 //! dropouts, faults), [`scenario`] (TOML files), [`experiment`] (the built-in scenarios, the
