@@ -264,24 +264,44 @@ impl EnvironmentEstimator {
         let inc_x = self.sign * e / k * (c.t_eta1 * x * xe + c.t_eta2);
         state.dk.add(inc_k);
         state.dxe.add(inc_x);
-        let mut projected = false;
-        let (k_lo, k_hi) = c.k_e_bounds;
         let k_new = c.k_e_hat0 + state.dk.value();
+        let x_new = c.x_e_hat0 + state.dxe.value();
+        // The common case, both estimates inside their bounds: four compares.
+        let (k_lo, k_hi) = c.k_e_bounds;
+        let (x_lo, x_hi) = c.x_e_bounds;
+        if k_new >= k_lo && k_new <= k_hi && x_new >= x_lo && x_new <= x_hi {
+            return Estimate {
+                k_e_hat: k_new,
+                x_e_hat: x_new,
+                projected: false,
+                in_contact,
+            };
+        }
+        Estimate {
+            in_contact,
+            ..self.project(state, k_new, x_new)
+        }
+    }
+
+    /// The projection of [`EnvironmentEstimator::step`] onto the bounds, for estimates `k_new`,
+    /// `x_new` of which at least one is outside its bounds (or not finite). Out of line and
+    /// cold, as the impedance model's bounds (the common case carries only the compares).
+    #[cold]
+    #[inline(never)]
+    fn project(&self, state: &mut EstimatorState, k_new: f32, x_new: f32) -> Estimate {
+        let c = &self.c;
+        let (k_lo, k_hi) = c.k_e_bounds;
         if !(k_new >= k_lo && k_new <= k_hi) {
             let k_c = if k_new > k_hi { k_hi } else { k_lo };
             state.dk.set(k_c - c.k_e_hat0);
-            projected = true;
         }
         let (x_lo, x_hi) = c.x_e_bounds;
-        let x_new = c.x_e_hat0 + state.dxe.value();
         if !(x_new >= x_lo && x_new <= x_hi) {
             let x_c = if x_new > x_hi { x_hi } else { x_lo };
             state.dxe.set(x_c - c.x_e_hat0);
-            projected = true;
         }
         Estimate {
-            projected,
-            in_contact,
+            projected: true,
             ..self.estimate(state)
         }
     }

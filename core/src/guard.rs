@@ -30,7 +30,11 @@
 //! confirmed reading above the threshold, or above `force_limit`, starts the protective
 //! retraction in this sample), the tare ([`crate::safety::tare`]: while it collects, the
 //! command holds the initial one), the bias correction and the low-pass, the strategy's step,
-//! and the shaping of `x_d` ([`crate::safety::shaping`]).
+//! and the shaping of `x_d` ([`crate::safety::shaping`]). When the shaping's follower changes
+//! the command (its limits bind), the strategy is told what was applied
+//! ([`Strategy::command_limited`]) and conditions its state on it, so that binding limits slow
+//! the loop down instead of winding it up into a limit cycle
+//! ([`crate::strategy::conditioning`]); the applied command is then the last good one.
 //!
 //! # Protective modes
 //!
@@ -49,7 +53,7 @@ use crate::safety::{
     transition, Event, Fault, FollowerState, LowPass, MissedConfig, Mode, OverloadConfig,
     Retraction, RetractionConfig, Shaping, ShapingConfig, TareConfig, TareState, TareStep,
 };
-use crate::strategy::{Command, Foaic, FoaicState, Rejection, Sample, Status, Strategy};
+use crate::strategy::{Applied, Command, Foaic, FoaicState, Rejection, Sample, Status, Strategy};
 
 /// Configuration of the guard and its supervision. All in SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -471,7 +475,13 @@ impl<S: Strategy> Guarded<S> {
                 f_r: state.f_r,
             },
         );
-        if !(cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()) {
+        // For a strategy whose command is finite with its `x_d` (FOAIC), one test.
+        let finite = if S::FINITE_WHEN_X_D_IS {
+            cmd.x_d.is_finite()
+        } else {
+            cmd.x_d.is_finite() && cmd.x_r.is_finite() && cmd.u.is_finite()
+        };
+        if !finite {
             state.inner = S::State::default();
             return self.protect(state, Event::Fault(Fault::NonFiniteCommand));
         }
@@ -493,7 +503,47 @@ impl<S: Strategy> Guarded<S> {
             );
         }
         state.mode = next;
-        self.output(state, cmd)
+        let mut cmd = cmd;
+        match &self.shaping {
+            Some(sh) => {
+                let (x_d, landed) = sh.motion.step_landed(&mut state.motion, cmd.x_d);
+                if !landed {
+                    self.condition(state);
+                }
+                cmd.x_d = x_d;
+            }
+            None => self.retraction.motion.track(&mut state.motion, cmd.x_d),
+        }
+        cmd.status.mode = Some(next);
+        cmd
+    }
+
+    /// The shaping follower did not land on the strategy's command (`last`, this sample's):
+    /// it applied `motion.x` in its place. The strategy conditions its state on that
+    /// ([`Strategy::command_limited`]) and moves its command by the returned shift; the
+    /// shifted command becomes the strategy's: the follower's last target, so that it reads
+    /// the next request's velocity from there, and the last good command that a rejected
+    /// sample holds (eq. C5 of [`crate::strategy::conditioning`]). Out of line and taken only
+    /// while the limits bind: a step whose limits do not bind tests the follower's flag and
+    /// nothing else (measured on the Cortex-M4F, `tests/firmware/run`: the supervised FOAIC's
+    /// worst step 585 → 592 instructions, the guarded one without shaping 524 → 530, from the
+    /// register allocation of the function that holds the call; inlined, 594 and 532).
+    #[cold]
+    #[inline(never)]
+    fn condition(&self, state: &mut GuardedState<S::State>) {
+        let requested = state.last;
+        let shift = self.inner.command_limited(
+            &mut state.inner,
+            &Applied {
+                requested,
+                x_d: state.motion.x,
+            },
+        );
+        if shift != 0.0 {
+            let x_d = requested.x_d + shift;
+            state.motion.target = x_d;
+            state.last.x_d = x_d;
+        }
     }
 }
 

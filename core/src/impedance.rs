@@ -172,6 +172,18 @@ impl ImpedanceModel {
         self.step_finite(state, u)
     }
 
+    /// Conditions the state on a command the guard applied in place of the requested one
+    /// (anti-windup, eq. C1 of [`crate::strategy::conditioning`]), right after the step that
+    /// produced it: `Δx ← Δx + cut` (`cut = x_d − x_d^req`, m), so that `x_r + Δx` is the
+    /// applied `x_d` (eq. 3). `Δẋ` is kept (eq. C2 there says why). The compensation of `Δx`
+    /// is cleared (it belonged to the overwritten value); the displacement bound is applied
+    /// by the next step. Returns the shift of the command, `cut`, m.
+    #[inline]
+    pub fn condition(&self, state: &mut ImpedanceState, cut: f32) -> f32 {
+        state.dx.set(state.dx.value() + cut);
+        cut
+    }
+
     /// [`ImpedanceModel::step`] for an input the caller guarantees finite (FOAIC: the FOPID's
     /// output always is), without the test.
     #[inline(always)]
@@ -182,8 +194,27 @@ impl ImpedanceModel {
         let ddx = a11 * dx0 + a12 * state.dv + c.gamma[0] * u;
         let ddv = a21 * dx0 + a22 * state.dv + c.gamma[1] * u;
         state.dx.add(ddx);
-        let mut dx = state.dx.value();
-        let mut dv = state.dv + ddv;
+        let dx = state.dx.value();
+        let dv = state.dv + ddv;
+        // The common case, both inside their bounds: two compares.
+        if dv.abs() <= c.max_velocity && dx.abs() <= c.max_displacement {
+            state.dv = dv;
+            return ImpedanceOutput {
+                dx,
+                saturated: false,
+            };
+        }
+        self.saturate(state, dx, dv)
+    }
+
+    /// The bounds of [`ImpedanceModel::step`] on a velocity or displacement beyond them (or
+    /// not finite). Out of line and cold: inlined, its sign selects were computed on every
+    /// step (measured on the Cortex-M4F).
+    #[cold]
+    #[inline(never)]
+    fn saturate(&self, state: &mut ImpedanceState, dx: f32, dv: f32) -> ImpedanceOutput {
+        let c = &self.c;
+        let (mut dx, mut dv) = (dx, dv);
         let mut saturated = false;
         if !(dv.abs() <= c.max_velocity) {
             dv = if dv > 0.0 {

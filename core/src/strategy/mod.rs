@@ -14,6 +14,7 @@
 
 mod aic;
 mod cic;
+pub mod conditioning;
 mod foaic;
 mod loop_core;
 mod vic;
@@ -22,6 +23,7 @@ use crate::safety::Mode;
 
 pub use aic::{Aic, AicCoefficients, AicConfig, AicState};
 pub use cic::{Cic, CicCoefficients, CicConfig, CicState};
+pub use conditioning::Applied;
 pub use foaic::{Foaic, FoaicCoefficients, FoaicConfig, FoaicOnMeasurement, FoaicState};
 pub use vic::{Vic, VicCoefficients, VicConfig, VicState};
 
@@ -109,6 +111,14 @@ pub trait Strategy {
     /// impedance at rest).
     type State: Default + Clone + core::fmt::Debug;
 
+    /// `true` if every command of [`Strategy::step`] is finite whenever its `x_d` is: its `u`
+    /// is finite for every input and `x_d = x_r + Δx` with a finite `Δx`, so a finite `x_d`
+    /// implies a finite `x_r`. The guard then tests `x_d` alone for its non-finite-command
+    /// fault (the same verdict, fewer instructions). `false` (the default): the guard tests
+    /// `x_d`, `x_r` and `u`. FOAIC: its FOPID's output is always finite (clamped, or the last
+    /// output held) and the impedance model's `Δx` is bounded by its displacement limit.
+    const FINITE_WHEN_X_D_IS: bool = false;
+
     /// Advances one sample period.
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command;
 
@@ -122,5 +132,21 @@ pub trait Strategy {
     fn missed(&self, state: &mut Self::State) -> Option<Command> {
         let _ = state;
         None
+    }
+
+    /// The command of the last [`Strategy::step`] was not applied as requested: the guard's
+    /// set-point shaping ([`crate::safety::shaping`]) limited its `x_d`. Called by
+    /// [`crate::guard::Guarded`] right after that step, and only then (never on a sample whose
+    /// command passed unchanged, a held or a protective one), so that the strategy can condition
+    /// its state on the command that was actually applied (anti-windup,
+    /// [`crate::strategy::conditioning`]). Returns how far (m) it moved its command,
+    /// `requested.x_d` → `requested.x_d + shift`, toward the applied one (its state re-based);
+    /// the guard then takes the shifted command as the strategy's (its last good command and
+    /// the follower's last target, eq. C5 there). The default does nothing and returns 0: the
+    /// guard keeps following the request as before, and such a strategy may wind up against
+    /// binding limits.
+    fn command_limited(&self, state: &mut Self::State, applied: &Applied) -> f32 {
+        let _ = (state, applied);
+        0.0
     }
 }
