@@ -99,21 +99,11 @@ pub fn write_summary_csv(
     for r in results {
         let m = &r.metrics;
         let name = scenarios.get(r.scenario).map_or("?", |s| s.name());
-        let _ = writeln!(
-            out,
-            "{},{},{},{},{},{},{},{},{},{},{}",
-            r.plant.name(),
-            name,
-            r.strategy.name(),
-            m.overshoot_pct,
-            m.contact_overshoot_pct,
-            m.settling_time_s,
-            m.steady_state_error,
-            m.mae,
-            m.rmse,
-            m.mse,
-            m.peak_force
-        );
+        let _ = write!(out, "{},{},{}", r.plant.name(), name, r.strategy.name());
+        for v in m.summary_values() {
+            let _ = write!(out, ",{v}");
+        }
+        let _ = writeln!(out);
     }
     std::fs::write(path, out).with_context(|| format!("cannot write `{}`", path.display()))
 }

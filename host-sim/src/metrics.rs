@@ -109,6 +109,22 @@ pub fn compute(t: &[f64], f_e: &[f64], f_r: &[f64], window: [f64; 2]) -> Metrics
 }
 
 impl Metrics {
+    /// The metrics of `summary.csv`, in its column order (`compare::SUMMARY_HEADER` after
+    /// plant, scenario and strategy): overshoot %, contact overshoot %, settling time s,
+    /// steady-state error N, MAE N, RMSE N, MSE N², peak force N.
+    pub fn summary_values(&self) -> [f64; 8] {
+        [
+            self.overshoot_pct,
+            self.contact_overshoot_pct,
+            self.settling_time_s,
+            self.steady_state_error,
+            self.mae,
+            self.rmse,
+            self.mse,
+            self.peak_force,
+        ]
+    }
+
     /// Every metric NaN: the run diverged (or was empty).
     const fn diverged() -> Self {
         Self {

@@ -5,7 +5,6 @@
 use super::measure::{Dropout, Faults, ForceStep, Overload, SensorBias};
 use crate::compare::RunResult;
 use crate::experiment::StrategyKind;
-use crate::metrics::Metrics;
 use crate::plant::PlantKind;
 use crate::scenario::Scenario;
 use foaic::safety::Mode;
@@ -297,19 +296,6 @@ fn change(a: f64, b: f64) -> String {
     }
 }
 
-fn metric_values(m: &Metrics) -> [f64; 8] {
-    [
-        m.overshoot_pct,
-        m.contact_overshoot_pct,
-        m.settling_time_s,
-        m.steady_state_error,
-        m.mae,
-        m.rmse,
-        m.mse,
-        m.peak_force,
-    ]
-}
-
 /// The paper's metrics without and with shaping: the rows that differ, and the sentence that
 /// counts the identical ones. `off` and `on` are `compare::run_all` over `scenarios` (same
 /// order).
@@ -329,7 +315,7 @@ pub fn shaping(scenarios: &[Scenario], off: &[RunResult], on: &[RunResult]) -> (
     ]);
     let mut identical = 0;
     for (a, b) in off.iter().zip(on) {
-        let (va, vb) = (metric_values(&a.metrics), metric_values(&b.metrics));
+        let (va, vb) = (a.metrics.summary_values(), b.metrics.summary_values());
         if va.iter().zip(&vb).all(|(x, y)| x.to_bits() == y.to_bits()) {
             identical += 1;
             continue;
