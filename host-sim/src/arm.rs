@@ -82,7 +82,10 @@ pub type Mat2 = [[f64; 2]; 2];
 pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
     let [[a11, a12], [a21, a22]] = *a;
     let det = a11 * a22 - a12 * a21;
-    let scale = a11.abs().max(a12.abs()).max(a21.abs()).max(a22.abs());
+    // A NaN or infinite entry makes `det` non-finite, so the scale matters only for finite
+    // entries, whose magnitudes a plain comparison orders (no NaN handling needed).
+    let larger = |x: f64, y: f64| if x > y { x } else { y };
+    let scale = larger(larger(a11.abs(), a12.abs()), larger(a21.abs(), a22.abs()));
     if !det.is_finite() || det.abs() <= 1e-12 * scale * scale {
         return None;
     }
@@ -144,15 +147,20 @@ impl Trig {
     #[inline(always)]
     pub fn near(&self, base: Vec2, q: Vec2) -> Self {
         let (d1, d2) = (q[0] - base[0], q[1] - base[1]);
+        let rotate = |s: f64, c: f64, (sd, cd): (f64, f64)| (s * cd + c * sd, c * cd - s * sd);
+        // The integrator's usual case first: both increments below TINY_ANGLE, one test and
+        // the short series for both joints (what `small_sin_cos` computes for each of them),
+        // straight-line code the compiler pairs across the joints.
+        if d1.abs() <= TINY_ANGLE && d2.abs() <= TINY_ANGLE {
+            let (s1, c1) = rotate(self.s1, self.c1, tiny_sin_cos(d1));
+            let (s2, c2) = rotate(self.s2, self.c2, tiny_sin_cos(d2));
+            return Self::from_joints(s1, c1, s2, c2);
+        }
         if !(d1.abs() <= SMALL_ANGLE && d2.abs() <= SMALL_ANGLE) {
             return Self::new(q);
         }
-        let rotate = |s: f64, c: f64, d: f64| {
-            let (sd, cd) = small_sin_cos(d);
-            (s * cd + c * sd, c * cd - s * sd)
-        };
-        let (s1, c1) = rotate(self.s1, self.c1, d1);
-        let (s2, c2) = rotate(self.s2, self.c2, d2);
+        let (s1, c1) = rotate(self.s1, self.c1, small_sin_cos(d1));
+        let (s2, c2) = rotate(self.s2, self.c2, small_sin_cos(d2));
         Self::from_joints(s1, c1, s2, c2)
     }
 
@@ -180,22 +188,31 @@ pub const SMALL_ANGLE: f64 = 1e-2;
 /// integrator's stages of one servo sub-step (h = 50 µs) move the joints by about 1e-4 rad at 2 rad/s.
 const TINY_ANGLE: f64 = 1e-4;
 
+const S3: f64 = 1.0 / 6.0;
+const S5: f64 = 1.0 / 20.0;
+const S7: f64 = 1.0 / 42.0;
+const C2: f64 = 0.5;
+const C4: f64 = 1.0 / 12.0;
+const C6: f64 = 1.0 / 30.0;
+
+/// The short series of [`small_sin_cos`], for |δ| ≤ [`TINY_ANGLE`].
+#[inline(always)]
+fn tiny_sin_cos(d: f64) -> (f64, f64) {
+    let d2 = d * d;
+    (d * (1.0 - d2 * S3), 1.0 - d2 * C2 * (1.0 - d2 * C4))
+}
+
 /// sin δ and cos δ for |δ| ≤ [`SMALL_ANGLE`] by their Taylor series (through δ³ and δ⁴ below
 /// [`TINY_ANGLE`], through δ⁷ and δ⁶ above), in Horner form with multiplications by the rounded
 /// reciprocals: a division's latency is about three multiplications', and these terms sit on
 /// the integrator's dependency chain; rounding 1/6 etc. changes the result by less than an ulp,
 /// as the correction terms are below δ²/2 ≤ 5e-5.
+#[inline(always)]
 fn small_sin_cos(d: f64) -> (f64, f64) {
-    const S3: f64 = 1.0 / 6.0;
-    const S5: f64 = 1.0 / 20.0;
-    const S7: f64 = 1.0 / 42.0;
-    const C2: f64 = 0.5;
-    const C4: f64 = 1.0 / 12.0;
-    const C6: f64 = 1.0 / 30.0;
-    let d2 = d * d;
     if d.abs() <= TINY_ANGLE {
-        return (d * (1.0 - d2 * S3), 1.0 - d2 * C2 * (1.0 - d2 * C4));
+        return tiny_sin_cos(d);
     }
+    let d2 = d * d;
     let s = d * (1.0 - d2 * S3 * (1.0 - d2 * S5 * (1.0 - d2 * S7)));
     let c = 1.0 - d2 * C2 * (1.0 - d2 * C4 * (1.0 - d2 * C6));
     (s, c)
@@ -315,11 +332,18 @@ impl TwoLinkArm {
     #[inline(always)]
     pub fn jacobian_t(&self, tr: &Trig) -> Mat2 {
         let p = &self.params;
-        let (s1, c1, s12, c12) = (tr.s1, tr.c1, tr.s12, tr.c12);
         [
-            [-p.l1 * s1 - p.l2 * s12, -p.l2 * s12],
-            [p.l1 * c1 + p.l2 * c12, p.l2 * c12],
+            self.jacobian_row_x_t(tr),
+            [p.l1 * tr.c1 + p.l2 * tr.c12, p.l2 * tr.c12],
         ]
+    }
+
+    /// The first row of [`Self::jacobian_t`], ∂x/∂q, m/rad: the one the contact force along x
+    /// acts through.
+    #[inline(always)]
+    pub fn jacobian_row_x_t(&self, tr: &Trig) -> Vec2 {
+        let p = &self.params;
+        [-p.l1 * tr.s1 - p.l2 * tr.s12, -p.l2 * tr.s12]
     }
 
     /// The velocity product J̇(q, q̇) q̇, m/s² (the part of the tip acceleration not due to q̈).
@@ -385,7 +409,8 @@ impl TwoLinkArm {
         let g = self.gravity_t(tr);
         let [[m11, m12], [_, m22]] = self.inertia_t(tr);
         let det = m11 * m22 - m12 * m12;
-        if det.is_nan() || det <= 1e-12 * m11 * m22 {
+        // One comparison, false for a NaN as well.
+        if !(det > 1e-12 * m11 * m22) {
             return None;
         }
         let inv = 1.0 / det;

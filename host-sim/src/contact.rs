@@ -22,26 +22,65 @@ pub struct Environment {
 
 impl Environment {
     /// Surface position x_e(t), m.
+    #[inline]
     pub fn x_e(&self, t: f64) -> f64 {
         self.position.at(t) + self.shape.offset(t)
     }
 
     /// Surface velocity ẋ_e(t) between steps, m/s.
+    #[inline]
     pub fn x_e_rate(&self, t: f64) -> f64 {
         self.shape.rate_of_change(t)
     }
 
     /// Stiffness k_e(t), N/m.
+    #[inline]
     pub fn k_e(&self, t: f64) -> f64 {
         self.stiffness.at(t)
     }
 
     /// The schedules evaluated at `t`, for any number of [`Self::force_at`] calls at that time.
+    #[inline]
     pub fn at(&self, t: f64) -> SurfaceSample {
         SurfaceSample {
             t,
             x_e: self.x_e(t),
             k_e: self.k_e(t),
+            x_e_rate: if self.damping == 0.0 {
+                0.0
+            } else {
+                self.x_e_rate(t)
+            },
+        }
+    }
+
+    /// The schedules at `t` and the stretch of time from `t` on over which they hold (until
+    /// the next step of either), for [`Self::at_within`].
+    pub fn steady_from(&self, t: f64) -> SteadySchedules {
+        let (x0, next_x0) = self.position.at_and_next(t);
+        let (k_e, next_k_e) = self.stiffness.at_and_next(t);
+        SteadySchedules {
+            from: t,
+            until: next_x0.min(next_k_e),
+            x0,
+            k_e,
+        }
+    }
+
+    /// [`Self::at`] for a `t` inside the stretch of `steady` without looking the schedules up
+    /// again (the surface's shape is still evaluated at `t`); outside it, [`Self::at`] itself.
+    /// The same sample bit for bit either way. The plant evaluates the surface at every stage
+    /// time of its integrator, eight times per control period, while a step falls in a period
+    /// only a few times per run.
+    #[inline(always)]
+    pub fn at_within(&self, steady: &SteadySchedules, t: f64) -> SurfaceSample {
+        if !(steady.from <= t && t < steady.until) {
+            return self.at(t);
+        }
+        SurfaceSample {
+            t,
+            x_e: steady.x0 + self.shape.offset(t),
+            k_e: steady.k_e,
             x_e_rate: if self.damping == 0.0 {
                 0.0
             } else {
@@ -56,6 +95,7 @@ impl Environment {
     }
 
     /// [`Self::force`] at the instant of `sample` (from [`Self::at`]).
+    #[inline]
     pub fn force_at(&self, sample: &SurfaceSample, x: f64, xd: f64) -> f64 {
         let pen = x - sample.x_e;
         if pen <= 0.0 {
@@ -84,4 +124,18 @@ pub struct SurfaceSample {
     /// Surface velocity ẋ_e(t), m/s; evaluated only when the contact has damping (f_e depends
     /// on it only then), 0 otherwise.
     pub x_e_rate: f64,
+}
+
+/// The step schedules of an [`Environment`] over a stretch of time in which neither steps
+/// (from [`Environment::steady_from`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SteadySchedules {
+    /// Start of the stretch, s.
+    pub from: f64,
+    /// End of the stretch (exclusive): the next step of either schedule, s (∞ if none).
+    pub until: f64,
+    /// Base position x0 of the surface over the stretch, m.
+    pub x0: f64,
+    /// Stiffness k_e over the stretch, N/m.
+    pub k_e: f64,
 }

@@ -7,10 +7,8 @@
 //! A non-finite x_d never reaches the servo: the drive keeps the last finite set-point (real
 //! drives reject NaN set-points too); the trace still records what the controller commanded.
 
-use crate::arm::{mul2, mul2_t, ArmParams, Trig, TwoLinkArm, Vec2};
-use crate::contact::Environment;
-use crate::contact::SurfaceSample;
-use crate::integrator::{axpy, kutta3_combine, kutta3_third};
+use crate::arm::{mul2, ArmParams, Trig, TwoLinkArm, Vec2};
+use crate::contact::{Environment, SteadySchedules, SurfaceSample};
 use crate::servo::{ServoGains, TaskSpaceServo};
 use serde::{Deserialize, Serialize};
 
@@ -169,29 +167,57 @@ impl TwoLinkPlant {
         let mut stages = Stages {
             arm: self.arm,
             env,
+            steady: env.steady_from(t),
             surface: env.at(t),
             tau: [0.0; 2],
         };
+        let (half_h, sixth_h) = (0.5 * h, h / 6.0);
         // Stage times accumulate, so that a sub-step's last stage time is the next one's first
         // and the surface is evaluated once for both.
         let mut ts = t;
         for i in 0..n {
             let base = self.trig;
-            let q0 = [self.state[0], self.state[1]];
-            let qd = [self.state[2], self.state[3]];
-            let (tau, clipped) = self.servo.torque_t(&base, qd, x_d, v_d, 0.0);
+            let [q1, q2, w1, w2] = self.state;
+            let q0 = [q1, q2];
+            let (tau, clipped) = self.servo.torque_t(&base, [w1, w2], x_d, v_d, 0.0);
             self.tau = tau;
             self.torque_saturated |= clipped;
             stages.tau = tau;
-            // Kutta's third-order step ([`crate::integrator::kutta3_step`]), written
-            // out: through a closure the stages were not inlined (measured 20 % slower).
-            let y = self.state;
-            let k1 = stages.slope(ts, &y, &base);
-            let y2 = axpy(&y, &k1, 0.5 * h);
-            let k2 = stages.slope(ts + 0.5 * h, &y2, &base.near(q0, [y2[0], y2[1]]));
-            let y3 = kutta3_third(&y, &k1, &k2, h);
-            let k3 = stages.slope(ts + h, &y3, &base.near(q0, [y3[0], y3[1]]));
-            self.state = kutta3_combine(&y, &k1, &k2, &k3, h);
+            // Kutta's third-order step ([`crate::integrator::kutta3_step`]) written out per
+            // coordinate, the same operations in the same order (bit for bit the generic
+            // step's result): k = (q̇, q̈) at each stage, y2 = y + h/2 k1,
+            // y3 = y + h (2 k2 − k1), y + h/6 ((k1 + 4 k2) + k3). The joint-rate half of each
+            // slope is the stage state's own rates; k1 + 4 k2 is formed as soon as k2 is known,
+            // so that k1 and k2 need not stay live through the third stage.
+            let a1 = stages.accel(ts, [w1, w2], &base);
+            let y2 = [
+                q1 + half_h * w1,
+                q2 + half_h * w2,
+                w1 + half_h * a1[0],
+                w2 + half_h * a1[1],
+            ];
+            let t2 = base.near(q0, [y2[0], y2[1]]);
+            let a2 = stages.accel(ts + half_h, [y2[2], y2[3]], &t2);
+            let k14 = [
+                w1 + 4.0 * y2[2],
+                w2 + 4.0 * y2[3],
+                a1[0] + 4.0 * a2[0],
+                a1[1] + 4.0 * a2[1],
+            ];
+            let y3 = [
+                q1 + h * (2.0 * y2[2] - w1),
+                q2 + h * (2.0 * y2[3] - w2),
+                w1 + h * (2.0 * a2[0] - a1[0]),
+                w2 + h * (2.0 * a2[1] - a1[1]),
+            ];
+            let t3 = base.near(q0, [y3[0], y3[1]]);
+            let a3 = stages.accel(ts + h, [y3[2], y3[3]], &t3);
+            self.state = [
+                q1 + sixth_h * (k14[0] + y3[2]),
+                q2 + sixth_h * (k14[1] + y3[3]),
+                w1 + sixth_h * (k14[2] + a3[0]),
+                w2 + sixth_h * (k14[3] + a3[1]),
+            ];
             // The next sub-step's trigonometry: rotated from this one's (the joints moved by
             // h·q̇ ≈ 1e-4 rad), except at the period's end, where `sincos` resets any drift.
             let q = [self.state[0], self.state[1]];
@@ -209,6 +235,8 @@ impl TwoLinkPlant {
 struct Stages<'a> {
     arm: TwoLinkArm,
     env: &'a Environment,
+    /// The environment's schedules over the control period (they step a few times per run).
+    steady: SteadySchedules,
     /// The surface at the last stage time.
     surface: SurfaceSample,
     /// The torque held over the current sub-step, N·m.
@@ -216,28 +244,30 @@ struct Stages<'a> {
 }
 
 impl Stages<'_> {
-    /// The state derivative at stage state `s` (time `tt`) with trigonometry `tr`: the joint
-    /// rates and the accelerations under the held torque and the tip's contact force.
+    /// The joint accelerations q̈ at stage time `tt` for the joint rates `qd` and the
+    /// trigonometry `tr` of the stage's joint angles, under the held torque and the tip's
+    /// contact force (the joint-rate half of the state derivative is `qd` itself).
+    ///
+    /// The contact force acts along x only, so its joint torque Jᵀ [−f_e, 0] needs J's first
+    /// row alone: −f_e ∂x/∂q. (The full product adds ∂y/∂q · 0, which changes nothing but the
+    /// sign of a zero: bit for bit the same accelerations.)
     #[inline(always)]
-    fn slope(&mut self, tt: f64, s: &[f64; 4], tr: &Trig) -> [f64; 4] {
+    fn accel(&mut self, tt: f64, qd: Vec2, tr: &Trig) -> Vec2 {
         let arm = &self.arm;
-        let qd = [s[2], s[3]];
-        let j = arm.jacobian_t(tr);
-        let p = arm.forward_t(tr);
+        let x = arm.forward_t(tr)[0];
+        let dx_dq = arm.jacobian_row_x_t(tr);
         if self.surface.t != tt {
-            self.surface = self.env.at(tt);
+            self.surface = self.env.at_within(&self.steady, tt);
         }
         // The contact's damping is the only use of the tip velocity.
         let fe = if self.env.damping == 0.0 {
-            self.env.force_at(&self.surface, p[0], 0.0)
+            self.env.force_at(&self.surface, x, 0.0)
         } else {
-            self.env.force_at(&self.surface, p[0], mul2(&j, qd)[0])
+            self.env
+                .force_at(&self.surface, x, dx_dq[0] * qd[0] + dx_dq[1] * qd[1])
         };
-        let ext = mul2_t(&j, [-fe, 0.0]);
         let tau = self.tau;
-        let qdd = arm
-            .forward_dynamics_t(tr, qd, [tau[0] + ext[0], tau[1] + ext[1]])
-            .unwrap_or([f64::NAN, f64::NAN]);
-        [s[2], s[3], qdd[0], qdd[1]]
+        arm.forward_dynamics_t(tr, qd, [tau[0] + dx_dq[0] * -fe, tau[1] + dx_dq[1] * -fe])
+            .unwrap_or([f64::NAN, f64::NAN])
     }
 }

@@ -96,11 +96,12 @@ impl TaskSpaceServo {
         let tau = [mq[0] + c[0] + g[0], mq[1] + c[1] + g[1]];
         // Scale the whole vector (not each joint alone) so a saturated command keeps its
         // direction in joint space: clipping one joint would trade x tracking for y drift.
-        let ratio = tau
-            .iter()
-            .zip(self.gains.torque_limit)
-            .map(|(t, lim)| t.abs() / lim)
-            .fold(1.0_f64, f64::max);
+        // max(1, |τ1|/lim1, |τ2|/lim2) by comparisons: a NaN ratio loses each of them, as it
+        // would in `f64::max`.
+        let [lim1, lim2] = self.gains.torque_limit;
+        let (r1, r2) = (tau[0].abs() / lim1, tau[1].abs() / lim2);
+        let ratio = if r1 > 1.0 { r1 } else { 1.0 };
+        let ratio = if r2 > ratio { r2 } else { ratio };
         let clipped = ratio > 1.0;
         let tau = if clipped {
             [tau[0] / ratio, tau[1] / ratio]

@@ -37,6 +37,7 @@ pub enum SurfaceShape {
 
 impl SurfaceShape {
     /// The offset added to x0 at time `t`, m.
+    #[inline]
     pub fn offset(&self, t: f64) -> f64 {
         match *self {
             Self::Plane => 0.0,
@@ -49,6 +50,7 @@ impl SurfaceShape {
     }
 
     /// The time derivative of [`Self::offset`], m/s (closed form).
+    #[inline]
     pub fn rate_of_change(&self, t: f64) -> f64 {
         match *self {
             Self::Plane => 0.0,
@@ -140,12 +142,32 @@ impl Schedule {
         })
     }
 
-    /// The value at time `t` (a step at exactly `t` is already in force).
+    /// The value at time `t` (a step at exactly `t` is already in force; a NaN `t` gives the
+    /// initial value).
+    #[inline]
     pub fn at(&self, t: f64) -> f64 {
-        self.steps
-            .iter()
-            .take_while(|s| s.t <= t)
-            .last()
-            .map_or(self.initial, |s| s.value)
+        let mut value = self.initial;
+        for s in &self.steps {
+            if s.t <= t {
+                value = s.value;
+            } else {
+                break;
+            }
+        }
+        value
+    }
+
+    /// [`Self::at`] and the time of the next step after `t` (∞ when there is none): the value
+    /// holds, bit for bit, at every time in [`t`, next).
+    pub fn at_and_next(&self, t: f64) -> (f64, f64) {
+        let mut value = self.initial;
+        for s in &self.steps {
+            if s.t <= t {
+                value = s.value;
+            } else {
+                return (value, s.t);
+            }
+        }
+        (value, f64::INFINITY)
     }
 }
