@@ -114,14 +114,16 @@ pub fn mul2_t(a: &Mat2, v: Vec2) -> Vec2 {
 
 /// Sines and cosines of q1, q2 and q1 + q2, computed once per configuration and shared by the
 /// kinematics and dynamics terms (the simulator's hot loop evaluates all of them together).
+/// The sines of both joints come first, then their cosines: [`Trig::near`] rotates both
+/// joints alike, and with this order the compiler loads each pair as one.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Trig {
     /// sin q1.
     pub s1: f64,
-    /// cos q1.
-    pub c1: f64,
     /// sin q2.
     pub s2: f64,
+    /// cos q1.
+    pub c1: f64,
     /// cos q2.
     pub c2: f64,
     /// sin(q1 + q2).

@@ -59,11 +59,28 @@ impl Environment {
     pub fn steady_from(&self, t: f64) -> SteadySchedules {
         let (x0, next_x0) = self.position.at_and_next(t);
         let (k_e, next_k_e) = self.stiffness.at_and_next(t);
+        let fixed = matches!(self.shape, SurfaceShape::Plane) && self.damping == 0.0;
         SteadySchedules {
             from: t,
             until: next_x0.min(next_k_e),
             x0,
             k_e,
+            fixed: fixed.then(|| self.at_within_stretch(x0, k_e, t)),
+        }
+    }
+
+    /// The sample at `t` given the schedules' values there.
+    #[inline(always)]
+    fn at_within_stretch(&self, x0: f64, k_e: f64, t: f64) -> SurfaceSample {
+        SurfaceSample {
+            t,
+            x_e: x0 + self.shape.offset(t),
+            k_e,
+            x_e_rate: if self.damping == 0.0 {
+                0.0
+            } else {
+                self.x_e_rate(t)
+            },
         }
     }
 
@@ -77,16 +94,7 @@ impl Environment {
         if !(steady.from <= t && t < steady.until) {
             return self.at(t);
         }
-        SurfaceSample {
-            t,
-            x_e: steady.x0 + self.shape.offset(t),
-            k_e: steady.k_e,
-            x_e_rate: if self.damping == 0.0 {
-                0.0
-            } else {
-                self.x_e_rate(t)
-            },
-        }
+        self.at_within_stretch(steady.x0, steady.k_e, t)
     }
 
     /// True contact force f_e for the tool at `x` moving at `xd`, N (≥ 0).
@@ -138,4 +146,7 @@ pub struct SteadySchedules {
     pub x0: f64,
     /// Stiffness k_e over the stretch, N/m.
     pub k_e: f64,
+    /// For a plane without contact damping, the one sample of the whole stretch (its `t` is
+    /// `from`): only the time differs between the stretch's samples.
+    pub fixed: Option<SurfaceSample>,
 }

@@ -256,15 +256,21 @@ impl Stages<'_> {
         let arm = &self.arm;
         let x = arm.forward_t(tr)[0];
         let dx_dq = arm.jacobian_row_x_t(tr);
-        if self.surface.t != tt {
-            self.surface = self.env.at_within(&self.steady, tt);
-        }
+        let surface = match self.steady.fixed {
+            Some(ref fixed) if self.steady.from <= tt && tt < self.steady.until => fixed,
+            _ => {
+                if self.surface.t != tt {
+                    self.surface = self.env.at_within(&self.steady, tt);
+                }
+                &self.surface
+            }
+        };
         // The contact's damping is the only use of the tip velocity.
         let fe = if self.env.damping == 0.0 {
-            self.env.force_at(&self.surface, x, 0.0)
+            self.env.force_at(surface, x, 0.0)
         } else {
             self.env
-                .force_at(&self.surface, x, dx_dq[0] * qd[0] + dx_dq[1] * qd[1])
+                .force_at(surface, x, dx_dq[0] * qd[0] + dx_dq[1] * qd[1])
         };
         let tau = self.tau;
         arm.forward_dynamics_t(tr, qd, [tau[0] + dx_dq[0] * -fe, tau[1] + dx_dq[1] * -fe])
