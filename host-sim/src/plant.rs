@@ -163,25 +163,52 @@ impl TwoLinkPlant {
         self.last_x_d = x_d;
         let n = self.servo.gains.substeps.max(1);
         let h = dt / n as f64;
-        self.torque_saturated = false;
+        // The servo's model is the plant's (exact model knowledge, as `Plant::new` builds
+        // them): then the servo and the integrator's stages read one copy of the arm, and the
+        // compiler shares what the servo and the first stage compute at the same state (the
+        // kinematics and M0, C0 q̇, G0). The same arithmetic either way.
+        if self.servo.arm == self.arm {
+            self.substeps::<true>(t, h, n, x_d, v_d, env);
+        } else {
+            self.substeps::<false>(t, h, n, x_d, v_d, env);
+        }
+    }
+
+    /// The `n` servo sub-steps of length `h` of one control period from `t`; `SAME_ARM` when
+    /// the servo's arm model equals the plant's.
+    #[inline(always)]
+    fn substeps<const SAME_ARM: bool>(
+        &mut self,
+        t: f64,
+        h: f64,
+        n: usize,
+        x_d: f64,
+        v_d: f64,
+        env: &Environment,
+    ) {
+        let arm = self.arm;
+        let servo_arm = if SAME_ARM { arm } else { self.servo.arm };
+        let servo = self.servo;
+        let steady = env.steady_from(t);
         let mut stages = Stages {
-            arm: self.arm,
+            arm,
             env,
-            steady: env.steady_from(t),
-            surface: env.at(t),
+            steady,
+            surface: env.at_within(&steady, t),
             tau: [0.0; 2],
         };
+        let (mut state, mut trig) = (self.state, self.trig);
+        let mut saturated = false;
         let (half_h, sixth_h) = (0.5 * h, h / 6.0);
         // Stage times accumulate, so that a sub-step's last stage time is the next one's first
         // and the surface is evaluated once for both.
         let mut ts = t;
         for i in 0..n {
-            let base = self.trig;
-            let [q1, q2, w1, w2] = self.state;
+            let base = trig;
+            let [q1, q2, w1, w2] = state;
             let q0 = [q1, q2];
-            let (tau, clipped) = self.servo.torque_t(&base, [w1, w2], x_d, v_d, 0.0);
-            self.tau = tau;
-            self.torque_saturated |= clipped;
+            let (tau, clipped) = servo.torque_with(&servo_arm, &base, [w1, w2], x_d, v_d, 0.0);
+            saturated |= clipped;
             stages.tau = tau;
             // Kutta's third-order step ([`crate::integrator::kutta3_step`]) written out per
             // coordinate, the same operations in the same order (bit for bit the generic
@@ -212,7 +239,7 @@ impl TwoLinkPlant {
             ];
             let t3 = base.near(q0, [y3[0], y3[1]]);
             let a3 = stages.accel(ts + h, [y3[2], y3[3]], &t3);
-            self.state = [
+            state = [
                 q1 + sixth_h * (k14[0] + y3[2]),
                 q2 + sixth_h * (k14[1] + y3[3]),
                 w1 + sixth_h * (k14[2] + a3[0]),
@@ -220,14 +247,18 @@ impl TwoLinkPlant {
             ];
             // The next sub-step's trigonometry: rotated from this one's (the joints moved by
             // h·q̇ ≈ 1e-4 rad), except at the period's end, where `sincos` resets any drift.
-            let q = [self.state[0], self.state[1]];
-            self.trig = if i + 1 < n {
+            let q = [state[0], state[1]];
+            trig = if i + 1 < n {
                 base.near(q0, q)
             } else {
                 Trig::new(q)
             };
             ts += h;
         }
+        self.state = state;
+        self.trig = trig;
+        self.tau = stages.tau;
+        self.torque_saturated = saturated;
     }
 }
 

@@ -75,7 +75,21 @@ impl TaskSpaceServo {
     /// [`Self::torque`] from the precomputed trigonometry of q.
     #[inline(always)]
     pub fn torque_t(&self, tr: &Trig, qd: Vec2, x_d: f64, v_d: f64, a_d: f64) -> (Vec2, bool) {
-        let arm = &self.arm;
+        self.torque_with(&self.arm, tr, qd, x_d, v_d, a_d)
+    }
+
+    /// [`Self::torque_t`] with the servo's arm model passed in (the plant passes its own copy
+    /// when the two are equal, so that their common terms are computed once).
+    #[inline(always)]
+    pub fn torque_with(
+        &self,
+        arm: &TwoLinkArm,
+        tr: &Trig,
+        qd: Vec2,
+        x_d: f64,
+        v_d: f64,
+        a_d: f64,
+    ) -> (Vec2, bool) {
         let kp = self.gains.omega_n * self.gains.omega_n;
         let kd = 2.0 * self.gains.zeta * self.gains.omega_n;
         let tr = *tr;
