@@ -272,6 +272,16 @@ impl TwoLinkArm {
         &self.params
     }
 
+    /// True when `other` has the same parameters bit for bit (then every term of the two
+    /// arms is the same arithmetic on the same numbers; `TwoLinkArm::new` is the only way
+    /// to build one). Cheaper than `==`, which compares the derived products too.
+    pub fn same_bits(&self, other: &Self) -> bool {
+        let bits = |p: &ArmParams| {
+            [p.l1, p.l2, p.lc1, p.lc2, p.m1, p.m2, p.i1, p.i2, p.g].map(f64::to_bits)
+        };
+        bits(&self.params) == bits(&other.params)
+    }
+
     /// Inertia matrix M0(q), kg·m².
     pub fn inertia(&self, q: Vec2) -> Mat2 {
         self.inertia_t(&Trig::new(q))

@@ -167,7 +167,7 @@ impl TwoLinkPlant {
         // them): then the servo and the integrator's stages read one copy of the arm, and the
         // compiler shares what the servo and the first stage compute at the same state (the
         // kinematics and M0, C0 q̇, G0). The same arithmetic either way.
-        if self.servo.arm == self.arm {
+        if self.servo.arm.same_bits(&self.arm) {
             self.substeps::<true>(t, h, n, x_d, v_d, env);
         } else {
             self.substeps::<false>(t, h, n, x_d, v_d, env);
@@ -175,7 +175,7 @@ impl TwoLinkPlant {
     }
 
     /// The `n` servo sub-steps of length `h` of one control period from `t`; `SAME_ARM` when
-    /// the servo's arm model equals the plant's.
+    /// the servo's arm model is the plant's, bit for bit.
     #[inline(always)]
     fn substeps<const SAME_ARM: bool>(
         &mut self,
@@ -186,14 +186,18 @@ impl TwoLinkPlant {
         v_d: f64,
         env: &Environment,
     ) {
-        let arm = self.arm;
-        let servo_arm = if SAME_ARM { arm } else { self.servo.arm };
-        let servo = self.servo;
+        let arm = &self.arm;
+        let servo_arm = if SAME_ARM { arm } else { &self.servo.arm };
+        let servo = &self.servo;
         let steady = env.steady_from(t);
+        // The last stage time of the period, accumulated as the loop does; the stage times
+        // lie in [t, last] (h > 0), so one test here covers all of them.
+        let last = (0..n).fold(t, |ts, _| ts + h);
         let mut stages = Stages {
             arm,
             env,
             steady,
+            fixed: steady.fixed.filter(|_| h > 0.0 && last < steady.until),
             surface: env.at_within(&steady, t),
             tau: [0.0; 2],
         };
@@ -207,7 +211,7 @@ impl TwoLinkPlant {
             let base = trig;
             let [q1, q2, w1, w2] = state;
             let q0 = [q1, q2];
-            let (tau, clipped) = servo.torque_with(&servo_arm, &base, [w1, w2], x_d, v_d, 0.0);
+            let (tau, clipped) = servo.torque_with(servo_arm, &base, [w1, w2], x_d, v_d, 0.0);
             saturated |= clipped;
             stages.tau = tau;
             // Kutta's third-order step ([`crate::integrator::kutta3_step`]) written out per
@@ -264,10 +268,13 @@ impl TwoLinkPlant {
 
 /// The right-hand side of the arm's equations of motion during one control period.
 struct Stages<'a> {
-    arm: TwoLinkArm,
+    arm: &'a TwoLinkArm,
     env: &'a Environment,
     /// The environment's schedules over the control period (they step a few times per run).
     steady: SteadySchedules,
+    /// The surface sample of the whole period when it does not change over it (a plane
+    /// without contact damping and no step of the schedules inside the period).
+    fixed: Option<SurfaceSample>,
     /// The surface at the last stage time.
     surface: SurfaceSample,
     /// The torque held over the current sub-step, N·m.
@@ -284,11 +291,11 @@ impl Stages<'_> {
     /// sign of a zero: bit for bit the same accelerations.)
     #[inline(always)]
     fn accel(&mut self, tt: f64, qd: Vec2, tr: &Trig) -> Vec2 {
-        let arm = &self.arm;
+        let arm = self.arm;
         let x = arm.forward_t(tr)[0];
         let dx_dq = arm.jacobian_row_x_t(tr);
-        let surface = match self.steady.fixed {
-            Some(ref fixed) if self.steady.from <= tt && tt < self.steady.until => fixed,
+        let surface = match self.fixed {
+            Some(ref fixed) => fixed,
             _ => {
                 if self.surface.t != tt {
                     self.surface = self.env.at_within(&self.steady, tt);
