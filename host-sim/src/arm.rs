@@ -86,7 +86,9 @@ pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
     // entries, whose magnitudes a plain comparison orders (no NaN handling needed).
     let larger = |x: f64, y: f64| if x > y { x } else { y };
     let scale = larger(larger(a11.abs(), a12.abs()), larger(a21.abs(), a22.abs()));
-    if !det.is_finite() || det.abs() <= 1e-12 * scale * scale {
+    // Finite and above the bound, in two comparisons (each false for a NaN).
+    let size = det.abs();
+    if !(size > 1e-12 * scale * scale && size < f64::INFINITY) {
         return None;
     }
     let inv = 1.0 / det;

@@ -198,6 +198,7 @@ impl TwoLinkPlant {
             env,
             steady,
             fixed: steady.fixed.filter(|_| h > 0.0 && last < steady.until),
+            damped: env.damping != 0.0,
             surface: env.at_within(&steady, t),
             tau: [0.0; 2],
         };
@@ -275,6 +276,8 @@ struct Stages<'a> {
     /// The surface sample of the whole period when it does not change over it (a plane
     /// without contact damping and no step of the schedules inside the period).
     fixed: Option<SurfaceSample>,
+    /// The contact has damping (then the force depends on the tip's velocity).
+    damped: bool,
     /// The surface at the last stage time.
     surface: SurfaceSample,
     /// The torque held over the current sub-step, N·m.
@@ -304,7 +307,7 @@ impl Stages<'_> {
             }
         };
         // The contact's damping is the only use of the tip velocity.
-        let fe = if self.env.damping == 0.0 {
+        let fe = if !self.damped {
             self.env.force_at(surface, x, 0.0)
         } else {
             self.env
