@@ -318,3 +318,40 @@ impl Stages<'_> {
             .unwrap_or([f64::NAN, f64::NAN])
     }
 }
+
+#[cfg(test)]
+mod tests {
+    #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
+    use super::*;
+    use crate::scenario::Scenario;
+
+    #[test]
+    fn the_shared_arm_path_is_the_general_one_bit_for_bit() {
+        // `advance` takes `substeps::<true>` when the servo's arm is the plant's; the general
+        // path reads the servo's own copy. Both must compute the same numbers.
+        let env = Scenario::load("stiffness-step").unwrap().environment;
+        let Plant::TwoLink(mut shared) =
+            Plant::new(PlantKind::TwoLink, 0.29, ServoGains::default()).unwrap()
+        else {
+            unreachable!("a two-link plant")
+        };
+        let mut general = shared.clone();
+        let (dt, n) = (2e-4, 4_u32);
+        let h = dt / f64::from(n);
+        for k in 0..2000 {
+            // From 3.8 s, across the stiffness step at 4 s (inside a period's stage times).
+            let t = 3.8 + f64::from(k) * dt;
+            // Into the surface at 0.3 m and out again: contact and free motion.
+            let x_d = 0.302 + 0.004 * (20.0 * t).sin();
+            shared.substeps::<true>(t, h, n as usize, x_d, 0.0, &env);
+            general.substeps::<false>(t, h, n as usize, x_d, 0.0, &env);
+            assert_eq!(
+                shared.state.map(f64::to_bits),
+                general.state.map(f64::to_bits)
+            );
+            assert_eq!(shared.tau.map(f64::to_bits), general.tau.map(f64::to_bits));
+            assert_eq!(shared.trig, general.trig);
+        }
+        assert!(shared.state.iter().all(|v| v.is_finite()));
+    }
+}

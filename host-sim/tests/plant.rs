@@ -289,3 +289,65 @@ fn three_stages_per_servo_sub_step_are_as_accurate_as_four() {
         assert!(s3 < 1e-12, "in contact: Kutta-3 off by {s3:e} m");
     }
 }
+
+#[test]
+fn surface_samples_inside_a_steady_stretch_are_the_schedules_own() {
+    // The plant looks the step schedules up once per control period (`steady_from`) and then
+    // samples the surface at each stage time with `at_within`; that must be `at` bit for bit,
+    // for stage times on either side of a step, with a moving surface and with damping.
+    use foaic_sim::contact::Environment;
+    use foaic_sim::scenario::Scenario;
+    let env = |name: &str| -> Environment { Scenario::load(name).unwrap().environment };
+    let damped = Environment {
+        damping: 40.0,
+        ..env("sine-constant")
+    };
+    let cases = [
+        env("stiffness-step"),
+        env("position-step"),
+        env("complex-variable"),
+        env("fault-contact-loss"),
+        damped,
+    ];
+    let (dt, h) = (2e-4, 5e-5);
+    for e in &cases {
+        // Periods just before, at and after the steps of every schedule (2, 3, 4 and 8 s),
+        // and ordinary ones.
+        let mut starts: Vec<f64> = vec![0.0, 0.7, 1.2345];
+        for s in e.position.steps.iter().chain(&e.stiffness.steps) {
+            for k in -3..=2 {
+                starts.push(s.t + f64::from(k) * 0.5 * dt);
+            }
+        }
+        for &t in &starts {
+            let steady = e.steady_from(t);
+            let mut ts = t;
+            for _ in 0..4 {
+                for tt in [ts, ts + 0.5 * h, ts + h] {
+                    let want = e.at(tt);
+                    assert_eq!(e.at_within(&steady, tt), want, "t = {t}, stage time {tt}");
+                    if let Some(fixed) = steady.fixed {
+                        if tt < steady.until {
+                            assert_eq!(
+                                (fixed.x_e, fixed.k_e, fixed.x_e_rate),
+                                (want.x_e, want.k_e, want.x_e_rate),
+                                "fixed sample at {tt}"
+                            );
+                        }
+                    }
+                }
+                ts += h;
+            }
+            // The stretch ends at the next step of either schedule.
+            let next = e
+                .position
+                .steps
+                .iter()
+                .chain(&e.stiffness.steps)
+                .map(|s| s.t)
+                .filter(|&s| s > t)
+                .fold(f64::INFINITY, f64::min);
+            assert_eq!(steady.until, next, "t = {t}");
+        }
+    }
+}
