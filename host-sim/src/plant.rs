@@ -199,7 +199,13 @@ impl TwoLinkPlant {
             steady,
             fixed: steady.fixed.filter(|_| h > 0.0 && last < steady.until),
             damped: env.damping != 0.0,
-            surface: env.at_within(&steady, t),
+            // Sampled at the first stage time that needs it (a NaN time matches none).
+            surface: SurfaceSample {
+                t: f64::NAN,
+                x_e: f64::NAN,
+                k_e: f64::NAN,
+                x_e_rate: f64::NAN,
+            },
             tau: [0.0; 2],
         };
         let (mut state, mut trig) = (self.state, self.trig);
