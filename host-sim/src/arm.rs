@@ -155,7 +155,11 @@ impl Trig {
         // The integrator's usual case first: both increments below TINY_ANGLE, one test and
         // the short series for both joints (what `small_sin_cos` computes for each of them),
         // straight-line code the compiler pairs across the joints.
-        if d1.abs() <= TINY_ANGLE && d2.abs() <= TINY_ANGLE {
+        let (a1, a2) = (d1.abs(), d2.abs());
+        // The larger magnitude by one comparison. (With a NaN increment the other joint's may
+        // pass: that joint's terms are then rotated instead of taken from `sincos`, the NaN
+        // joint's are NaN either way, and so are the kinematics and dynamics built on them.)
+        if (if a1 > a2 { a1 } else { a2 }) <= TINY_ANGLE {
             let (s1, c1) = rotate(self.s1, self.c1, tiny_sin_cos(d1));
             let (s2, c2) = rotate(self.s2, self.c2, tiny_sin_cos(d2));
             return Self::from_joints(s1, c1, s2, c2);

@@ -115,7 +115,13 @@ impl Environment {
         } else {
             spring + self.damping * (xd - sample.x_e_rate)
         };
-        f.max(0.0)
+        // max(f, 0) by one comparison: a NaN gives 0, as `f64::max` would, and f is never −0
+        // (a spring k_e·pen with pen > 0, plus a damping term), so no zero's sign differs.
+        if f > 0.0 {
+            f
+        } else {
+            0.0
+        }
     }
 }
 
