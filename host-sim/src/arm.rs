@@ -428,11 +428,12 @@ impl TwoLinkArm {
         let [[m11, m12], [_, m22]] = self.inertia_t(tr);
         let det = m11 * m22 - m12 * m12;
         // One comparison, false for a NaN as well.
-        if !(det > 1e-12 * m11 * m22) {
-            return None;
+        if det > 1e-12 * m11 * m22 {
+            let inv = 1.0 / det;
+            let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
+            Some([(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv])
+        } else {
+            None
         }
-        let inv = 1.0 / det;
-        let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
-        Some([(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv])
     }
 }
