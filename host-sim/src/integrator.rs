@@ -31,8 +31,9 @@ pub fn rk4_step<const N: usize>(
 /// One step of Kutta's third-order method (1901) of `ẏ = f(t, y)` from `t` over `h`; returns
 /// y(t + h). Local error O(h⁴). Tableau: c = (0, ½, 1), k1 = f(t, y),
 /// k2 = f(t + h/2, y + h/2 k1), k3 = f(t + h, y − h k1 + 2h k2),
-/// y(t + h) = y + h/6 (k1 + 4 k2 + k3). The two-link plant writes the same stages out
-/// ([`kutta3_third`], [`kutta3_combine`]) to share its first stage with the servo.
+/// y(t + h) = y + h/6 (k1 + 4 k2 + k3). The two-link plant writes the same operations out per
+/// coordinate, in the same order (so bit for bit this step's result), to share its first
+/// stage with the servo.
 pub fn kutta3_step<const N: usize>(
     f: &mut impl FnMut(f64, &[f64; N]) -> [f64; N],
     t: f64,
