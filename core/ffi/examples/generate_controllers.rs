@@ -230,13 +230,57 @@ fn object(out: &mut String, s: &Strategy, guarded: bool, cartesian: bool) {
         out,
         &format!(
             "Resets (or first initialises) `state` to t = 0: {rest}. Needed once before the \
-             first step."
+             first step, or `{f}_initial_state` instead."
         ),
         &format!("`state` writable `{t}State` storage (NULL: `NULL_POINTER(\"state\")`)."),
         &format!("{f}_reset"),
         &format!("state: *mut {t}State,"),
         "ops::reset(state)",
     );
+
+    // Start at a desired force.
+    let started = if guarded {
+        "the guard's first-step work done here (its initial command, the position follower at \
+         rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no step \
+         carries it"
+    } else {
+        "for this strategy the same state as the reset (`Strategy::initial_state`)"
+    };
+    if cartesian {
+        function(
+            out,
+            &format!(
+                "Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite: \
+                 `NON_FINITE(\"f_r\")` otherwise): {started}, per axis. The commands are those of \
+                 `{f}_reset` when the first samples' `f_r` are these. Call it once when the \
+                 axes start, instead of `{f}_reset`."
+            ),
+            &format!(
+                "`controller` a readable constructed `{t}`; `f_r` three readable floats; \
+                 `state` writable `{t}State` storage. On error nothing is written."
+            ),
+            &format!("{f}_initial_state"),
+            &format!("controller: *const {t}, f_r: *const f32, state: *mut {t}State,"),
+            "ops::cartesian_initial_state(controller, f_r, state)",
+        );
+    } else {
+        function(
+            out,
+            &format!(
+                "Starts `state` at t = 0 for the desired force `f_r` (N, finite: \
+                 `NON_FINITE(\"f_r\")` otherwise): {started}. The commands are those of \
+                 `{f}_reset` when the first sample's `f_r` is this one. Call it once when the \
+                 axis starts, instead of `{f}_reset`."
+            ),
+            &format!(
+                "`controller` a readable constructed `{t}`; `state` writable `{t}State` \
+                 storage. On error nothing is written."
+            ),
+            &format!("{f}_initial_state"),
+            &format!("controller: *const {t}, f_r: f32, state: *mut {t}State,"),
+            "ops::initial_state(controller, f_r, state)",
+        );
+    }
 
     // Step and initial command.
     if cartesian {
@@ -517,7 +561,7 @@ fn coefficients_and_retune(out: &mut String, s: &Strategy, guarded: bool, f: &st
 
 const HEADER: &str = "\
 //! The exported controller functions: for every object type of `objects.rs`, its constructor,
-//! `reset`, `step` and initial command; behind the guard also the missed-sample call and the
+//! `reset`, `initial_state` (the start at a desired force), `step` and initial command; behind the guard also the missed-sample call and the
 //! supervisor query; for the two FOAIC variants also construction from precomputed
 //! coefficients, their extraction and bumpless retuning.
 //!

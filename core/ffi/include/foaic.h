@@ -1228,12 +1228,25 @@ extern "C" {
 struct FoaicError foaic_cic_new(struct FoaicCic *out, const struct FoaicCicConfig *config);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_cic_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicCicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_reset(struct FoaicCicState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+// those of `foaic_cic_reset` when the first sample's `f_r` is this one. Call it once when the axis
+// starts, instead of `foaic_cic_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicCic`; `state` writable `FoaicCicState` storage. On
+// error nothing is written.
+struct FoaicError foaic_cic_initial_state(const struct FoaicCic *controller,
+                                          float f_r,
+                                          struct FoaicCicState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted); constant time, no allocation.
@@ -1272,12 +1285,26 @@ struct FoaicError foaic_cic_guarded_new(struct FoaicCicGuarded *out,
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_cic_guarded_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicCicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_guarded_reset(struct FoaicCicGuardedState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// the guard's first-step work done here (its initial command, the position follower at rest there,
+// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+// are those of `foaic_cic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+// when the axis starts, instead of `foaic_cic_guarded_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicCicGuarded`; `state` writable `FoaicCicGuardedState`
+// storage. On error nothing is written.
+struct FoaicError foaic_cic_guarded_initial_state(const struct FoaicCicGuarded *controller,
+                                                  float f_r,
+                                                  struct FoaicCicGuardedState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
@@ -1345,12 +1372,26 @@ struct FoaicError foaic_cic_cartesian3_new(struct FoaicCicCartesian3 *out,
                                            const struct FoaicCic *axis_z);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_cic_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicCicCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_cartesian3_reset(struct FoaicCicCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+// (`Strategy::initial_state`), per axis. The commands are those of `foaic_cic_cartesian3_reset`
+// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_cic_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicCicCartesian3`; `f_r` three readable floats; `state`
+// writable `FoaicCicCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_cic_cartesian3_initial_state(const struct FoaicCicCartesian3 *controller,
+                                                     const float *f_r,
+                                                     struct FoaicCicCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -1391,12 +1432,27 @@ struct FoaicError foaic_cic_guarded_cartesian3_new(struct FoaicCicGuardedCartesi
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_cic_guarded_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicCicGuardedCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_cic_guarded_cartesian3_reset(struct FoaicCicGuardedCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+// step carries it, per axis. The commands are those of `foaic_cic_guarded_cartesian3_reset` when
+// the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_cic_guarded_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicCicGuardedCartesian3`; `f_r` three readable floats;
+// `state` writable `FoaicCicGuardedCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_cic_guarded_cartesian3_initial_state(const struct FoaicCicGuardedCartesian3 *controller,
+                                                             const float *f_r,
+                                                             struct FoaicCicGuardedCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -1456,12 +1512,25 @@ struct FoaicError foaic_cic_guarded_cartesian3_supervisor(const struct FoaicCicG
 struct FoaicError foaic_aic_new(struct FoaicAic *out, const struct FoaicAicConfig *config);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_aic_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicAicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_reset(struct FoaicAicState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+// those of `foaic_aic_reset` when the first sample's `f_r` is this one. Call it once when the axis
+// starts, instead of `foaic_aic_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicAic`; `state` writable `FoaicAicState` storage. On
+// error nothing is written.
+struct FoaicError foaic_aic_initial_state(const struct FoaicAic *controller,
+                                          float f_r,
+                                          struct FoaicAicState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted); constant time, no allocation.
@@ -1500,12 +1569,26 @@ struct FoaicError foaic_aic_guarded_new(struct FoaicAicGuarded *out,
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_aic_guarded_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicAicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_guarded_reset(struct FoaicAicGuardedState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// the guard's first-step work done here (its initial command, the position follower at rest there,
+// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+// are those of `foaic_aic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+// when the axis starts, instead of `foaic_aic_guarded_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicAicGuarded`; `state` writable `FoaicAicGuardedState`
+// storage. On error nothing is written.
+struct FoaicError foaic_aic_guarded_initial_state(const struct FoaicAicGuarded *controller,
+                                                  float f_r,
+                                                  struct FoaicAicGuardedState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
@@ -1573,12 +1656,26 @@ struct FoaicError foaic_aic_cartesian3_new(struct FoaicAicCartesian3 *out,
                                            const struct FoaicAic *axis_z);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_aic_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicAicCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_cartesian3_reset(struct FoaicAicCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+// (`Strategy::initial_state`), per axis. The commands are those of `foaic_aic_cartesian3_reset`
+// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_aic_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicAicCartesian3`; `f_r` three readable floats; `state`
+// writable `FoaicAicCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_aic_cartesian3_initial_state(const struct FoaicAicCartesian3 *controller,
+                                                     const float *f_r,
+                                                     struct FoaicAicCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -1619,12 +1716,27 @@ struct FoaicError foaic_aic_guarded_cartesian3_new(struct FoaicAicGuardedCartesi
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_aic_guarded_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicAicGuardedCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_aic_guarded_cartesian3_reset(struct FoaicAicGuardedCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+// step carries it, per axis. The commands are those of `foaic_aic_guarded_cartesian3_reset` when
+// the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_aic_guarded_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicAicGuardedCartesian3`; `f_r` three readable floats;
+// `state` writable `FoaicAicGuardedCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_aic_guarded_cartesian3_initial_state(const struct FoaicAicGuardedCartesian3 *controller,
+                                                             const float *f_r,
+                                                             struct FoaicAicGuardedCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -1684,12 +1796,25 @@ struct FoaicError foaic_aic_guarded_cartesian3_supervisor(const struct FoaicAicG
 struct FoaicError foaic_vic_new(struct FoaicVic *out, const struct FoaicVicConfig *config);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_vic_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicVicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_reset(struct FoaicVicState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+// those of `foaic_vic_reset` when the first sample's `f_r` is this one. Call it once when the axis
+// starts, instead of `foaic_vic_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicVic`; `state` writable `FoaicVicState` storage. On
+// error nothing is written.
+struct FoaicError foaic_vic_initial_state(const struct FoaicVic *controller,
+                                          float f_r,
+                                          struct FoaicVicState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted); constant time, no allocation.
@@ -1728,12 +1853,26 @@ struct FoaicError foaic_vic_guarded_new(struct FoaicVicGuarded *out,
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_vic_guarded_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicVicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_guarded_reset(struct FoaicVicGuardedState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// the guard's first-step work done here (its initial command, the position follower at rest there,
+// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+// are those of `foaic_vic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+// when the axis starts, instead of `foaic_vic_guarded_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicVicGuarded`; `state` writable `FoaicVicGuardedState`
+// storage. On error nothing is written.
+struct FoaicError foaic_vic_guarded_initial_state(const struct FoaicVicGuarded *controller,
+                                                  float f_r,
+                                                  struct FoaicVicGuardedState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
@@ -1801,12 +1940,26 @@ struct FoaicError foaic_vic_cartesian3_new(struct FoaicVicCartesian3 *out,
                                            const struct FoaicVic *axis_z);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_vic_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicVicCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_cartesian3_reset(struct FoaicVicCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+// (`Strategy::initial_state`), per axis. The commands are those of `foaic_vic_cartesian3_reset`
+// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_vic_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicVicCartesian3`; `f_r` three readable floats; `state`
+// writable `FoaicVicCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_vic_cartesian3_initial_state(const struct FoaicVicCartesian3 *controller,
+                                                     const float *f_r,
+                                                     struct FoaicVicCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -1847,12 +2000,27 @@ struct FoaicError foaic_vic_guarded_cartesian3_new(struct FoaicVicGuardedCartesi
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_vic_guarded_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicVicGuardedCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_vic_guarded_cartesian3_reset(struct FoaicVicGuardedCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+// step carries it, per axis. The commands are those of `foaic_vic_guarded_cartesian3_reset` when
+// the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_vic_guarded_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicVicGuardedCartesian3`; `f_r` three readable floats;
+// `state` writable `FoaicVicGuardedCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_vic_guarded_cartesian3_initial_state(const struct FoaicVicGuardedCartesian3 *controller,
+                                                             const float *f_r,
+                                                             struct FoaicVicGuardedCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -1912,12 +2080,25 @@ struct FoaicError foaic_vic_guarded_cartesian3_supervisor(const struct FoaicVicG
 struct FoaicError foaic_foaic_new(struct FoaicFoaic *out, const struct FoaicFoaicConfig *config);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_foaic_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_reset(struct FoaicFoaicState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+// those of `foaic_foaic_reset` when the first sample's `f_r` is this one. Call it once when the
+// axis starts, instead of `foaic_foaic_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaic`; `state` writable `FoaicFoaicState` storage. On
+// error nothing is written.
+struct FoaicError foaic_foaic_initial_state(const struct FoaicFoaic *controller,
+                                            float f_r,
+                                            struct FoaicFoaicState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted); constant time, no allocation.
@@ -1992,12 +2173,26 @@ struct FoaicError foaic_foaic_guarded_new(struct FoaicFoaicGuarded *out,
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_foaic_guarded_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_guarded_reset(struct FoaicFoaicGuardedState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// the guard's first-step work done here (its initial command, the position follower at rest there,
+// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+// are those of `foaic_foaic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+// when the axis starts, instead of `foaic_foaic_guarded_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicGuarded`; `state` writable
+// `FoaicFoaicGuardedState` storage. On error nothing is written.
+struct FoaicError foaic_foaic_guarded_initial_state(const struct FoaicFoaicGuarded *controller,
+                                                    float f_r,
+                                                    struct FoaicFoaicGuardedState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
@@ -2091,12 +2286,26 @@ struct FoaicError foaic_foaic_cartesian3_new(struct FoaicFoaicCartesian3 *out,
                                              const struct FoaicFoaic *axis_z);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_foaic_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_cartesian3_reset(struct FoaicFoaicCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+// (`Strategy::initial_state`), per axis. The commands are those of `foaic_foaic_cartesian3_reset`
+// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_foaic_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicCartesian3`; `f_r` three readable floats; `state`
+// writable `FoaicFoaicCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_foaic_cartesian3_initial_state(const struct FoaicFoaicCartesian3 *controller,
+                                                       const float *f_r,
+                                                       struct FoaicFoaicCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -2138,12 +2347,27 @@ struct FoaicError foaic_foaic_guarded_cartesian3_new(struct FoaicFoaicGuardedCar
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_foaic_guarded_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicGuardedCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_guarded_cartesian3_reset(struct FoaicFoaicGuardedCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+// step carries it, per axis. The commands are those of `foaic_foaic_guarded_cartesian3_reset` when
+// the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_foaic_guarded_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `f_r` three readable floats;
+// `state` writable `FoaicFoaicGuardedCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_foaic_guarded_cartesian3_initial_state(const struct FoaicFoaicGuardedCartesian3 *controller,
+                                                               const float *f_r,
+                                                               struct FoaicFoaicGuardedCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -2205,12 +2429,25 @@ struct FoaicError foaic_foaic_meas_new(struct FoaicFoaicMeas *out,
                                        const struct FoaicFoaicConfig *config);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_foaic_meas_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_reset(struct FoaicFoaicMeasState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+// those of `foaic_foaic_meas_reset` when the first sample's `f_r` is this one. Call it once when
+// the axis starts, instead of `foaic_foaic_meas_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicMeas`; `state` writable `FoaicFoaicMeasState`
+// storage. On error nothing is written.
+struct FoaicError foaic_foaic_meas_initial_state(const struct FoaicFoaicMeas *controller,
+                                                 float f_r,
+                                                 struct FoaicFoaicMeasState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted); constant time, no allocation.
@@ -2285,12 +2522,26 @@ struct FoaicError foaic_foaic_meas_guarded_new(struct FoaicFoaicMeasGuarded *out
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_foaic_meas_guarded_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasGuardedState` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_guarded_reset(struct FoaicFoaicMeasGuardedState *state);
+
+// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+// the guard's first-step work done here (its initial command, the position follower at rest there,
+// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+// are those of `foaic_foaic_meas_guarded_reset` when the first sample's `f_r` is this one. Call it
+// once when the axis starts, instead of `foaic_foaic_meas_guarded_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicMeasGuarded`; `state` writable
+// `FoaicFoaicMeasGuardedState` storage. On error nothing is written.
+struct FoaicError foaic_foaic_meas_guarded_initial_state(const struct FoaicFoaicMeasGuarded *controller,
+                                                         float f_r,
+                                                         struct FoaicFoaicMeasGuardedState *state);
 
 // One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
 // `FoaicSample` value is accepted; the guard rejects bad ones and says why in `command->status`);
@@ -2386,12 +2637,26 @@ struct FoaicError foaic_foaic_meas_cartesian3_new(struct FoaicFoaicMeasCartesian
                                                   const struct FoaicFoaicMeas *axis_z);
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-// Needed once before the first step.
+// Needed once before the first step, or `foaic_foaic_meas_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_cartesian3_reset(struct FoaicFoaicMeasCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+// (`Strategy::initial_state`), per axis. The commands are those of
+// `foaic_foaic_meas_cartesian3_reset` when the first samples' `f_r` are these. Call it once when
+// the axes start, instead of `foaic_foaic_meas_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicMeasCartesian3`; `f_r` three readable floats;
+// `state` writable `FoaicFoaicMeasCartesian3State` storage. On error nothing is written.
+struct FoaicError foaic_foaic_meas_cartesian3_initial_state(const struct FoaicFoaicMeasCartesian3 *controller,
+                                                            const float *f_r,
+                                                            struct FoaicFoaicMeasCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.
@@ -2435,12 +2700,28 @@ struct FoaicError foaic_foaic_meas_guarded_cartesian3_new(struct FoaicFoaicMeasG
 
 // Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 // supervisor out of its protective modes and its tare forgotten. Needed once before the first
-// step.
+// step, or `foaic_foaic_meas_guarded_cartesian3_initial_state` instead.
 //
 // # Safety
 //
 // `state` writable `FoaicFoaicMeasGuardedCartesian3State` storage (NULL: `NULL_POINTER("state")`).
 struct FoaicError foaic_foaic_meas_guarded_cartesian3_reset(struct FoaicFoaicMeasGuardedCartesian3State *state);
+
+// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+// step carries it, per axis. The commands are those of `foaic_foaic_meas_guarded_cartesian3_reset`
+// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+// `foaic_foaic_meas_guarded_cartesian3_reset`.
+//
+// # Safety
+//
+// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `f_r` three readable
+// floats; `state` writable `FoaicFoaicMeasGuardedCartesian3State` storage. On error nothing is
+// written.
+struct FoaicError foaic_foaic_meas_guarded_cartesian3_initial_state(const struct FoaicFoaicMeasGuardedCartesian3 *controller,
+                                                                    const float *f_r,
+                                                                    struct FoaicFoaicMeasGuardedCartesian3State *state);
 
 // One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
 // Cannot fail once the pointers are valid; constant time.

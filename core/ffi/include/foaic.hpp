@@ -13,7 +13,7 @@
 //     auto ctl = foaic::Foaic::create(config);
 //     if (!ctl) { std::printf("%.*s: %s\n", int(ctl.error().field().size()),
 //                             ctl.error().field().data(), ctl.error().message()); return; }
-//     foaic::Foaic::State state;
+//     foaic::Foaic::State state;   // reset; or ctl->initial_state(f_r).value()
 //     foaic::Command cmd = ctl->step(state, {f_e, x, f_r});
 #ifndef FOAIC_HPP
 #define FOAIC_HPP
@@ -100,6 +100,9 @@ struct Api;
         static FoaicError initial(const C *c, float f_r, FoaicCommand *o) noexcept {              \
             return prefix##_initial_command(c, f_r, o);                                           \
         }                                                                                         \
+        static FoaicError start(const C *c, float f_r, State *s) noexcept {                       \
+            return prefix##_initial_state(c, f_r, s);                                             \
+        }                                                                                         \
     };
 #define FOAIC_HPP_API3(C, prefix)                                                                 \
     template <>                                                                                   \
@@ -111,6 +114,9 @@ struct Api;
         }                                                                                         \
         static FoaicError initial(const C *c, const float *f_r, FoaicCommand *o) noexcept {       \
             return prefix##_initial_command(c, f_r, o);                                           \
+        }                                                                                         \
+        static FoaicError start(const C *c, const float *f_r, State *s) noexcept {                \
+            return prefix##_initial_state(c, f_r, s);                                             \
         }                                                                                         \
     };
 FOAIC_HPP_API(FoaicCic, foaic_cic)
@@ -185,6 +191,14 @@ public:
         if (e) return e;
         return command;
     }
+    /// The state at t = 0 for the desired force f_r (N), with the guard's first-step work done
+    /// (`*_initial_state`: no step carries it); NON_FINITE("f_r") if it is not finite.
+    Result<State> initial_state(float f_r) const noexcept {
+        State state;
+        Error e(detail::Api<C>::start(&this->raw_, f_r, state.raw()));
+        if (e) return e;
+        return state;
+    }
     /// Builds into `out` with the C constructor `build(&out.raw_, args...)`.
     template <typename F, typename... A>
     static Error build(Axis &out, F build, A... args) noexcept {
@@ -222,6 +236,13 @@ public:
         Error e(detail::Api<C>::initial(&this->raw_, f_r.data(), commands.data()));
         if (e) return e;
         return commands;
+    }
+    /// The state at t = 0 with axis i at the desired force f_r[i] (N; see `Axis::initial_state`).
+    Result<State> initial_state(const std::array<float, 3> &f_r) const noexcept {
+        State state;
+        Error e(detail::Api<C>::start(&this->raw_, f_r.data(), state.raw()));
+        if (e) return e;
+        return state;
     }
     template <typename F>
     static Result<Cartesian3> make(F build, const Axis<AxisC> &x, const Axis<AxisC> &y,

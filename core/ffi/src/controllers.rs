@@ -1,5 +1,5 @@
 //! The exported controller functions: for every object type of `objects.rs`, its constructor,
-//! `reset`, `step` and initial command; behind the guard also the missed-sample call and the
+//! `reset`, `initial_state` (the start at a desired force), `step` and initial command; behind the guard also the missed-sample call and the
 //! supervisor query; for the two FOAIC variants also construction from precomputed
 //! coefficients, their extraction and bumpless retuning.
 //!
@@ -51,7 +51,7 @@ pub unsafe extern "C" fn foaic_cic_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_cic_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -60,6 +60,25 @@ pub unsafe extern "C" fn foaic_cic_new(
 pub unsafe extern "C" fn foaic_cic_reset(state: *mut FoaicCicState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+/// those of `foaic_cic_reset` when the first sample's `f_r` is this one. Call it once when the axis
+/// starts, instead of `foaic_cic_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicCic`; `state` writable `FoaicCicState` storage. On
+/// error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_cic_initial_state(
+    controller: *const FoaicCic,
+    f_r: f32,
+    state: *mut FoaicCicState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -123,7 +142,7 @@ pub unsafe extern "C" fn foaic_cic_guarded_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_cic_guarded_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -132,6 +151,26 @@ pub unsafe extern "C" fn foaic_cic_guarded_new(
 pub unsafe extern "C" fn foaic_cic_guarded_reset(state: *mut FoaicCicGuardedState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// the guard's first-step work done here (its initial command, the position follower at rest there,
+/// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+/// are those of `foaic_cic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+/// when the axis starts, instead of `foaic_cic_guarded_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicCicGuarded`; `state` writable `FoaicCicGuardedState`
+/// storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_cic_guarded_initial_state(
+    controller: *const FoaicCicGuarded,
+    f_r: f32,
+    state: *mut FoaicCicGuardedState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -230,7 +269,7 @@ pub unsafe extern "C" fn foaic_cic_cartesian3_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_cic_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -241,6 +280,26 @@ pub unsafe extern "C" fn foaic_cic_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+/// (`Strategy::initial_state`), per axis. The commands are those of `foaic_cic_cartesian3_reset`
+/// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_cic_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicCicCartesian3`; `f_r` three readable floats; `state`
+/// writable `FoaicCicCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_cic_cartesian3_initial_state(
+    controller: *const FoaicCicCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicCicCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -300,7 +359,7 @@ pub unsafe extern "C" fn foaic_cic_guarded_cartesian3_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_cic_guarded_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -311,6 +370,27 @@ pub unsafe extern "C" fn foaic_cic_guarded_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+/// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+/// step carries it, per axis. The commands are those of `foaic_cic_guarded_cartesian3_reset` when
+/// the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_cic_guarded_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicCicGuardedCartesian3`; `f_r` three readable floats;
+/// `state` writable `FoaicCicGuardedCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_cic_guarded_cartesian3_initial_state(
+    controller: *const FoaicCicGuardedCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicCicGuardedCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -407,7 +487,7 @@ pub unsafe extern "C" fn foaic_aic_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_aic_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -416,6 +496,25 @@ pub unsafe extern "C" fn foaic_aic_new(
 pub unsafe extern "C" fn foaic_aic_reset(state: *mut FoaicAicState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+/// those of `foaic_aic_reset` when the first sample's `f_r` is this one. Call it once when the axis
+/// starts, instead of `foaic_aic_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicAic`; `state` writable `FoaicAicState` storage. On
+/// error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_aic_initial_state(
+    controller: *const FoaicAic,
+    f_r: f32,
+    state: *mut FoaicAicState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -482,7 +581,7 @@ pub unsafe extern "C" fn foaic_aic_guarded_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_aic_guarded_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -491,6 +590,26 @@ pub unsafe extern "C" fn foaic_aic_guarded_new(
 pub unsafe extern "C" fn foaic_aic_guarded_reset(state: *mut FoaicAicGuardedState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// the guard's first-step work done here (its initial command, the position follower at rest there,
+/// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+/// are those of `foaic_aic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+/// when the axis starts, instead of `foaic_aic_guarded_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicAicGuarded`; `state` writable `FoaicAicGuardedState`
+/// storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_aic_guarded_initial_state(
+    controller: *const FoaicAicGuarded,
+    f_r: f32,
+    state: *mut FoaicAicGuardedState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -589,7 +708,7 @@ pub unsafe extern "C" fn foaic_aic_cartesian3_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_aic_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -600,6 +719,26 @@ pub unsafe extern "C" fn foaic_aic_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+/// (`Strategy::initial_state`), per axis. The commands are those of `foaic_aic_cartesian3_reset`
+/// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_aic_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicAicCartesian3`; `f_r` three readable floats; `state`
+/// writable `FoaicAicCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_aic_cartesian3_initial_state(
+    controller: *const FoaicAicCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicAicCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -659,7 +798,7 @@ pub unsafe extern "C" fn foaic_aic_guarded_cartesian3_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_aic_guarded_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -670,6 +809,27 @@ pub unsafe extern "C" fn foaic_aic_guarded_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+/// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+/// step carries it, per axis. The commands are those of `foaic_aic_guarded_cartesian3_reset` when
+/// the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_aic_guarded_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicAicGuardedCartesian3`; `f_r` three readable floats;
+/// `state` writable `FoaicAicGuardedCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_aic_guarded_cartesian3_initial_state(
+    controller: *const FoaicAicGuardedCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicAicGuardedCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -766,7 +926,7 @@ pub unsafe extern "C" fn foaic_vic_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_vic_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -775,6 +935,25 @@ pub unsafe extern "C" fn foaic_vic_new(
 pub unsafe extern "C" fn foaic_vic_reset(state: *mut FoaicVicState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+/// those of `foaic_vic_reset` when the first sample's `f_r` is this one. Call it once when the axis
+/// starts, instead of `foaic_vic_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicVic`; `state` writable `FoaicVicState` storage. On
+/// error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_vic_initial_state(
+    controller: *const FoaicVic,
+    f_r: f32,
+    state: *mut FoaicVicState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -841,7 +1020,7 @@ pub unsafe extern "C" fn foaic_vic_guarded_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_vic_guarded_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -850,6 +1029,26 @@ pub unsafe extern "C" fn foaic_vic_guarded_new(
 pub unsafe extern "C" fn foaic_vic_guarded_reset(state: *mut FoaicVicGuardedState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// the guard's first-step work done here (its initial command, the position follower at rest there,
+/// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+/// are those of `foaic_vic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+/// when the axis starts, instead of `foaic_vic_guarded_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicVicGuarded`; `state` writable `FoaicVicGuardedState`
+/// storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_vic_guarded_initial_state(
+    controller: *const FoaicVicGuarded,
+    f_r: f32,
+    state: *mut FoaicVicGuardedState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -948,7 +1147,7 @@ pub unsafe extern "C" fn foaic_vic_cartesian3_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_vic_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -959,6 +1158,26 @@ pub unsafe extern "C" fn foaic_vic_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+/// (`Strategy::initial_state`), per axis. The commands are those of `foaic_vic_cartesian3_reset`
+/// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_vic_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicVicCartesian3`; `f_r` three readable floats; `state`
+/// writable `FoaicVicCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_vic_cartesian3_initial_state(
+    controller: *const FoaicVicCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicVicCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -1018,7 +1237,7 @@ pub unsafe extern "C" fn foaic_vic_guarded_cartesian3_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_vic_guarded_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1029,6 +1248,27 @@ pub unsafe extern "C" fn foaic_vic_guarded_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+/// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+/// step carries it, per axis. The commands are those of `foaic_vic_guarded_cartesian3_reset` when
+/// the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_vic_guarded_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicVicGuardedCartesian3`; `f_r` three readable floats;
+/// `state` writable `FoaicVicGuardedCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_vic_guarded_cartesian3_initial_state(
+    controller: *const FoaicVicGuardedCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicVicGuardedCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -1125,7 +1365,7 @@ pub unsafe extern "C" fn foaic_foaic_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_foaic_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1134,6 +1374,25 @@ pub unsafe extern "C" fn foaic_foaic_new(
 pub unsafe extern "C" fn foaic_foaic_reset(state: *mut FoaicFoaicState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+/// those of `foaic_foaic_reset` when the first sample's `f_r` is this one. Call it once when the
+/// axis starts, instead of `foaic_foaic_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaic`; `state` writable `FoaicFoaicState` storage. On
+/// error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_initial_state(
+    controller: *const FoaicFoaic,
+    f_r: f32,
+    state: *mut FoaicFoaicState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -1278,7 +1537,7 @@ pub unsafe extern "C" fn foaic_foaic_guarded_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_foaic_guarded_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1289,6 +1548,26 @@ pub unsafe extern "C" fn foaic_foaic_guarded_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// the guard's first-step work done here (its initial command, the position follower at rest there,
+/// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+/// are those of `foaic_foaic_guarded_reset` when the first sample's `f_r` is this one. Call it once
+/// when the axis starts, instead of `foaic_foaic_guarded_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicGuarded`; `state` writable
+/// `FoaicFoaicGuardedState` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_guarded_initial_state(
+    controller: *const FoaicFoaicGuarded,
+    f_r: f32,
+    state: *mut FoaicFoaicGuardedState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -1448,7 +1727,7 @@ pub unsafe extern "C" fn foaic_foaic_cartesian3_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_foaic_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1459,6 +1738,26 @@ pub unsafe extern "C" fn foaic_foaic_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+/// (`Strategy::initial_state`), per axis. The commands are those of `foaic_foaic_cartesian3_reset`
+/// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_foaic_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicCartesian3`; `f_r` three readable floats; `state`
+/// writable `FoaicFoaicCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_cartesian3_initial_state(
+    controller: *const FoaicFoaicCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicFoaicCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -1519,7 +1818,7 @@ pub unsafe extern "C" fn foaic_foaic_guarded_cartesian3_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_foaic_guarded_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1530,6 +1829,27 @@ pub unsafe extern "C" fn foaic_foaic_guarded_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+/// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+/// step carries it, per axis. The commands are those of `foaic_foaic_guarded_cartesian3_reset` when
+/// the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_foaic_guarded_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicGuardedCartesian3`; `f_r` three readable floats;
+/// `state` writable `FoaicFoaicGuardedCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_guarded_cartesian3_initial_state(
+    controller: *const FoaicFoaicGuardedCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicFoaicGuardedCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -1627,7 +1947,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_foaic_meas_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1636,6 +1956,25 @@ pub unsafe extern "C" fn foaic_foaic_meas_new(
 pub unsafe extern "C" fn foaic_foaic_meas_reset(state: *mut FoaicFoaicMeasState) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// for this strategy the same state as the reset (`Strategy::initial_state`). The commands are
+/// those of `foaic_foaic_meas_reset` when the first sample's `f_r` is this one. Call it once when
+/// the axis starts, instead of `foaic_foaic_meas_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicMeas`; `state` writable `FoaicFoaicMeasState`
+/// storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_meas_initial_state(
+    controller: *const FoaicFoaicMeas,
+    f_r: f32,
+    state: *mut FoaicFoaicMeasState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -1784,7 +2123,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_foaic_meas_guarded_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1795,6 +2134,26 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 for the desired force `f_r` (N, finite: `NON_FINITE("f_r")` otherwise):
+/// the guard's first-step work done here (its initial command, the position follower at rest there,
+/// the force ramp at `f_r`; `Strategy::initial_state`), so that no step carries it. The commands
+/// are those of `foaic_foaic_meas_guarded_reset` when the first sample's `f_r` is this one. Call it
+/// once when the axis starts, instead of `foaic_foaic_meas_guarded_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicMeasGuarded`; `state` writable
+/// `FoaicFoaicMeasGuardedState` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_meas_guarded_initial_state(
+    controller: *const FoaicFoaicMeasGuarded,
+    f_r: f32,
+    state: *mut FoaicFoaicMeasGuardedState,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::initial_state(controller, f_r, state) }
 }
 
 /// One control sample: `sample` in, `*command` out. Cannot fail once the pointers are valid (every
@@ -1958,7 +2317,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_cartesian3_new(
 }
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest.
-/// Needed once before the first step.
+/// Needed once before the first step, or `foaic_foaic_meas_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -1969,6 +2328,26 @@ pub unsafe extern "C" fn foaic_foaic_meas_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): for this strategy the same state as the reset
+/// (`Strategy::initial_state`), per axis. The commands are those of
+/// `foaic_foaic_meas_cartesian3_reset` when the first samples' `f_r` are these. Call it once when
+/// the axes start, instead of `foaic_foaic_meas_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicMeasCartesian3`; `f_r` three readable floats;
+/// `state` writable `FoaicFoaicMeasCartesian3State` storage. On error nothing is written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_meas_cartesian3_initial_state(
+    controller: *const FoaicFoaicMeasCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicFoaicMeasCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.
@@ -2031,7 +2410,7 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_cartesian3_new(
 
 /// Resets (or first initialises) `state` to t = 0: estimates at their initial values, at rest, the
 /// supervisor out of its protective modes and its tare forgotten. Needed once before the first
-/// step.
+/// step, or `foaic_foaic_meas_guarded_cartesian3_initial_state` instead.
 ///
 /// # Safety
 ///
@@ -2042,6 +2421,28 @@ pub unsafe extern "C" fn foaic_foaic_meas_guarded_cartesian3_reset(
 ) -> FoaicError {
     // SAFETY: the contract above.
     unsafe { ops::reset(state) }
+}
+
+/// Starts `state` at t = 0 with axis i at the desired force `f_r[i]` (N, finite:
+/// `NON_FINITE("f_r")` otherwise): the guard's first-step work done here (its initial command, the
+/// position follower at rest there, the force ramp at `f_r`; `Strategy::initial_state`), so that no
+/// step carries it, per axis. The commands are those of `foaic_foaic_meas_guarded_cartesian3_reset`
+/// when the first samples' `f_r` are these. Call it once when the axes start, instead of
+/// `foaic_foaic_meas_guarded_cartesian3_reset`.
+///
+/// # Safety
+///
+/// `controller` a readable constructed `FoaicFoaicMeasGuardedCartesian3`; `f_r` three readable
+/// floats; `state` writable `FoaicFoaicMeasGuardedCartesian3State` storage. On error nothing is
+/// written.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn foaic_foaic_meas_guarded_cartesian3_initial_state(
+    controller: *const FoaicFoaicMeasGuardedCartesian3,
+    f_r: *const f32,
+    state: *mut FoaicFoaicMeasGuardedCartesian3State,
+) -> FoaicError {
+    // SAFETY: the contract above.
+    unsafe { ops::cartesian_initial_state(controller, f_r, state) }
 }
 
 /// One control sample on each axis: `samples[i]` (f_e, x, f_r along axis i) → `commands[i]`.

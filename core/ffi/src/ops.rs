@@ -55,6 +55,36 @@ where
     unsafe { storage::construct(state, "state", || Ok(St::Value::default())) }
 }
 
+/// Starts the state object `state` for the desired force `f_r` (N, finite): the strategy's
+/// `Strategy::initial_state(f_r)`, the state at t = 0 with the first step's own work done (the
+/// guard's initial command, follower at rest and ramp start), so that no step carries it. The
+/// commands are those of a reset state whose first sample has this `f_r`. The controller and
+/// `f_r` are checked before `state` is written: on error nothing is written.
+///
+/// # Safety
+/// `controller` is NULL or readable storage of its type; `state` is NULL or writable storage
+/// of its type; they do not overlap.
+pub(crate) unsafe fn initial_state<C: Object, St: Object>(
+    controller: *const C,
+    f_r: f32,
+    state: *mut St,
+) -> FoaicError
+where
+    C::Value: Strategy<State = St::Value>,
+{
+    // SAFETY: forwarded contract.
+    let c = match unsafe { storage::get(controller, "controller") } {
+        Ok(c) => c,
+        Err(e) => return e,
+    };
+    let f_r = match finite_f_r(f_r) {
+        Ok(f_r) => f_r,
+        Err(e) => return e,
+    };
+    // SAFETY: forwarded contract.
+    unsafe { storage::construct(state, "state", || Ok(c.initial_state(f_r))) }
+}
+
 /// One sample of the controller object `controller` on the state object `state`.
 ///
 /// # Safety
@@ -248,6 +278,49 @@ where
     let out = c.initial_command(f_r).map(Into::into);
     // SAFETY: forwarded contract.
     unsafe { storage::write(commands.cast::<[FoaicCommand; AXES]>(), "commands", out) }
+}
+
+/// Starts the Cartesian state object `state` with axis `i` at the desired force `f_r[i]` (N,
+/// finite): [`initial_state`] per axis. On error nothing is written.
+///
+/// # Safety
+/// `controller` NULL or readable storage of its type; `f_r` NULL or three readable floats;
+/// `state` NULL or writable storage of its type; none overlapping.
+pub(crate) unsafe fn cartesian_initial_state<C, St, A>(
+    controller: *const C,
+    f_r: *const f32,
+    state: *mut St,
+) -> FoaicError
+where
+    A: Strategy,
+    C: Object<Value = Cartesian<A, AXES>>,
+    St: Object<Value = CartesianState<A::State, AXES>>,
+{
+    // SAFETY: forwarded contract.
+    let (c, f_r) = match unsafe {
+        (
+            storage::get(controller, "controller"),
+            storage::read_array::<f32, AXES>(f_r, "f_r"),
+        )
+    } {
+        (Ok(c), Ok(f)) => (c, *f),
+        (Err(e), _) | (_, Err(e)) => return e,
+    };
+    for f in f_r {
+        if let Err(e) = finite_f_r(f) {
+            return e;
+        }
+    }
+    // SAFETY: forwarded contract.
+    unsafe {
+        storage::construct(state, "state", || {
+            let mut out = CartesianState::<A::State, AXES>::default();
+            for ((st, axis), f) in out.axes.iter_mut().zip(c.axes()).zip(f_r) {
+                *st = axis.initial_state(f);
+            }
+            Ok(out)
+        })
+    }
 }
 
 /// No new sample arrived on any axis in this period: the missed-sample rule on each axis,

@@ -259,3 +259,70 @@ fn guarded_c_step_with_binding_shaping_keeps_the_anti_windup() {
         "only {differs} of 25000 samples differ from the run without anti-windup"
     );
 }
+
+#[test]
+fn guarded_c_initial_state_equals_the_rust_one_and_the_reset_start() {
+    use foaic::guard::{GuardConfig, Guarded};
+    use foaic_ffi::guard::FoaicGuardConfig;
+    use foaic_ffi::objects::{FoaicFoaicGuarded, FoaicFoaicGuardedState};
+    use foaic_ffi::presets::FOAIC_PAPER_PLANE;
+    use foaic_loop1d::scenario::PLANE_CONSTANT as SCENARIO;
+    // The paper's supervision with shaping on: the start does the follower and the ramp.
+    let rust_guard = GuardConfig {
+        shaping: Some(paper::shaping()),
+        ..paper::guard()
+    };
+    let guard = FoaicGuardConfig::from(&rust_guard);
+    let mut config: Box<FoaicFoaicConfig> = zeroed();
+    let mut ctl: Box<FoaicFoaicGuarded> = zeroed();
+    let (mut started, mut reset): (Box<FoaicFoaicGuardedState>, Box<FoaicFoaicGuardedState>) =
+        (zeroed(), zeroed());
+    // SAFETY: valid, exclusive pointers to zero-initialised storage of the right types.
+    unsafe {
+        ok(foaic_paper_foaic(FOAIC_PAPER_PLANE, &mut *config));
+        ok(foaic_foaic_guarded_new(&mut *ctl, &*config, &guard));
+        ok(foaic_foaic_guarded_initial_state(
+            &*ctl,
+            SCENARIO.f_r,
+            &mut *started,
+        ));
+        ok(foaic_foaic_guarded_reset(&mut *reset));
+    }
+    let foaic = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).expect("paper preset");
+    let rust = Guarded::new(foaic, &rust_guard).expect("valid guard");
+    let mut rust_state = rust.initial_state(SCENARIO.f_r);
+    let bits = |c: &FoaicCommand| [c.x_d, c.x_r, c.k_e_hat, c.x_e_hat, c.u].map(f32::to_bits);
+    let (mut cmd, mut from_reset) = (FoaicCommand::default(), FoaicCommand::default());
+    // SAFETY: as above.
+    ok(unsafe { foaic_foaic_guarded_initial_command(&*ctl, SCENARIO.f_r, &mut cmd) });
+    let mut x = cmd.x_d;
+    // The approach and the contact transient (1 s at 0.2 ms).
+    for k in 0..5_000u32 {
+        let sample = Sample {
+            f_e: SCENARIO.force(k, x),
+            x,
+            f_r: SCENARIO.f_r,
+        };
+        // SAFETY: as above.
+        unsafe {
+            ok(foaic_foaic_guarded_step(
+                &*ctl,
+                &mut *started,
+                FoaicSample::from(sample),
+                &mut cmd,
+            ));
+            ok(foaic_foaic_guarded_step(
+                &*ctl,
+                &mut *reset,
+                FoaicSample::from(sample),
+                &mut from_reset,
+            ));
+        }
+        let expected = FoaicCommand::from(rust.step(&mut rust_state, sample));
+        assert_eq!(bits(&cmd), bits(&expected), "sample {k}");
+        assert_eq!(cmd.status, expected.status, "sample {k}");
+        assert_eq!(bits(&from_reset), bits(&cmd), "sample {k}");
+        assert_eq!(from_reset.status, cmd.status, "sample {k}");
+        x = cmd.x_d;
+    }
+}

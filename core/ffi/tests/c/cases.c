@@ -55,12 +55,14 @@ static void emit(const char *strategy, const LoopScenario *s, uint64_t checksum)
 }
 
 /* run_<fn>(controller, scenario): the loop for one controller type, calling its step directly
- * (a `bl` the firmware's instruction counter finds). */
+ * (a `bl` the firmware's instruction counter finds). The state starts at the desired force
+ * (`_initial_state`, as tests/loop1d's `initial_state(f_r)`); the retuned runs below start from
+ * `_reset` instead, whose commands are the same. */
 #define DEFINE_RUN(fn, T)                                                                   \
     static uint64_t run_##fn(const T *c, const LoopScenario *s) {                             \
         static T##State st;                                                                   \
         FoaicCommand cmd;                                                                     \
-        if (!ok(foaic_##fn##_reset(&st), #fn "_reset") ||                                     \
+        if (!ok(foaic_##fn##_initial_state(c, s->f_r, &st), #fn "_initial_state") ||          \
             !ok(foaic_##fn##_initial_command(c, s->f_r, &cmd), #fn "_initial_command")) {     \
             return 0;                                                                         \
         }                                                                                     \
@@ -159,7 +161,7 @@ DEFINE_GUARDED_RETUNED_RUN(foaic_meas_guarded, FoaicFoaicMeasGuarded)
         FoaicCommand cmd[3];                                                                  \
         float f_r[3] = {axes[0]->f_r, axes[1]->f_r, axes[2]->f_r};                            \
         out[0] = out[1] = out[2] = 0;                                                         \
-        if (!ok(foaic_##fn##_reset(&st), #fn "_reset") ||                                     \
+        if (!ok(foaic_##fn##_initial_state(c, f_r, &st), #fn "_initial_state") ||            \
             !ok(foaic_##fn##_initial_command(c, f_r, cmd), #fn "_initial_command")) {         \
             return;                                                                           \
         }                                                                                     \

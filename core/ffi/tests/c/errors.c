@@ -42,7 +42,7 @@ static void expect(FoaicError e, FoaicCode code, const char *field, const char *
 static const FoaicSample SAMPLE = {1.0f, 0.3f, 12.0f};
 
 static void pointers(void) {
-    static FoaicFoaic c, c2;
+    static FoaicFoaic c, c2, never_c; /* never_c: zero-initialised, never constructed */
     static FoaicFoaicState st;
     static FoaicFoaicCartesian3 c3;
     static FoaicFoaicCartesian3State st3;
@@ -106,6 +106,21 @@ static void pointers(void) {
     EXPECT(foaic_foaic_initial_command(&c, INFINITY, &cmd), FOAIC_CODE_NON_FINITE, "f_r");
     EXPECT_OK(foaic_foaic_initial_command(&c, 12.0f, &cmd));
 
+    /* The start at a desired force: the controller and f_r are checked before the state is
+     * written (a failed call leaves a constructed state as it was). */
+    static FoaicFoaicState fresh;
+    EXPECT(foaic_foaic_initial_state(NULL, 12.0f, &fresh), FOAIC_CODE_NULL_POINTER, "controller");
+    EXPECT(foaic_foaic_initial_state(&never_c, 12.0f, &fresh), FOAIC_CODE_NOT_CONSTRUCTED, "controller");
+    EXPECT(foaic_foaic_initial_state(&c, 12.0f, NULL), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT(foaic_foaic_initial_state(&c, 12.0f, MISALIGNED(FoaicFoaicState, raw)), FOAIC_CODE_MISALIGNED,
+           "state");
+    EXPECT(foaic_foaic_initial_state(&c, NAN, &fresh), FOAIC_CODE_NON_FINITE, "f_r");
+    EXPECT(foaic_foaic_step(&c, &fresh, SAMPLE, &cmd), FOAIC_CODE_NOT_CONSTRUCTED, "state");
+    EXPECT_OK(foaic_foaic_initial_state(&c, 12.0f, &fresh));
+    EXPECT_OK(foaic_foaic_step(&c, &fresh, SAMPLE, &cmd));
+    EXPECT(foaic_foaic_initial_state(&c, INFINITY, &fresh), FOAIC_CODE_NON_FINITE, "f_r");
+    EXPECT_OK(foaic_foaic_step(&c, &fresh, SAMPLE, &cmd));
+
     /* A failed construction leaves the storage unconstructed, even over a good object. */
     EXPECT_OK(foaic_foaic_new(&c2, &cfg));
     FoaicFoaicConfig bad = cfg;
@@ -148,11 +163,23 @@ static void pointers(void) {
            "command");
     EXPECT_OK(foaic_foaic_guarded_missed(&g, &gst, &cmd));
     CHECK(cmd.status.rejection == FOAIC_REJECTION_MISSED && cmd.status.mode == FOAIC_MODE_APPROACH);
+    EXPECT(foaic_foaic_guarded_initial_state(&never_g, 12.0f, &gst), FOAIC_CODE_NOT_CONSTRUCTED, "controller");
+    EXPECT(foaic_foaic_guarded_initial_state(&g, 12.0f, NULL), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT(foaic_foaic_guarded_initial_state(&g, NAN, &gst), FOAIC_CODE_NON_FINITE, "f_r");
+    EXPECT_OK(foaic_foaic_guarded_initial_state(&g, 12.0f, &gst));
+    EXPECT_OK(foaic_foaic_guarded_step(&g, &gst, SAMPLE, &cmd));
+    CHECK(cmd.status.mode == FOAIC_MODE_CONTACT && cmd.status.rejection == FOAIC_REJECTION_NONE);
     static FoaicFoaicGuardedCartesian3 g3;
     static FoaicFoaicGuardedCartesian3State gst3;
     EXPECT(foaic_foaic_guarded_cartesian3_missed(&g3, &gst3, cmds), FOAIC_CODE_NOT_CONSTRUCTED, "controller");
     EXPECT_OK(foaic_foaic_guarded_cartesian3_new(&g3, &g, &g, &g));
     EXPECT(foaic_foaic_guarded_cartesian3_missed(&g3, &gst3, cmds), FOAIC_CODE_NOT_CONSTRUCTED, "state");
+    EXPECT(foaic_foaic_guarded_cartesian3_initial_state(&g3, NULL, &gst3), FOAIC_CODE_NULL_POINTER, "f_r");
+    f_r[1] = NAN;
+    EXPECT(foaic_foaic_guarded_cartesian3_initial_state(&g3, f_r, &gst3), FOAIC_CODE_NON_FINITE, "f_r");
+    f_r[1] = 12.0f;
+    EXPECT(foaic_foaic_guarded_cartesian3_initial_state(&g3, f_r, NULL), FOAIC_CODE_NULL_POINTER, "state");
+    EXPECT_OK(foaic_foaic_guarded_cartesian3_initial_state(&g3, f_r, &gst3));
     EXPECT_OK(foaic_foaic_guarded_cartesian3_reset(&gst3));
     EXPECT(foaic_foaic_guarded_cartesian3_missed(&g3, &gst3, NULL), FOAIC_CODE_NULL_POINTER, "commands");
     EXPECT_OK(foaic_foaic_guarded_cartesian3_missed(&g3, &gst3, cmds));

@@ -31,7 +31,14 @@ bool check(const foaic::Result<T> &r, const char *what) {
 // bumpless retune (foaic::retune) hands over to it half-way.
 template <typename Controller>
 uint64_t loop(const Controller &first, const LoopScenario &s, const Controller *then) {
+    // Started at the desired force (initial_state); the retuned runs from the reset state (the
+    // default constructor), whose commands are the same.
     typename Controller::State state;
+    if (then == nullptr) {
+        auto started = first.initial_state(s.f_r);
+        if (!check(started, "initial_state")) return 0;
+        state = *started;
+    }
     auto initial = first.initial_command(s.f_r);
     if (!check(initial, "initial_command")) return 0;
     float x = initial->x_d;
@@ -81,7 +88,9 @@ template <typename Single, typename Cartesian>
 void run_cartesian(const char *name, const foaic::Result<Cartesian> &c) {
     if (!check(c, name)) return;
     const LoopScenario *axes[3] = {&LOOP_SCENARIOS[0], &LOOP_SCENARIOS[1], &LOOP_SCENARIOS[0]};
-    typename Cartesian::State state;
+    auto started = c->initial_state({axes[0]->f_r, axes[1]->f_r, axes[2]->f_r});
+    if (!check(started, "cartesian initial_state")) return;
+    typename Cartesian::State state = *started;
     auto initial = c->initial_command({axes[0]->f_r, axes[1]->f_r, axes[2]->f_r});
     if (!check(initial, "cartesian initial_command")) return;
     float x[3] = {(*initial)[0].x_d, (*initial)[1].x_d, (*initial)[2].x_d};
@@ -114,6 +123,9 @@ void errors() {
     auto good = foaic::Foaic::create(foaic::paper::foaic(FOAIC_PAPER_PLANE).value());
     auto nan_force = good->initial_command(NAN);
     ok = ok && good && !nan_force && nan_force.error().code() == FOAIC_CODE_NON_FINITE;
+    auto nan_start = good->initial_state(NAN);
+    ok = ok && !nan_start && nan_start.error().code() == FOAIC_CODE_NON_FINITE &&
+         nan_start.error().field() == "f_r";
     // The supervision through the wrapper: a bad shaping flag names its field; a missed
     // sample coasts and says so; the supervisor's mode reaches the status.
     foaic::GuardConfig guard = foaic::paper::guard();
