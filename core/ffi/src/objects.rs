@@ -11,7 +11,9 @@ use crate::coefficients::FOAIC_SECTIONS;
 use crate::ops::AXES;
 use crate::storage::{layout_matches, Object};
 use crate::via_export::{
-    FoaicMeasViaExport, FoaicMeasViaExportState, FoaicViaExport, FoaicViaExportState,
+    FoaicAxisViaExport, FoaicAxisViaExportState, FoaicMeasAxisViaExport,
+    FoaicMeasAxisViaExportState, FoaicMeasViaExport, FoaicMeasViaExportState, FoaicViaExport,
+    FoaicViaExportState,
 };
 use foaic::cartesian::{Cartesian, CartesianState};
 use foaic::guard::{Guarded, GuardedState};
@@ -662,7 +664,7 @@ pub struct FoaicFoaicGuardedCartesian3 {
     _opaque: [u32; FOAIC_FOAIC_GUARDED_CARTESIAN3_WORDS],
 }
 impl Object for FoaicFoaicGuardedCartesian3 {
-    type Value = Cartesian<Guarded<FoaicViaExport>, AXES>;
+    type Value = Cartesian<Guarded<FoaicAxisViaExport>, AXES>;
     const TAG: u32 = 0x5f5f5f5f;
 }
 const _: () = assert!(layout_matches::<FoaicFoaicGuardedCartesian3>(
@@ -683,7 +685,7 @@ pub struct FoaicFoaicGuardedCartesian3State {
     _opaque: [u32; FOAIC_FOAIC_GUARDED_CARTESIAN3_STATE_WORDS],
 }
 impl Object for FoaicFoaicGuardedCartesian3State {
-    type Value = CartesianState<GuardedState<FoaicViaExportState>, AXES>;
+    type Value = CartesianState<GuardedState<FoaicAxisViaExportState>, AXES>;
     const TAG: u32 = 0x60606060;
 }
 const _: () = assert!(layout_matches::<FoaicFoaicGuardedCartesian3State>(
@@ -830,7 +832,7 @@ pub struct FoaicFoaicMeasGuardedCartesian3 {
     _opaque: [u32; FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_WORDS],
 }
 impl Object for FoaicFoaicMeasGuardedCartesian3 {
-    type Value = Cartesian<Guarded<FoaicMeasViaExport>, AXES>;
+    type Value = Cartesian<Guarded<FoaicMeasAxisViaExport>, AXES>;
     const TAG: u32 = 0x67676767;
 }
 const _: () = assert!(layout_matches::<FoaicFoaicMeasGuardedCartesian3>(
@@ -851,7 +853,7 @@ pub struct FoaicFoaicMeasGuardedCartesian3State {
     _opaque: [u32; FOAIC_FOAIC_MEAS_GUARDED_CARTESIAN3_STATE_WORDS],
 }
 impl Object for FoaicFoaicMeasGuardedCartesian3State {
-    type Value = CartesianState<GuardedState<FoaicMeasViaExportState>, AXES>;
+    type Value = CartesianState<GuardedState<FoaicMeasAxisViaExportState>, AXES>;
     const TAG: u32 = 0x68686868;
 }
 const _: () = assert!(layout_matches::<FoaicFoaicMeasGuardedCartesian3State>(

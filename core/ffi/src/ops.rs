@@ -195,19 +195,32 @@ pub(crate) unsafe fn cartesian_new<C, A, W>(
 ) -> FoaicError
 where
     A: Object,
-    A::Value: Copy,
-    W: Strategy + From<A::Value>,
+    W: Strategy + FromAxis<A::Value>,
     C: Object<Value = Cartesian<W, AXES>>,
 {
     // SAFETY: forwarded contract.
     unsafe {
         storage::construct(out, "out", || {
             Ok(Cartesian::new([
-                W::from(*storage::get(axis_x, "axis_x")?),
-                W::from(*storage::get(axis_y, "axis_y")?),
-                W::from(*storage::get(axis_z, "axis_z")?),
+                W::from_axis(storage::get(axis_x, "axis_x")?)?,
+                W::from_axis(storage::get(axis_y, "axis_y")?)?,
+                W::from_axis(storage::get(axis_z, "axis_z")?)?,
             ]))
         })
+    }
+}
+
+/// How a Cartesian object takes a copy of a constructed single-axis controller `A` as one of
+/// its axes: the value itself, or the same controller in the type the Cartesian object holds
+/// (`via_export.rs`).
+pub(crate) trait FromAxis<A>: Sized {
+    /// The axis from the single-axis controller `axis`.
+    fn from_axis(axis: &A) -> Result<Self, FoaicError>;
+}
+
+impl<T: Copy> FromAxis<T> for T {
+    fn from_axis(axis: &T) -> Result<T, FoaicError> {
+        Ok(*axis)
     }
 }
 

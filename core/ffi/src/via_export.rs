@@ -1,23 +1,56 @@
-//! FOAIC inside the guarded and Cartesian objects, stepped through the exported plain step.
+//! FOAIC inside the guarded and Cartesian objects, stepped through the one shared instance of
+//! the C call's step.
 //!
 //! The core's FOAIC step is large, and the compiler inlines it into a caller only where it
-//! has a single call site. The instruction budget of the C call (`foaic_foaic_step` at most
-//! 5 % above the Rust firmware's step) needs it inlined there, so the guarded and Cartesian
-//! objects do not call the core's step themselves: they hold each FOAIC (and its state) in the
-//! layout of the C object (tag word, then the value) and step it by calling
-//! `foaic_foaic_step` / `foaic_foaic_meas_step`, the one call site. Every other method of
-//! `Strategy` (the initial command and state, `missed`, the anti-windup `command_limited`,
-//! `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default method left unforwarded here would
-//! silently change what the guard does.
+//! has a single call site. So the library holds one instance of it per variant:
+//! [`foaic_foaic_step_checked`] (and [`foaic_foaic_meas_step_checked`]), the step after the C
+//! call's pointer and tag tests, out of line. The exported `foaic_foaic_step` is those tests
+//! and a tail call to it, and the guarded and Cartesian objects call it directly, without the
+//! tests (their FOAIC is theirs, constructed with them), instead of the exported step. For
+//! that they hold each FOAIC (and its state) in the layout of the C object (tag word, then the
+//! value). Every other method of `Strategy` (the initial command and state, `missed`, the
+//! anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default
+//! method left unforwarded here would silently change what the guard does.
+//!
+//! Measured on the Cortex-M4F (`tests/run`, BENCHMARKS.md): the shared instance costs the
+//! exported plain step one branch (the tail call); the guarded step through the exported one
+//! paid its tests, its error slot and the conversions of the command both ways.
 #![allow(unsafe_code)]
 
 use crate::controllers::{foaic_foaic_meas_step, foaic_foaic_step};
+use crate::error::FoaicError;
 use crate::objects::{FoaicFoaic, FoaicFoaicMeas, FoaicFoaicMeasState, FoaicFoaicState};
+use crate::ops::FromAxis;
 use crate::sample::FoaicCommand;
+use crate::status::{FoaicMode, FoaicRejection};
 use crate::storage::{layout_matches, Object};
-use core::mem::{align_of, size_of};
-use foaic::strategy::Applied;
-use foaic::{Command, Sample, Strategy};
+use core::mem::{align_of, size_of, MaybeUninit};
+use foaic::guard::Guarded;
+use foaic::strategy::{Applied, Foaic, FoaicOnMeasurement};
+use foaic::{Command, Sample, Status, Strategy};
+
+/// The command of a plain FOAIC step as the core's type: the five values and the two flags.
+/// A bare strategy's status never holds a rejection or a supervisor mode (only the guard sets
+/// them, on its own command), so those are `None` without being read back.
+#[inline(always)]
+fn unguarded(c: &FoaicCommand) -> Command {
+    debug_assert!(
+        c.status.rejection == FoaicRejection::None && c.status.mode == FoaicMode::Unguarded
+    );
+    Command {
+        x_d: c.x_d,
+        x_r: c.x_r,
+        k_e_hat: c.k_e_hat,
+        x_e_hat: c.x_e_hat,
+        u: c.u,
+        status: Status {
+            in_contact: c.status.in_contact,
+            saturated: c.status.saturated,
+            rejected: None,
+            mode: None,
+        },
+    }
+}
 
 macro_rules! via_export {
     ($name:ident, $state:ident, $obj:ty, $state_obj:ty, $step:ident, $doc:literal) => {
@@ -76,19 +109,22 @@ macro_rules! via_export {
 
             #[inline(always)]
             fn step(&self, state: &mut $state, sample: Sample) -> Command {
-                let mut out = FoaicCommand::default();
+                let mut out = MaybeUninit::<FoaicCommand>::uninit();
                 // SAFETY: `self` and `state` have the layout of constructed C objects of the
                 // step's types (const assertion above; tags set by `from` and `default`),
-                // are valid and do not overlap `out`. The step cannot fail on them.
+                // are valid, aligned and do not overlap `out`, which is writable: the tests
+                // of the exported step pass on them, so it returns `OK` (not read).
                 let _ = unsafe {
                     $step(
                         core::ptr::from_ref(self).cast::<$obj>(),
                         core::ptr::from_mut(state).cast::<$state_obj>(),
                         sample.into(),
-                        &mut out,
+                        out.as_mut_ptr(),
                     )
                 };
-                out.into()
+                // SAFETY: the step wrote every field (`FoaicCommand::write_to`: the floats,
+                // the status's flag bytes as one word of valid `bool`/enum bytes, the mode).
+                unguarded(unsafe { out.assume_init_ref() })
             }
 
             fn initial_command(&self, f_r: f32) -> Command {
@@ -132,3 +168,54 @@ via_export!(
     foaic_foaic_meas_step,
     "A FOAIC on the measurement in the layout of `FoaicFoaicMeas`, stepped by `foaic_foaic_meas_step`."
 );
+
+via_export!(
+    FoaicAxisViaExport,
+    FoaicAxisViaExportState,
+    FoaicFoaic,
+    FoaicFoaicState,
+    foaic_foaic_step,
+    "`FoaicViaExport` as an axis of the guarded Cartesian object: the same FOAIC in the same \
+     layout, a type of its own so that `Guarded<FoaicViaExport>`'s step has one caller, \
+     `foaic_foaic_guarded_step`, and is inlined there."
+);
+via_export!(
+    FoaicMeasAxisViaExport,
+    FoaicMeasAxisViaExportState,
+    FoaicFoaicMeas,
+    FoaicFoaicMeasState,
+    foaic_foaic_meas_step,
+    "`FoaicMeasViaExport` as an axis of the guarded Cartesian object (see `FoaicAxisViaExport`)."
+);
+
+impl FromAxis<Foaic<5>> for FoaicViaExport {
+    fn from_axis(axis: &Foaic<5>) -> Result<Self, FoaicError> {
+        Ok(Self::from(*axis))
+    }
+}
+
+impl FromAxis<FoaicOnMeasurement<5>> for FoaicMeasViaExport {
+    fn from_axis(axis: &FoaicOnMeasurement<5>) -> Result<Self, FoaicError> {
+        Ok(Self::from(*axis))
+    }
+}
+
+// The guarded axis rebuilt around the same FOAIC with the same configuration: `Guarded::new`
+// accepted it for the single-axis object, and derives the same values from it again.
+impl FromAxis<Guarded<FoaicViaExport>> for Guarded<FoaicAxisViaExport> {
+    fn from_axis(axis: &Guarded<FoaicViaExport>) -> Result<Self, FoaicError> {
+        Ok(Guarded::new(
+            FoaicAxisViaExport::from(axis.inner().value),
+            axis.config(),
+        )?)
+    }
+}
+
+impl FromAxis<Guarded<FoaicMeasViaExport>> for Guarded<FoaicMeasAxisViaExport> {
+    fn from_axis(axis: &Guarded<FoaicMeasViaExport>) -> Result<Self, FoaicError> {
+        Ok(Guarded::new(
+            FoaicMeasAxisViaExport::from(axis.inner().value),
+            axis.config(),
+        )?)
+    }
+}
