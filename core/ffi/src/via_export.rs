@@ -1,20 +1,27 @@
-//! FOAIC inside the guarded and Cartesian objects, stepped through the one shared instance of
-//! the C call's step.
+//! FOAIC inside the guarded and Cartesian objects, stepped through the exported plain step.
 //!
 //! The core's FOAIC step is large, and the compiler inlines it into a caller only where it
-//! has a single call site. So the library holds one instance of it per variant:
-//! [`foaic_foaic_step_checked`] (and [`foaic_foaic_meas_step_checked`]), the step after the C
-//! call's pointer and tag tests, out of line. The exported `foaic_foaic_step` is those tests
-//! and a tail call to it, and the guarded and Cartesian objects call it directly, without the
-//! tests (their FOAIC is theirs, constructed with them), instead of the exported step. For
-//! that they hold each FOAIC (and its state) in the layout of the C object (tag word, then the
-//! value). Every other method of `Strategy` (the initial command and state, `missed`, the
-//! anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default
-//! method left unforwarded here would silently change what the guard does.
+//! has a single call site. The instruction budget of the C call (`foaic_foaic_step` at most
+//! 5 % above the Rust firmware's step) needs it inlined there, so the guarded and Cartesian
+//! objects do not call the core's step themselves: they hold each FOAIC (and its state) in the
+//! layout of the C object (tag word, then the value) and step it by calling
+//! `foaic_foaic_step` / `foaic_foaic_meas_step`, the one call site. The command comes back
+//! through uninitialised storage and is read as the core's `Command` without mapping the
+//! status back (a bare strategy's command has no rejection and no mode: [`unguarded`]). Every
+//! other method of `Strategy` (the initial command and state, `missed`, the anti-windup
+//! `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default method left
+//! unforwarded here would silently change what the guard does.
 //!
-//! Measured on the Cortex-M4F (`tests/run`, BENCHMARKS.md): the shared instance costs the
-//! exported plain step one branch (the tail call); the guarded step through the exported one
-//! paid its tests, its error slot and the conversions of the command both ways.
+//! The same holds one level up: `Guarded<FoaicViaExport>`'s step is inlined into
+//! `foaic_foaic_guarded_step` only if that is its one caller, so the guarded Cartesian objects
+//! hold their axes as `Guarded<FoaicAxisViaExport>`, the same FOAIC in the same layout under a
+//! type of its own ([`FromAxis`] builds it from the single-axis object).
+//!
+//! Measured on the Cortex-M4F and not kept (BENCHMARKS.md): one out-of-line instance of the
+//! step after the C call's tests, tail-called by `foaic_foaic_step` and called by the guard
+//! without the tests (the guarded step 15 instructions cheaper, the plain one 1 over its
+//! budget); the core's step called directly by the guard (not inlined anywhere then: the
+//! plain step 354).
 #![allow(unsafe_code)]
 
 use crate::controllers::{foaic_foaic_meas_step, foaic_foaic_step};
