@@ -24,7 +24,8 @@ int main(void) {
     FoaicFoaicConfig cfg;
     FoaicCommand cmd;
     if (failed(foaic_paper_foaic(FOAIC_PAPER_PLANE, &cfg), "foaic_paper_foaic") ||
-        failed(foaic_foaic_new(&ctl, &cfg), "foaic_foaic_new") || failed(foaic_foaic_reset(&st), "foaic_foaic_reset") ||
+        failed(foaic_foaic_new(&ctl, &cfg), "foaic_foaic_new") ||
+        failed(foaic_foaic_initial_state(&ctl, s->f_r, &st), "foaic_foaic_initial_state") ||
         failed(foaic_foaic_initial_command(&ctl, s->f_r, &cmd), "foaic_foaic_initial_command")) {
         return 1;
     }
