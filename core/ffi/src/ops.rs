@@ -100,16 +100,38 @@ pub(crate) unsafe fn step<C: Object, St: Object>(
 where
     C::Value: Strategy<State = St::Value>,
 {
-    // One combined test on the success path (the three pointers non-null and aligned, then
-    // both tags); the exact error is found out of line. `verdict` is the return value, set
-    // before the test and overwritten only by an error, which returns at once: the compiler
-    // writes it to the caller's return slot first, so neither that slot's pointer nor the
-    // sample is held across the step or the error call (one callee-saved register less, no
-    // stack padding, no copy of `f_r`: 3 instructions per call on the M4F).
-    // SAFETY: the tags are read only once both pointers are non-null and aligned
-    // (short-circuit); readable by the forwarded contract.
+    // The tests of the success path: the three NULL tests one by one, each with an error path
+    // of its own (three `cbz` on the M4F; merged into one test they took five instructions),
+    // then one combined test (the three pointers aligned, both tags); each error path finds
+    // the first fault in the order controller, state, command (as `step_error` does, out of
+    // line, for the combined test). `verdict` is the return value, set before the tests and
+    // overwritten only by an error, which returns at once: the compiler writes it to the
+    // caller's return slot first, so neither that slot's pointer nor the sample is held
+    // across the step or the error call (one callee-saved register less, no stack padding,
+    // no copy of `f_r`: 3 instructions per call on the M4F).
     let mut verdict = FoaicError::OK;
-    if !(storage::usable3(controller, state, command)
+    if controller.is_null() {
+        verdict = FoaicError::new(FoaicCode::NullPointer, "controller");
+        return verdict;
+    }
+    if state.is_null() {
+        // SAFETY: forwarded contract.
+        verdict = unsafe { storage::inline_fault(controller, "controller") }
+            .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "state"));
+        return verdict;
+    }
+    if command.is_null() {
+        // SAFETY: forwarded contract.
+        verdict = unsafe {
+            storage::inline_fault(controller, "controller")
+                .or_else(|| storage::inline_fault(state.cast_const(), "state"))
+        }
+        .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "command"));
+        return verdict;
+    }
+    // SAFETY: the tags are read only once the pointers are non-null (above) and aligned
+    // (short-circuit); readable by the forwarded contract.
+    if !(storage::aligned3(controller, state, command)
         && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
     {
         // SAFETY: forwarded contract.

@@ -90,16 +90,13 @@ pub(crate) fn usable<T>(p: *const T) -> bool {
     addr != 0 && addr.is_multiple_of(align_of::<T>())
 }
 
-/// `true` if the three pointers are non-null and each aligned for its type: [`usable`] of
-/// each, with one alignment test of the three low-bit remainders together (the fast path of a
-/// step call, which takes a controller, a state and a command).
+/// `true` if the three pointers are each aligned for their type: one test of the three
+/// low-bit remainders together (the fast path of a step call, which takes a controller, a
+/// state and a command, after its NULL tests).
 #[inline(always)]
-pub(crate) fn usable3<A, B, C>(a: *const A, b: *const B, c: *const C) -> bool {
+pub(crate) fn aligned3<A, B, C>(a: *const A, b: *const B, c: *const C) -> bool {
     let (a, b, c) = (a as usize, b as usize, c as usize);
-    a != 0
-        && b != 0
-        && c != 0
-        && (a % align_of::<A>()) | (b % align_of::<B>()) | (c % align_of::<C>()) == 0
+    (a % align_of::<A>()) | (b % align_of::<B>()) | (c % align_of::<C>()) == 0
 }
 
 /// Why the object at `p` (named `name`; alignment `align`, tag word `tag` when constructed)
@@ -128,6 +125,27 @@ pub(crate) unsafe fn object_fault(
         return None;
     };
     Some(FoaicError::new(code, name))
+}
+
+/// [`object_fault`] of the non-null object pointer `p` of type `O`, inline: the alignment and
+/// tag tests without a call, for the error paths a step's NULL tests take (kept next to those
+/// tests, within reach of a `cbz`).
+///
+/// # Safety
+/// `p` is non-null and points to readable memory of at least one `u32` when aligned.
+#[inline(always)]
+pub(crate) unsafe fn inline_fault<O: Object>(
+    p: *const O,
+    name: &'static str,
+) -> Option<FoaicError> {
+    if !(p as usize).is_multiple_of(align_of::<O>()) {
+        Some(FoaicError::new(FoaicCode::Misaligned, name))
+    // SAFETY: aligned (the test above), non-null and readable by the contract.
+    } else if unsafe { !tagged(p) } {
+        Some(FoaicError::new(FoaicCode::NotConstructed, name))
+    } else {
+        None
+    }
 }
 
 /// [`object_fault`] of the object pointer `p` of type `O`.

@@ -89,6 +89,12 @@ static void pointers(void) {
            "controller");
     EXPECT(foaic_foaic_step(&c, &st, SAMPLE, MISALIGNED(FoaicCommand, &cmds[0])), FOAIC_CODE_MISALIGNED,
            "command");
+    /* Several bad pointers: the first in the order controller, state, command is named. */
+    EXPECT(foaic_foaic_step(MISALIGNED(const FoaicFoaic, &c), NULL, SAMPLE, NULL), FOAIC_CODE_MISALIGNED,
+           "controller");
+    EXPECT(foaic_foaic_step(&c, MISALIGNED(FoaicFoaicState, &st), SAMPLE, NULL), FOAIC_CODE_MISALIGNED,
+           "state");
+    EXPECT(foaic_foaic_step(&c2, &st, SAMPLE, NULL), FOAIC_CODE_NOT_CONSTRUCTED, "controller");
     /* Storage of another type: a state passed as the controller, a CIC as a FOAIC. */
     EXPECT(foaic_foaic_step((const FoaicFoaic *)(const void *)&st, &st, SAMPLE, &cmd),
            FOAIC_CODE_NOT_CONSTRUCTED, "controller");
