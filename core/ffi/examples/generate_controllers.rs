@@ -336,7 +336,16 @@ fn object(out: &mut String, s: &Strategy, guarded: bool, cartesian: bool) {
                 "controller: *const {t}, state: *mut {t}State, sample: FoaicSample, \
                  command: *mut FoaicCommand,"
             ),
-            "ops::step(controller, state, sample, command)",
+            &if s.via.is_some() && !guarded {
+                // FOAIC's step: the tests, then the library's one instance of the core's step.
+                format!(
+                    "ops::step_shared(controller, state, sample, command, \
+                     via_export::foaic_{}_step_checked)",
+                    s.func
+                )
+            } else {
+                "ops::step(controller, state, sample, command)".to_string()
+            },
         );
         function(
             out,
@@ -587,7 +596,7 @@ use crate::ops;
 use crate::sample::{FoaicCommand, FoaicSample};
 use crate::status::FoaicSupervisor;
 use crate::storage;
-use crate::via_export::{FoaicMeasViaExport, FoaicViaExport};
+use crate::via_export::{self, FoaicMeasViaExport, FoaicViaExport};
 use foaic::guard::Guarded;
 use foaic::strategy::{Aic, Cic, Foaic, FoaicOnMeasurement, Vic};
 ";

@@ -25,7 +25,7 @@ use crate::ops;
 use crate::sample::{FoaicCommand, FoaicSample};
 use crate::status::FoaicSupervisor;
 use crate::storage;
-use crate::via_export::{FoaicMeasViaExport, FoaicViaExport};
+use crate::via_export::{self, FoaicMeasViaExport, FoaicViaExport};
 use foaic::guard::Guarded;
 use foaic::strategy::{Aic, Cic, Foaic, FoaicOnMeasurement, Vic};
 
@@ -1411,7 +1411,15 @@ pub unsafe extern "C" fn foaic_foaic_step(
     command: *mut FoaicCommand,
 ) -> FoaicError {
     // SAFETY: the contract above.
-    unsafe { ops::step(controller, state, sample, command) }
+    unsafe {
+        ops::step_shared(
+            controller,
+            state,
+            sample,
+            command,
+            via_export::foaic_foaic_step_checked,
+        )
+    }
 }
 
 /// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`
@@ -1993,7 +2001,15 @@ pub unsafe extern "C" fn foaic_foaic_meas_step(
     command: *mut FoaicCommand,
 ) -> FoaicError {
     // SAFETY: the contract above.
-    unsafe { ops::step(controller, state, sample, command) }
+    unsafe {
+        ops::step_shared(
+            controller,
+            state,
+            sample,
+            command,
+            via_export::foaic_foaic_meas_step_checked,
+        )
+    }
 }
 
 /// The at-rest command (x_d = x_r(0)) for the desired force `f_r` (N, finite: `NON_FINITE("f_r")`

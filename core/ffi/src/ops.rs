@@ -138,13 +138,98 @@ where
         verdict = unsafe { step_error(controller, state, command) };
         return verdict;
     }
-    // SAFETY: both objects checked non-null, aligned and constructed (tag) just above; the
-    // contract makes them readable, `state` exclusively writable.
+    // SAFETY: the three pointers checked just above; the rest is the forwarded contract.
+    unsafe { step_checked(controller, state, sample, command) };
+    verdict
+}
+
+/// [`step`] through a shared instance of the step after the tests: the same tests (and the
+/// same errors), then `checked` (the library's one out-of-line instance of that step, which
+/// the guarded and Cartesian objects call too: `via_export.rs`) as a tail call, its verdict
+/// (`OK`) the call's.
+///
+/// # Safety
+/// As [`step`]; `checked` has the contract of [`step_checked`] for these types.
+#[inline(always)]
+pub(crate) unsafe fn step_shared<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+    checked: CheckedStep<C, St>,
+) -> FoaicError {
+    // The tests of `step`, written out again: factored into one function shared by both, the
+    // plain call took one instruction more (measured).
+    if controller.is_null() {
+        return FoaicError::new(FoaicCode::NullPointer, "controller");
+    }
+    if state.is_null() {
+        // SAFETY: forwarded contract.
+        return unsafe { storage::inline_fault(controller, "controller") }
+            .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "state"));
+    }
+    if command.is_null() {
+        // SAFETY: forwarded contract.
+        return unsafe {
+            storage::inline_fault(controller, "controller")
+                .or_else(|| storage::inline_fault(state.cast_const(), "state"))
+        }
+        .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "command"));
+    }
+    // SAFETY: the tags are read only once the pointers are non-null (above) and aligned
+    // (short-circuit); readable by the forwarded contract.
+    if !(storage::aligned3(controller, state, command)
+        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
+    {
+        // SAFETY: forwarded contract.
+        return unsafe { shared_step_error(controller, state, command) };
+    }
+    // SAFETY: the three pointers checked just above; the rest is the forwarded contract.
+    unsafe { checked(controller, state, sample, command) }
+}
+
+/// A shared, out-of-line instance of [`step_checked`] (`via_export.rs`): `OK` on the pointers
+/// [`step`]'s tests accept.
+pub(crate) type CheckedStep<C, St> =
+    unsafe extern "C" fn(*const C, *mut St, FoaicSample, *mut FoaicCommand) -> FoaicError;
+
+/// [`step_error`] out of line, for [`step_shared`]: only its error paths then need the frame
+/// of a call, the path through `checked` none.
+///
+/// # Safety
+/// As [`step`].
+#[cold]
+#[inline(never)]
+unsafe fn shared_step_error<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    command: *mut FoaicCommand,
+) -> FoaicError {
+    // SAFETY: forwarded contract.
+    unsafe { step_error(controller, state, command) }
+}
+
+/// The step once [`step`]'s tests passed: the strategy's step on the two objects' values, the
+/// command written to `command`.
+///
+/// # Safety
+/// `controller` and `state` are non-null, aligned and constructed objects of their types
+/// (their tags checked), readable (and for `state` exclusively writable), not overlapping each
+/// other or `command`; `command` is non-null, aligned and writable.
+#[inline(always)]
+pub(crate) unsafe fn step_checked<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+) where
+    C::Value: Strategy<State = St::Value>,
+{
+    // SAFETY: the contract: both objects constructed, `state` exclusively writable.
     let (c, s) = unsafe { (storage::value(controller), storage::value_mut(state)) };
     let out = FoaicCommand::from(c.step(s, sample.into()));
-    // SAFETY: `command` checked non-null and aligned, writable by the contract.
+    // SAFETY: `command` non-null, aligned and writable by the contract.
     unsafe { out.write_to(command) };
-    verdict
 }
 
 /// No new sample arrived in this period: the guarded controller's missed-sample rule

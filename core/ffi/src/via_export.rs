@@ -1,40 +1,103 @@
-//! FOAIC inside the guarded and Cartesian objects, stepped through the exported plain step.
+//! FOAIC inside the guarded and Cartesian objects, stepped through the library's one instance
+//! of the C call's step.
 //!
 //! The core's FOAIC step is large, and the compiler inlines it into a caller only where it
-//! has a single call site. The instruction budget of the C call (`foaic_foaic_step` at most
-//! 5 % above the Rust firmware's step) needs it inlined there, so the guarded and Cartesian
-//! objects do not call the core's step themselves: they hold each FOAIC (and its state) in the
-//! layout of the C object (tag word, then the value) and step it by calling
-//! `foaic_foaic_step` / `foaic_foaic_meas_step`, the one call site. The command comes back
-//! through uninitialised storage and is read as the core's `Command` without mapping the
-//! status back (a bare strategy's command has no rejection and no mode: [`unguarded`]). Every
-//! other method of `Strategy` (the initial command and state, `missed`, the anti-windup
-//! `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default method left
-//! unforwarded here would silently change what the guard does.
+//! has a single call site (with two, it is inlined into neither). So the library holds one
+//! out-of-line instance per variant, the step after the C call's pointer and tag tests:
+//! [`foaic_foaic_step_checked`] and [`foaic_foaic_meas_step_checked`], into which the core's
+//! step is inlined. The exported `foaic_foaic_step` is those tests and a tail call to it
+//! (`ops::step_shared`); the guarded and Cartesian objects call it for their FOAIC directly,
+//! without the tests (their FOAIC is theirs, constructed with them). For that they hold each
+//! FOAIC (and its state) in the layout of the C object (tag word, then the value). The command
+//! comes back through uninitialised storage and is read as the core's `Command` without
+//! mapping the status back (a bare strategy's command has no rejection and no mode:
+//! [`unguarded`]). Every other method of `Strategy` (the initial command and state, `missed`,
+//! the anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default
+//! method left unforwarded here would silently change what the guard does.
 //!
 //! The same holds one level up: `Guarded<FoaicViaExport>`'s step is inlined into
 //! `foaic_foaic_guarded_step` only if that is its one caller, so the guarded Cartesian objects
 //! hold their axes as `Guarded<FoaicAxisViaExport>`, the same FOAIC in the same layout under a
 //! type of its own ([`FromAxis`] builds it from the single-axis object).
 //!
-//! Measured on the Cortex-M4F and not kept (BENCHMARKS.md): one out-of-line instance of the
-//! step after the C call's tests, tail-called by `foaic_foaic_step` and called by the guard
-//! without the tests (the guarded step 15 instructions cheaper, the plain one 1 over its
-//! budget); the core's step called directly by the guard (not inlined anywhere then: the
-//! plain step 354).
+//! Measured on the Cortex-M4F (BENCHMARKS.md): against the core's step inlined into
+//! `foaic_foaic_step` and the guard calling that export, this costs the plain call 4
+//! instructions (311 against 307, budget 312) and saves the guarded call 9 (482 against 491);
+//! the guard calling the core's step directly (two callers: inlined nowhere) made the plain
+//! call 354.
 #![allow(unsafe_code)]
 
-use crate::controllers::{foaic_foaic_meas_step, foaic_foaic_step};
-use crate::error::FoaicError;
+use crate::error::{FoaicCode, FoaicError};
 use crate::objects::{FoaicFoaic, FoaicFoaicMeas, FoaicFoaicMeasState, FoaicFoaicState};
-use crate::ops::FromAxis;
-use crate::sample::FoaicCommand;
+use crate::ops::{self, FromAxis};
+use crate::sample::{FoaicCommand, FoaicSample};
 use crate::status::{FoaicMode, FoaicRejection};
 use crate::storage::{layout_matches, Object};
 use core::mem::{align_of, size_of, MaybeUninit};
 use foaic::guard::Guarded;
 use foaic::strategy::{Applied, Foaic, FoaicOnMeasurement};
 use foaic::{Command, Sample, Status, Strategy};
+
+/// FOAIC's step after the pointer and tag tests of `foaic_foaic_step`: the library's one
+/// instance of the core's `Foaic<5>` step (`ops::CheckedStep`). `foaic_foaic_step` is those
+/// tests and a tail call to it; the guarded and Cartesian FOAIC objects call it for their
+/// axes, without the tests. It tests `command` for NULL once more (`NULL_POINTER("command")`,
+/// never the case from those callers): the verdict is then the return value from the first
+/// line, which the compiler stores before the step, so that the return slot's pointer is not
+/// held across it (one callee-saved register and a stack padding less on the M4F).
+///
+/// # Safety
+/// As `ops::step_checked` (the two objects passed the tests of `ops::step`), except that
+/// `command` may be NULL.
+#[inline(never)]
+pub(crate) unsafe extern "C" fn foaic_foaic_step_checked(
+    controller: *const FoaicFoaic,
+    state: *mut FoaicFoaicState,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+) -> FoaicError {
+    // SAFETY: forwarded contract.
+    unsafe { checked(controller, state, sample, command) }
+}
+
+/// [`foaic_foaic_step_checked`] of FOAIC on the measurement (`foaic_foaic_meas_step`).
+///
+/// # Safety
+/// As [`foaic_foaic_step_checked`].
+#[inline(never)]
+pub(crate) unsafe extern "C" fn foaic_foaic_meas_step_checked(
+    controller: *const FoaicFoaicMeas,
+    state: *mut FoaicFoaicMeasState,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+) -> FoaicError {
+    // SAFETY: forwarded contract.
+    unsafe { checked(controller, state, sample, command) }
+}
+
+/// The body of both: the NULL test of `command`, then `ops::step_checked`.
+///
+/// # Safety
+/// As [`foaic_foaic_step_checked`].
+#[inline(always)]
+unsafe fn checked<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+) -> FoaicError
+where
+    C::Value: Strategy<State = St::Value>,
+{
+    let mut verdict = FoaicError::OK;
+    if command.is_null() {
+        verdict = FoaicError::new(FoaicCode::NullPointer, "command");
+        return verdict;
+    }
+    // SAFETY: forwarded contract; `command` is not NULL.
+    unsafe { ops::step_checked(controller, state, sample, command) };
+    verdict
+}
 
 /// The command of a plain FOAIC step as the core's type: the five values and the two flags.
 /// A bare strategy's status never holds a rejection or a supervisor mode (only the guard sets
@@ -164,7 +227,7 @@ via_export!(
     FoaicViaExportState,
     FoaicFoaic,
     FoaicFoaicState,
-    foaic_foaic_step,
+    foaic_foaic_step_checked,
     "A FOAIC in the layout of `FoaicFoaic`, stepped by `foaic_foaic_step`."
 );
 via_export!(
@@ -172,7 +235,7 @@ via_export!(
     FoaicMeasViaExportState,
     FoaicFoaicMeas,
     FoaicFoaicMeasState,
-    foaic_foaic_meas_step,
+    foaic_foaic_meas_step_checked,
     "A FOAIC on the measurement in the layout of `FoaicFoaicMeas`, stepped by `foaic_foaic_meas_step`."
 );
 
@@ -181,7 +244,7 @@ via_export!(
     FoaicAxisViaExportState,
     FoaicFoaic,
     FoaicFoaicState,
-    foaic_foaic_step,
+    foaic_foaic_step_checked,
     "`FoaicViaExport` as an axis of the guarded Cartesian object: the same FOAIC in the same \
      layout, a type of its own so that `Guarded<FoaicViaExport>`'s step has one caller, \
      `foaic_foaic_guarded_step`, and is inlined there."
@@ -191,7 +254,7 @@ via_export!(
     FoaicMeasAxisViaExportState,
     FoaicFoaicMeas,
     FoaicFoaicMeasState,
-    foaic_foaic_meas_step,
+    foaic_foaic_meas_step_checked,
     "`FoaicMeasViaExport` as an axis of the guarded Cartesian object (see `FoaicAxisViaExport`)."
 );
 
