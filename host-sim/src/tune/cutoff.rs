@@ -10,8 +10,10 @@
 //! same answer as the exact cost ≥ θ, so the trajectory of the swarm, its random numbers
 //! included, and the result are the same (test `tune_engine.rs`,
 //! `the_cutoff_changes_no_result`; TUNING.md compares the robust search before and after). The
-//! swarm's first generation (sorted by cost) and Nelder–Mead (which ranks its simplex) get
-//! θ = +∞: exact costs.
+//! swarm's first generation (sorted by cost) gets θ = +∞: exact costs. Nelder–Mead ranks its
+//! simplex, whose vertices therefore get exact costs; each trial point (reflection, expansion,
+//! contraction) gets the cost at or above which argmin makes the same move, the worst vertex's
+//! or the reflection's (`tune::search`, `Simplex`), so no cut-off cost enters the simplex.
 //!
 //! The lower bound of a candidate's cost (module [`crate::tune::constraints`] for the costs):
 //! - if some case has a *proven* violation: the largest proven violation cost, since the

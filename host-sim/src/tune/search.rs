@@ -16,9 +16,10 @@
 //!
 //! Runs of a candidate whose cost is already decided stop early ([`crate::tune::cutoff`]): each
 //! swarm particle's candidate is cut off at that particle's best cost so far (argmin's swarm
-//! compares only with it), each final candidate at the best cost so far; the swarm's first
-//! generation and Nelder–Mead get exact costs. The search visits the same points and returns
-//! the same result as without the cutoff.
+//! compares only with it), each final candidate at the best cost so far, each of Nelder–Mead's
+//! points at the cost above which its move is the same (`Simplex`); the swarm's first
+//! generation and Nelder–Mead's vertices get exact costs. The search visits the same points and
+//! returns the same result as without the cutoff.
 
 use crate::experiment::{Gains, LoopModel};
 use crate::tune::constraints::{
@@ -442,10 +443,142 @@ impl<E: Evaluate + ?Sized> CostFunction for Full<'_, '_, E> {
     }
 }
 
-/// Nelder–Mead's view: (log kp, log ki, log kd) with the orders fixed.
+/// Nelder–Mead's view: (log kp, log ki, log kd) with the orders fixed, each point cut off at
+/// the cost at or above which argmin's Nelder–Mead makes the same move ([`Simplex`]).
 struct Polish<'a, 'b, E: Evaluate + ?Sized> {
     inner: &'b Problem<'a, E>,
     orders: (f64, f64),
+    simplex: Mutex<Simplex>,
+}
+
+/// A mirror of the costs of argmin's Nelder–Mead simplex (argmin 0.11, `NelderMead::init`
+/// and `next_iter`), kept in the same order by the same operations, and the step whose point
+/// is costed next. It gives each point its threshold: the cost at or above which the exact
+/// cost is not needed, because argmin's move is the same for every value above it.
+///
+/// | point | argmin's use of its cost `c` | threshold |
+/// |---|---|---|
+/// | initial vertex, shrink | stored in the simplex | +∞ (exact) |
+/// | reflection `x_r` | `best ≤ c < second worst`: replaces the worst; `c < best`: expansion; `second worst ≤ c < worst`: outside contraction (compared with `c`); `c ≥ worst`: inside contraction (`c` unused) | `worst` |
+/// | expansion | `c < c_r`: replaces the worst, else `x_r` does | `c_r` |
+/// | outside contraction | `c ≤ c_r`: replaces the worst, else shrink | the next float above `c_r` |
+/// | inside contraction | `c < worst`: replaces the worst, else shrink | `worst` |
+///
+/// A cut-off cost (≥ its threshold) therefore never enters the simplex, and every comparison
+/// argmin makes has the same outcome as with the exact cost: the polish visits the same points
+/// and ends at the same point and cost (tests: `nelder_mead_takes_the_same_steps_with_costs_cut_off_at_the_mirrors_thresholds`
+/// below, against argmin itself with the lowest and a far higher cut-off value; the whole
+/// search: `the_cutoff_changes_no_result` in [`crate::tune::online`]).
+#[derive(Debug)]
+struct Simplex {
+    costs: Vec<f64>,
+    next: NextPoint,
+}
+
+/// The Nelder–Mead step whose point argmin costs next.
+#[derive(Debug, Clone, Copy)]
+enum NextPoint {
+    /// Initial vertex `i`.
+    Vertex(usize),
+    Reflection,
+    /// The expansion after a reflection of cost `c_r`.
+    Expansion(f64),
+    /// The outside contraction after a reflection of cost `c_r`.
+    OutsideContraction(f64),
+    InsideContraction,
+    /// Shrunk vertex `i` (the best, vertex 0, stays).
+    Shrunk(usize),
+}
+
+impl Simplex {
+    fn new(vertices: usize) -> Self {
+        Self {
+            costs: vec![f64::NAN; vertices],
+            next: NextPoint::Vertex(0),
+        }
+    }
+
+    /// argmin's `sort_param_vecs` (a stable sort, NaN as equal).
+    fn sort(&mut self) {
+        self.costs
+            .sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
+    }
+
+    fn best(&self) -> f64 {
+        self.costs.first().copied().unwrap_or(f64::NAN)
+    }
+
+    fn worst(&self) -> f64 {
+        self.costs.last().copied().unwrap_or(f64::NAN)
+    }
+
+    fn second_worst(&self) -> f64 {
+        self.costs.iter().rev().nth(1).copied().unwrap_or(f64::NAN)
+    }
+
+    /// The threshold of the next point (NaN and +∞: exact).
+    fn threshold(&self) -> f64 {
+        match self.next {
+            NextPoint::Vertex(_) | NextPoint::Shrunk(_) => f64::INFINITY,
+            NextPoint::Reflection | NextPoint::InsideContraction => self.worst(),
+            NextPoint::Expansion(c_r) => c_r,
+            NextPoint::OutsideContraction(c_r) => c_r.next_up(),
+        }
+    }
+
+    /// Replaces the worst vertex's cost by `c`, sorts, and the next iteration begins.
+    fn replace_worst(&mut self, c: f64) {
+        if let Some(w) = self.costs.last_mut() {
+            *w = c;
+        }
+        self.sort();
+        self.next = NextPoint::Reflection;
+    }
+
+    /// Takes the cost `c` of the point just costed and moves to the next one, as argmin does.
+    fn costed(&mut self, c: f64) {
+        let last = self.costs.len().saturating_sub(1);
+        self.next = match self.next {
+            NextPoint::Vertex(i) | NextPoint::Shrunk(i) => {
+                if let Some(slot) = self.costs.get_mut(i) {
+                    *slot = c;
+                }
+                if i < last {
+                    match self.next {
+                        NextPoint::Vertex(_) => NextPoint::Vertex(i + 1),
+                        _ => NextPoint::Shrunk(i + 1),
+                    }
+                } else {
+                    self.sort();
+                    NextPoint::Reflection
+                }
+            }
+            NextPoint::Reflection => {
+                if c < self.second_worst() && c >= self.best() {
+                    return self.replace_worst(c);
+                } else if c < self.best() {
+                    NextPoint::Expansion(c)
+                } else if c < self.worst() {
+                    NextPoint::OutsideContraction(c)
+                } else {
+                    NextPoint::InsideContraction
+                }
+            }
+            NextPoint::Expansion(c_r) => return self.replace_worst(if c < c_r { c } else { c_r }),
+            NextPoint::OutsideContraction(c_r) => {
+                if c <= c_r {
+                    return self.replace_worst(c);
+                }
+                NextPoint::Shrunk(1)
+            }
+            NextPoint::InsideContraction => {
+                if c < self.worst() {
+                    return self.replace_worst(c);
+                }
+                NextPoint::Shrunk(1)
+            }
+        };
+    }
 }
 
 impl<E: Evaluate + ?Sized> CostFunction for Polish<'_, '_, E> {
@@ -453,8 +586,14 @@ impl<E: Evaluate + ?Sized> CostFunction for Polish<'_, '_, E> {
     type Output = f64;
 
     fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+        let mut simplex = self
+            .simplex
+            .lock()
+            .map_err(|_| anyhow!("the simplex's cost mirror was poisoned by a panic"))?;
         let full = [x.as_slice(), &[self.orders.0, self.orders.1]].concat();
-        self.inner.cost_at(&full, f64::INFINITY)
+        let c = self.inner.cost_at(&full, simplex.threshold())?;
+        simplex.costed(c);
+        Ok(c)
     }
 }
 
@@ -564,12 +703,22 @@ fn tune_dyn(
             normalization: Normalization::HandTuned,
             ..settings.clone()
         };
-        for cases in groups {
-            let subset = Subset {
-                inner: eval,
-                cases: cases.clone(),
-            };
-            let r = tune_dyn(&subset, &sub, None).with_context(|| {
+        // The groups' searches are independent: run side by side (each is parallel inside, but
+        // its Nelder–Mead and the ends of its swarm generations leave a core idle), then taken
+        // in group order, so the result does not depend on which finished first.
+        let reports: Vec<(Vec<usize>, Result<TuneReport>)> = groups
+            .into_par_iter()
+            .map(|cases| {
+                let subset = Subset {
+                    inner: eval,
+                    cases: cases.clone(),
+                };
+                let r = tune_dyn(&subset, &sub, None);
+                (cases, r)
+            })
+            .collect();
+        for (cases, r) in reports {
+            let r = r.with_context(|| {
                 format!(
                     "optimum of `{}`",
                     cases.first().map_or(String::new(), |c| eval.case_name(*c))
@@ -658,6 +807,7 @@ fn tune_dyn(
         let polish = Polish {
             inner: &problem,
             orders: (best.lambda, best.mu),
+            simplex: Mutex::new(Simplex::new(simplex.len())),
         };
         let nm = NelderMead::new(simplex)
             .with_sd_tolerance(1e-4)
@@ -709,4 +859,108 @@ fn tune_dyn(
         rejected_unstable: problem.rejected.load(Ordering::Relaxed),
         wall_time: start.elapsed(),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::{Mutex, Simplex};
+    use argmin::core::{CostFunction, Executor, State};
+    use argmin::solver::neldermead::NelderMead;
+
+    /// What a cut-off cost is replaced by (a cutoff may return any value at or above the
+    /// threshold): the threshold itself (where `≤` and `<` differ) or a value far above it.
+    #[derive(Clone, Copy)]
+    enum CutTo {
+        Threshold,
+        FarAbove,
+    }
+
+    /// Rosenbrock's function in three dimensions plus a pseudo-random term in [0, 0.5), so that
+    /// every move of the method occurs (rejected contractions and shrinks too), recording every
+    /// point argmin asks for; with a mirror, a cost at or above the mirror's threshold is
+    /// replaced as `CutTo` says.
+    struct Recorded {
+        mirror: Option<(Mutex<Simplex>, CutTo)>,
+        asked: Mutex<Vec<Vec<f64>>>,
+        cut: Mutex<usize>,
+    }
+
+    impl CostFunction for Recorded {
+        type Param = Vec<f64>;
+        type Output = f64;
+
+        fn cost(&self, x: &Vec<f64>) -> Result<f64, argmin::core::Error> {
+            self.asked.lock().unwrap().push(x.clone());
+            let rosenbrock: f64 = x
+                .windows(2)
+                .map(|w| 100.0 * (w[1] - w[0] * w[0]).powi(2) + (1.0 - w[0]).powi(2))
+                .sum();
+            let hash = (x
+                .iter()
+                .zip([12.9898, 78.233, 37.719])
+                .map(|(v, k)| v * k)
+                .sum::<f64>())
+            .sin()
+                * 43_758.545;
+            let exact = rosenbrock + 0.5 * (hash - hash.floor());
+            let Some((m, cut_to)) = &self.mirror else {
+                return Ok(exact);
+            };
+            let mut simplex = m.lock().unwrap();
+            let threshold = simplex.threshold();
+            let c = if exact >= threshold {
+                *self.cut.lock().unwrap() += 1;
+                match cut_to {
+                    CutTo::Threshold => threshold,
+                    CutTo::FarAbove => 2.0 * threshold + 1.0 + exact,
+                }
+            } else {
+                exact
+            };
+            simplex.costed(c);
+            Ok(c)
+        }
+    }
+
+    fn polish(mirror: Option<CutTo>) -> (Vec<Vec<f64>>, Vec<f64>, f64, usize) {
+        let start = vec![
+            vec![-1.2, 1.0, 0.5],
+            vec![-1.0, 1.0, 0.5],
+            vec![-1.2, 1.2, 0.5],
+            vec![-1.2, 1.0, 0.7],
+        ];
+        let problem = Recorded {
+            mirror: mirror.map(|c| (Mutex::new(Simplex::new(start.len())), c)),
+            asked: Mutex::new(Vec::new()),
+            cut: Mutex::new(0),
+        };
+        let nm = NelderMead::new(start).with_sd_tolerance(1e-12).unwrap();
+        let res = Executor::new(problem, nm)
+            .configure(|s| s.max_iters(300))
+            .run()
+            .unwrap();
+        let best = res.state().get_best_param().unwrap().clone();
+        let cost = res.state().get_best_cost();
+        let problem = res.problem.problem.unwrap();
+        let cut = problem.cut.into_inner().unwrap();
+        (problem.asked.into_inner().unwrap(), best, cost, cut)
+    }
+
+    #[test]
+    fn nelder_mead_takes_the_same_steps_with_costs_cut_off_at_the_mirrors_thresholds() {
+        let (exact_points, exact_best, exact_cost, _) = polish(None);
+        assert!(
+            exact_points.len() > 200,
+            "too short a polish: {}",
+            exact_points.len()
+        );
+        for cut_to in [CutTo::Threshold, CutTo::FarAbove] {
+            let (points, best, cost, cut) = polish(Some(cut_to));
+            assert_eq!(points, exact_points);
+            assert_eq!(best, exact_best);
+            assert_eq!(cost.to_bits(), exact_cost.to_bits());
+            // Otherwise this test would prove nothing: about a third of the points are cut.
+            assert!(cut * 4 > points.len(), "{cut} of {}", points.len());
+        }
+    }
 }
