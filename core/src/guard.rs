@@ -128,12 +128,24 @@ pub struct GuardedState<St> {
     tared: bool,
     filter_started: bool,
     clearing: bool,
+    /// `started`, in Approach or Contact, tared (or no tare), and `missed_run == 0`: the
+    /// step's common path applies ([`Guarded::steady`], kept equal to it by every write of
+    /// those fields; `false` in a `Default` state, whose `started` is `false`).
+    steady: bool,
 }
 
 impl<St: Default> GuardedState<St> {
     /// Back to t = 0: leaves every protective mode, forgets the tare, resets the strategy.
     pub fn reset(&mut self) {
         *self = Self::default();
+    }
+
+    /// Sets `steady` from the fields it stands for; called after every write of `started`,
+    /// `mode`, `tared` or `missed_run`, so that `steady` always equals its condition.
+    #[inline(always)]
+    fn refresh_steady(&mut self) {
+        self.steady =
+            self.started && !self.mode.is_protective() && self.tared && self.missed_run == 0;
     }
 
     /// `true` while in a protective mode (overload, retracting, released-holding, faulted).
@@ -252,6 +264,7 @@ impl<S: Strategy> Guarded<S> {
         };
         self.start(state, f_r);
         state.missed_run = state.missed_run.saturating_add(1);
+        state.refresh_steady();
         let limit = state.missed_run >= self.config.missed.retract_after;
         match state.mode {
             Mode::Approach | Mode::Contact => {
@@ -260,7 +273,7 @@ impl<S: Strategy> Guarded<S> {
                 }
                 let mut cmd = match state.last_sample {
                     Some(s) if state.missed_run < self.config.missed.hold_after && state.tared => {
-                        self.accepted(state, s)
+                        self.accepted::<false>(state, s)
                     }
                     _ => self.hold(state),
                 };
@@ -311,6 +324,7 @@ impl<S: Strategy> Guarded<S> {
         state.motion = FollowerState::at_rest(c.x_d);
         state.f_r = f_r;
         state.tared = self.config.tare.is_none();
+        state.refresh_steady();
     }
 
     /// One sample in a protective mode: the retraction goes on (Overload, Retracting) or holds
@@ -334,6 +348,7 @@ impl<S: Strategy> Guarded<S> {
             }
             log_transition(state.mode, next, event);
             state.mode = next;
+            state.refresh_steady();
         }
     }
 
@@ -486,19 +501,29 @@ impl<S: Strategy> Guarded<S> {
         cmd
     }
 
-    /// A sample that passed the checks (or the last one again, coasting).
+    /// A sample that passed the checks (or the last one again, coasting). `STEADY`: the
+    /// caller (the step's common path) has seen `state.steady` (so the tare is done) and
+    /// `|f_e| ≤ force_limit`, which leave out the tare's test and the overload rule's
+    /// `f_e > force_limit` (false then); the verdicts and the command are those of
+    /// `STEADY = false`.
     #[inline(always)]
-    fn accepted(&self, state: &mut GuardedState<S::State>, s: Sample) -> Command {
+    fn accepted<const STEADY: bool>(
+        &self,
+        state: &mut GuardedState<S::State>,
+        s: Sample,
+    ) -> Command {
         state.f_r = match &self.shaping {
             Some(sh) => sh.ramp(state.f_r, s.f_r),
             None => s.f_r,
         };
         let f = s.f_e - state.bias;
-        if f > self.config.overload.threshold(state.f_r) || s.f_e > self.config.force_limit {
+        if f > self.config.overload.threshold(state.f_r)
+            || (!STEADY && s.f_e > self.config.force_limit)
+        {
             return self.protect(state, Event::Overload);
         }
         // Tared (or no tare) and no low-pass: the reading goes to the strategy as it is.
-        let f = if state.tared && self.low_pass.is_none() {
+        let f = if (STEADY || state.tared) && self.low_pass.is_none() {
             f
         } else {
             match self.tare_and_filter(state, s.f_e, f) {
@@ -542,6 +567,7 @@ impl<S: Strategy> Guarded<S> {
         } else {
             Mode::Approach
         };
+        // Approach ↔ Contact: `steady` is unchanged (it depends on the mode being one of them).
         #[cfg(feature = "defmt-log")]
         if next != state.mode {
             log_transition(
@@ -585,6 +611,7 @@ impl<S: Strategy> Guarded<S> {
                     TareStep::Bias(b) => {
                         state.bias = b;
                         state.tared = true;
+                        state.refresh_steady();
                     }
                     TareStep::Refused => {
                         return Err(self.protect(state, Event::Fault(Fault::TareRefused)));
@@ -646,6 +673,61 @@ impl<S: Strategy> Guarded<S> {
             state.last.x_d = x_d;
         }
     }
+    /// One sample by the full rule: the first-step work on a state not yet started, the
+    /// missed-sample count's reset, the protective modes, the plausibility checks in their
+    /// order, the tare; then `steady` for the next step. Out of line: a steady state's
+    /// plausible samples do not take it ([`Strategy::step`]).
+    #[inline(never)]
+    fn step_in_full(&self, state: &mut GuardedState<S::State>, sample: Sample) -> Command {
+        let cmd = self.step_rule(state, sample);
+        state.refresh_steady();
+        cmd
+    }
+
+    #[inline(always)]
+    fn step_rule(&self, state: &mut GuardedState<S::State>, sample: Sample) -> Command {
+        self.start(state, sample.f_r);
+        state.missed_run = 0;
+        if state.mode.is_protective() {
+            return self.step_protective(state, sample);
+        }
+        match self.check(state, &sample) {
+            Ok(()) => {
+                state.rejected_run = 0;
+                state.pending = None;
+                state.last_sample = Some(sample);
+                self.accepted::<false>(state, sample)
+            }
+            Err(why) => {
+                state.rejected_run = state.rejected_run.saturating_add(1);
+                if state.rejected_run >= self.config.max_rejected {
+                    return self.protect(state, Event::Fault(Fault::RejectedSamples));
+                }
+                let mut cmd = self.hold(state);
+                cmd.status.rejected = Some(why);
+                cmd
+            }
+        }
+    }
+
+    /// The common path's plausibility test: the six compares of [`Guarded::check`] with
+    /// `|f_e| ≤ force_limit` in place of `f_e ≥ −force_limit` (which it implies, as it implies
+    /// `f_e` finite: the first reading, with no last one, needs no other test). `true` proves
+    /// that every check passes (and that the overload rule's `f_e > force_limit` is false);
+    /// `false` leaves the verdict to the full rule. Changes nothing.
+    #[inline(always)]
+    fn plausible(&self, state: &GuardedState<S::State>, s: &Sample) -> bool {
+        let c = &self.config;
+        let in_range = s.f_r >= c.force_ref_bounds.0
+            && s.f_r <= c.force_ref_bounds.1
+            && s.x >= c.position_bounds.0
+            && s.x <= c.position_bounds.1
+            && s.f_e.abs() <= c.force_limit;
+        match state.last_sample {
+            Some(prev) => in_range && (s.f_e - prev.f_e).abs() <= c.max_force_step,
+            None => in_range,
+        }
+    }
 }
 
 /// Logs one transition of the state machine through defmt (feature `defmt-log`): `info` between
@@ -667,30 +749,23 @@ fn log_transition(from: Mode, to: Mode, event: Event) {
 impl<S: Strategy> Strategy for Guarded<S> {
     type State = GuardedState<S::State>;
 
+    /// The common path first: a steady state (started, in Approach or Contact, tared, no
+    /// missed sample since the last step: `state.steady`) and a sample that passes
+    /// [`Guarded::plausible`] go straight to the accepted sample's work, which is then that
+    /// of [`Guarded::step_in_full`] (its tests of the first step, the mode, the missed count
+    /// and the tare are decided by `steady`; its checks would pass). Everything else (a
+    /// rejection, a reading above `force_limit`, a protective mode, the tare while it
+    /// collects, the first step on a `Default` state, the step after a missed sample) takes
+    /// [`Guarded::step_in_full`], the full rule in the documented order.
     #[inline]
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command {
-        self.start(state, sample.f_r);
-        state.missed_run = 0;
-        if state.mode.is_protective() {
-            return self.step_protective(state, sample);
+        if state.steady && self.plausible(state, &sample) {
+            state.rejected_run = 0;
+            state.pending = None;
+            state.last_sample = Some(sample);
+            return self.accepted::<true>(state, sample);
         }
-        match self.check(state, &sample) {
-            Ok(()) => {
-                state.rejected_run = 0;
-                state.pending = None;
-                state.last_sample = Some(sample);
-                self.accepted(state, sample)
-            }
-            Err(why) => {
-                state.rejected_run = state.rejected_run.saturating_add(1);
-                if state.rejected_run >= self.config.max_rejected {
-                    return self.protect(state, Event::Fault(Fault::RejectedSamples));
-                }
-                let mut cmd = self.hold(state);
-                cmd.status.rejected = Some(why);
-                cmd
-            }
-        }
+        self.step_in_full(state, sample)
     }
 
     /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
