@@ -771,16 +771,23 @@ impl<S: Strategy> Strategy for Guarded<S> {
     /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
     /// step's own work done (the initial command, the follower at rest there, the ramp at
     /// `f_r`), so that no step carries it. For the first sample's `f_r` the commands
-    /// are those of a `Default` state (whose first step does that work). Out of line, so that
-    /// its temporaries do not stay in the frame of the caller's control loop.
-    #[inline(never)]
+    /// are those of a `Default` state (whose first step does that work). Built in place by
+    /// [`Strategy::init_state`].
     fn initial_state(&self, f_r: f32) -> Self::State {
-        let mut state = GuardedState {
-            inner: self.inner.initial_state(f_r),
-            ..GuardedState::default()
-        };
-        self.begin(&mut state, f_r);
+        let mut state = GuardedState::default();
+        self.init_state(&mut state, f_r);
         state
+    }
+
+    /// [`Strategy::initial_state`] where `state` lies: every field back to its default
+    /// ([`GuardedState::reset`]), the wrapped strategy's state by its own `init_state`, then
+    /// the first step's work. Out of line, so that its temporaries do not stay in the frame
+    /// of the caller's control loop.
+    #[inline(never)]
+    fn init_state(&self, state: &mut Self::State, f_r: f32) {
+        state.reset();
+        self.inner.init_state(&mut state.inner, f_r);
+        self.begin(state, f_r);
     }
 
     fn initial_command(&self, f_r: f32) -> Command {

@@ -137,6 +137,17 @@ pub trait Strategy {
         Self::State::default()
     }
 
+    /// [`Strategy::initial_state`] in place: sets `state` to the state at t = 0 for `f_r` (N),
+    /// the same value. The default is `*state = self.initial_state(f_r)`; a strategy with a
+    /// large state (the guard) builds it where it lies instead, so that a control loop that
+    /// owns its state does not also hold a returned copy and its builder's temporaries on its
+    /// stack (measured on the Cortex-M4F, `tests/firmware/run`: the supervised FOAIC's whole
+    /// loop 684 B of stack with `initial_state`, see `tests/firmware/BENCHMARKS-firmware.md`).
+    /// Not for the control period: call it when the axis starts.
+    fn init_state(&self, state: &mut Self::State, f_r: f32) {
+        *state = self.initial_state(f_r);
+    }
+
     /// No new sample arrived in this period. `None` (the default, every bare strategy): no
     /// missed-sample rule, the caller holds its last command. The guard answers with its rule
     /// ([`crate::guard::Guarded::step_missed`]: coast, hold, then the faulted retraction).

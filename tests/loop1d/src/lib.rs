@@ -91,7 +91,8 @@ impl core::fmt::Display for ResultLine<'_> {
 }
 
 /// Runs `strategy` on `scenario` for [`STEPS`] samples, starting at rest at
-/// `x(0) = x_d(0) = strategy.initial_command(f_r).x_d`, from `strategy.initial_state(f_r)`.
+/// `x(0) = x_d(0) = strategy.initial_command(f_r).x_d`, from `strategy.initial_state(f_r)`
+/// (built in place by `init_state`).
 ///
 /// At sample k (t = k·T): the surface is at `x_e(t)`, the sensor reads
 /// `f_e = k_e · max(x_k − x_e, 0)`, the strategy is stepped with `(f_e, x_k, f_r)` through
@@ -104,7 +105,10 @@ where
     F: FnMut(&S, &mut S::State, Sample) -> Command,
 {
     let f_r = scenario.f_r;
-    let mut state = strategy.initial_state(f_r);
+    // Built in place (`init_state`, the value of `initial_state`): the guard's state is
+    // 236 B, and a returned copy would stay in this frame for the whole loop.
+    let mut state = S::State::default();
+    strategy.init_state(&mut state, f_r);
     let mut x = strategy.initial_command(f_r).x_d;
     let mut checksum = TraceChecksum::new();
     let mut outcome = Outcome {
