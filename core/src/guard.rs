@@ -809,3 +809,152 @@ impl<const N: usize, const ON_MEASUREMENT: bool> Guarded<Foaic<N, ON_MEASUREMENT
         self.inner.retune(&new.inner, &mut state.inner, last_df);
     }
 }
+
+#[cfg(test)]
+mod tests {
+    //! The step's common path against the full rule: [`Strategy::step`] (the common path when
+    //! `steady` and [`Guarded::plausible`] allow it) and [`Guarded::step_in_full`] (the full
+    //! rule on every sample) give the same command and the same state on every sample of
+    //! long random runs through every rule (rejections, spikes, confirmed jumps, readings
+    //! above `force_limit`, overloads, retractions, missed samples, the tare, the low-pass,
+    //! resets), for each configuration; `steady` always equals its condition.
+    use super::*;
+    use crate::paper::{self, PaperSurface};
+    use crate::safety::TareConfig;
+
+    /// xorshift32: a reproducible sequence without a dependency.
+    struct Rng(u32);
+
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 17;
+            self.0 ^= self.0 << 5;
+            self.0
+        }
+
+        /// Uniform in [0, 1).
+        fn unit(&mut self) -> f32 {
+            (self.next() >> 8) as f32 / (1u32 << 24) as f32
+        }
+    }
+
+    /// The paper's guard, with shaping, with shaping and a tare, with a tare and a low-pass.
+    fn configs() -> [GuardConfig; 4] {
+        let guard = paper::guard();
+        let shaped = GuardConfig {
+            shaping: Some(paper::shaping()),
+            ..guard
+        };
+        let tare = Some(TareConfig {
+            samples: 20,
+            max_std: 0.5,
+        });
+        [
+            guard,
+            shaped,
+            GuardConfig { tare, ..shaped },
+            GuardConfig {
+                tare,
+                force_low_pass: Some(300.0),
+                ..guard
+            },
+        ]
+    }
+
+    fn steady_condition<St>(s: &GuardedState<St>) -> bool {
+        s.started && !s.mode.is_protective() && s.tared && s.missed_run == 0
+    }
+
+    #[test]
+    fn common_path_is_the_full_rule() {
+        let foaic = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
+        let mut rng = Rng(0x9e37_79b9);
+        let mut fast_steps = 0u32;
+        // Samples in each mode (in the order of `Mode`), then samples not yet tared.
+        let mut modes = [0u32; 7];
+        for (c, config) in configs().iter().enumerate() {
+            let guard = Guarded::new(foaic, config).unwrap();
+            for run in 0..40 {
+                let mut f_r = 12.0;
+                let mut fast = if run % 2 == 0 {
+                    guard.initial_state(f_r)
+                } else {
+                    GuardedState::default()
+                };
+                let mut full = fast.clone();
+                // The paper's plane at 0.3 m, 5000 N/m, with a sensor bias.
+                let (mut x, mut bias, mut x_e) = (guard.initial_command(f_r).x_d, 0.3, 0.3);
+                for k in 0..3000 {
+                    let event = rng.unit();
+                    if event < 0.001 || (fast.in_safe_state() && event < 0.004) {
+                        fast.reset();
+                        full.reset();
+                    }
+                    if event < 0.01 {
+                        f_r = rng.unit() * 620.0 - 10.0; // sometimes outside the bounds
+                    }
+                    if (0.01..0.013).contains(&event) {
+                        x_e = 0.3 + (rng.unit() - 0.5) * 0.004; // a level change of the force
+                    }
+                    if (0.013..0.015).contains(&event) {
+                        bias = rng.unit();
+                    }
+                    let noise = (rng.unit() - 0.5) * 0.2;
+                    let mut f_e = 5000.0 * (x - x_e).max(0.0) + bias + noise;
+                    // Bad readings in every run, ten times rarer in half of them (so that
+                    // some retractions see the 100 clean samples of a release).
+                    let reading = rng.unit() * if run % 4 < 2 { 1.0 } else { 10.0 };
+                    if reading < 0.01 {
+                        f_e = f32::NAN;
+                    } else if reading < 0.02 {
+                        f_e += 50.0; // a one-sample spike
+                    } else if reading < 0.022 {
+                        f_e = 1200.0 + rng.unit() * 100.0; // above force_limit
+                    } else if reading < 0.0225 {
+                        f_e = 450.0; // an overload when confirmed
+                    } else if reading < 0.025 {
+                        f_e = -1100.0; // below −force_limit
+                    } else if reading < 0.027 {
+                        f_e = f32::INFINITY;
+                    }
+                    let x_read = if rng.unit() < 0.005 { 1.5 } else { x };
+                    let (a, b) = if rng.unit() < 0.01 {
+                        (guard.step_missed(&mut fast), guard.step_missed(&mut full))
+                    } else {
+                        let sample = Sample {
+                            f_e,
+                            x: x_read,
+                            f_r,
+                        };
+                        if fast.steady {
+                            fast_steps += 1;
+                        }
+                        (
+                            guard.step(&mut fast, sample),
+                            guard.step_in_full(&mut full, sample),
+                        )
+                    };
+                    assert_eq!(a, b, "config {c}, run {run}, sample {k}: command");
+                    assert_eq!(fast, full, "config {c}, run {run}, sample {k}: state");
+                    assert_eq!(fast.steady, steady_condition(&fast), "config {c}: steady");
+                    x = a.x_d;
+                    modes[fast.mode as usize] += 1;
+                    if !fast.tared {
+                        modes[6] += 1;
+                    }
+                }
+            }
+        }
+        // Every mode and the tare were visited, and the common path was taken on most samples
+        // (about 200 000 of 480 000 with this seed), so the comparison covers each of them.
+        assert!(
+            modes.iter().all(|&n| n > 100),
+            "samples per mode, not tared: {modes:?}"
+        );
+        assert!(
+            fast_steps > 100_000,
+            "{fast_steps} samples on a steady state"
+        );
+    }
+}
