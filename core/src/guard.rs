@@ -517,7 +517,7 @@ impl<S: Strategy> Guarded<S> {
             None => s.f_r,
         };
         let f = s.f_e - state.bias;
-        if f > self.config.overload.threshold(state.f_r)
+        if self.config.overload.exceeded(f, state.f_r)
             || (!STEADY && s.f_e > self.config.force_limit)
         {
             return self.protect(state, Event::Overload);
@@ -583,7 +583,9 @@ impl<S: Strategy> Guarded<S> {
         if !landed {
             match &self.shaping {
                 Some(sh) => {
-                    if !sh.motion.land(&mut state.motion, cmd.x_d) {
+                    // For a strategy whose command is finite with its `x_d`, the landing
+                    // was tried above (and changed nothing): the same inputs, the same no.
+                    if S::FINITE_WHEN_X_D_IS || !sh.motion.land(&mut state.motion, cmd.x_d) {
                         cmd.x_d = self.follow_limited(sh, state, cmd.x_d);
                     }
                 }

@@ -53,4 +53,70 @@ impl OverloadConfig {
             self.relative * super::larger(f_r, 0.0) + self.margin,
         )
     }
+
+    /// `f > self.threshold(f_r)` (the reading `f`, N, above the threshold for `f_r`), for a
+    /// validated configuration, with the relative part selected instead of `max(f_r, 0)`:
+    /// for `f_r > 0` the same sum; otherwise `margin` in place of `relative · 0 + margin`,
+    /// which equals it (`relative` is finite) but for the sign of a zero margin, and the
+    /// compare does not see a zero's sign. The guard's step uses it (one compare-select and
+    /// a constant load fewer on the Cortex-M4F).
+    #[inline(always)]
+    pub(crate) fn exceeded(&self, f: f32, f_r: f32) -> bool {
+        let relative = if f_r > 0.0 {
+            self.relative * f_r + self.margin
+        } else {
+            self.margin
+        };
+        f > super::smaller(self.absolute, relative)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `exceeded` is `f > threshold` for every sign of zero and every side of each bound.
+    #[test]
+    fn exceeded_is_the_threshold_compare() {
+        let zeros_and_more = [0.0, -0.0, 1e-30, 0.5, 4.0, 100.0];
+        let forces = [
+            f32::NEG_INFINITY,
+            -1e30,
+            -1.0,
+            -0.0,
+            0.0,
+            1e-30,
+            1.0,
+            99.999,
+            100.0,
+            100.001,
+            147.9,
+            148.0,
+            148.1,
+            399.9,
+            400.0,
+            400.1,
+            1e30,
+            f32::INFINITY,
+        ];
+        for &relative in &zeros_and_more {
+            for &margin in &zeros_and_more {
+                let c = OverloadConfig {
+                    absolute: 400.0,
+                    relative,
+                    margin,
+                };
+                assert!(c.validate(1000.0).is_ok());
+                for &f_r in &forces {
+                    for &f in &forces {
+                        assert_eq!(
+                            c.exceeded(f, f_r),
+                            f > c.threshold(f_r),
+                            "{c:?}, f = {f}, f_r = {f_r}"
+                        );
+                    }
+                }
+            }
+        }
+    }
 }
