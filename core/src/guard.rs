@@ -98,7 +98,14 @@ pub struct Guarded<S> {
 }
 
 /// State of [`Guarded`].
+///
+/// `repr(C)`, in this field order: the wrapped strategy's state at offset 0, so that the step
+/// hands it to the strategy without an offset (measured on the Cortex-M4F, `tests/firmware/run`:
+/// 3 instructions fewer per guarded step); the 4-byte fields, then the 2-byte and the 1-byte
+/// ones, so that there is no padding but at the end (the same size as Rust's own layout, which
+/// the C interface's storage sizes state).
 #[derive(Debug, Clone, PartialEq, Default)]
+#[repr(C)]
 pub struct GuardedState<St> {
     /// The wrapped strategy's state.
     pub inner: St,
@@ -129,8 +136,8 @@ pub struct GuardedState<St> {
     filter_started: bool,
     clearing: bool,
     /// `started`, in Approach or Contact, tared (or no tare), and `missed_run == 0`: the
-    /// step's common path applies ([`Guarded::steady`], kept equal to it by every write of
-    /// those fields; `false` in a `Default` state, whose `started` is `false`).
+    /// step's common path applies (`refresh_steady` keeps it equal to that after every write
+    /// of those fields; `false` in a `Default` state, whose `started` is `false`).
     steady: bool,
 }
 
