@@ -135,9 +135,9 @@ pub struct GuardedState<St> {
     tared: bool,
     filter_started: bool,
     clearing: bool,
-    /// `started`, in Approach or Contact, tared (or no tare), and `missed_run == 0`: the
-    /// step's common path applies (`refresh_steady` keeps it equal to that after every write
-    /// of those fields; `false` in a `Default` state, whose `started` is `false`).
+    /// `started`, in Approach or Contact, and tared (or no tare): the step's common path
+    /// applies (`refresh_steady` keeps it equal to that after every write of those fields;
+    /// `false` in a `Default` state, whose `started` is `false`).
     steady: bool,
 }
 
@@ -148,11 +148,11 @@ impl<St: Default> GuardedState<St> {
     }
 
     /// Sets `steady` from the fields it stands for; called after every write of `started`,
-    /// `mode`, `tared` or `missed_run`, so that `steady` always equals its condition.
+    /// `mode` or `tared`, so that `steady` always equals its condition.
     #[inline(always)]
     fn refresh_steady(&mut self) {
         self.steady =
-            self.started && !self.mode.is_protective() && self.tared && self.missed_run == 0;
+            self.started && !self.mode.is_protective() && self.tared;
     }
 
     /// `true` while in a protective mode (overload, retracting, released-holding, faulted).
@@ -271,7 +271,6 @@ impl<S: Strategy> Guarded<S> {
         };
         self.start(state, f_r);
         state.missed_run = state.missed_run.saturating_add(1);
-        state.refresh_steady();
         let limit = state.missed_run >= self.config.missed.retract_after;
         match state.mode {
             Mode::Approach | Mode::Contact => {
@@ -758,17 +757,17 @@ fn log_transition(from: Mode, to: Mode, event: Event) {
 impl<S: Strategy> Strategy for Guarded<S> {
     type State = GuardedState<S::State>;
 
-    /// The common path first: a steady state (started, in Approach or Contact, tared, no
-    /// missed sample since the last step: `state.steady`) and a sample that passes
-    /// [`Guarded::plausible`] go straight to the accepted sample's work, which is then that
-    /// of [`Guarded::step_in_full`] (its tests of the first step, the mode, the missed count
-    /// and the tare are decided by `steady`; its checks would pass). Everything else (a
-    /// rejection, a reading above `force_limit`, a protective mode, the tare while it
-    /// collects, the first step on a `Default` state, the step after a missed sample) takes
+    /// The common path first: a steady state (started, in Approach or Contact, tared:
+    /// `state.steady`) and a sample that passes [`Guarded::plausible`] go straight to the
+    /// accepted sample's work, which is then that of [`Guarded::step_in_full`] (its tests of
+    /// the first step, the mode and the tare are decided by `steady`; its checks would pass).
+    /// Everything else (a rejection, a jump's confirmation, a reading above `force_limit`, a
+    /// protective mode, the tare while it collects, the first step on a `Default` state) takes
     /// [`Guarded::step_in_full`], the full rule in the documented order.
     #[inline]
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command {
         if state.steady && self.plausible(state, &sample) {
+            state.missed_run = 0;
             state.rejected_run = 0;
             state.pending = None;
             state.last_sample = Some(sample);
@@ -872,7 +871,7 @@ mod tests {
     }
 
     fn steady_condition<St>(s: &GuardedState<St>) -> bool {
-        s.started && !s.mode.is_protective() && s.tared && s.missed_run == 0
+        s.started && !s.mode.is_protective() && s.tared
     }
 
     #[test]
