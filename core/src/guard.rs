@@ -47,6 +47,12 @@
 //! With shaping, tare and low-pass off (the paper's scenarios, [`crate::paper::guard`]) an
 //! accepted sample gives the strategy exactly the sample it would get unguarded and returns
 //! its command unchanged but for `status.mode`: the guarded traces are the unguarded ones.
+//!
+//! The step has a common path: a state that has started, is in Approach or Contact and is
+//! tared (one flag in the state) and a sample that passes one fused test of the checks above
+//! (with `|f_e| ≤ force_limit`, which also settles the overload rule's `f_e > force_limit`)
+//! go straight to the accepted sample's work. Every other sample takes the full rule in the
+//! order of the tables above; both give the same commands and states (unit-tested).
 
 use crate::error::{finite, ordered, positive, ConfigError};
 use crate::safety::{
@@ -151,8 +157,7 @@ impl<St: Default> GuardedState<St> {
     /// `mode` or `tared`, so that `steady` always equals its condition.
     #[inline(always)]
     fn refresh_steady(&mut self) {
-        self.steady =
-            self.started && !self.mode.is_protective() && self.tared;
+        self.steady = self.started && !self.mode.is_protective() && self.tared;
     }
 
     /// `true` while in a protective mode (overload, retracting, released-holding, faulted).
@@ -757,13 +762,13 @@ fn log_transition(from: Mode, to: Mode, event: Event) {
 impl<S: Strategy> Strategy for Guarded<S> {
     type State = GuardedState<S::State>;
 
-    /// The common path first: a steady state (started, in Approach or Contact, tared:
-    /// `state.steady`) and a sample that passes [`Guarded::plausible`] go straight to the
-    /// accepted sample's work, which is then that of [`Guarded::step_in_full`] (its tests of
-    /// the first step, the mode and the tare are decided by `steady`; its checks would pass).
-    /// Everything else (a rejection, a jump's confirmation, a reading above `force_limit`, a
-    /// protective mode, the tare while it collects, the first step on a `Default` state) takes
-    /// [`Guarded::step_in_full`], the full rule in the documented order.
+    /// The common path first (the module's "Cost"): a steady state (started, in Approach or
+    /// Contact, tared) and a sample that passes the fused check (`plausible`) go straight to
+    /// the accepted sample's work, which is then that of the full rule (`step_in_full`: its
+    /// tests of the first step, the mode and the tare are decided by `steady`; its checks
+    /// would pass). Everything else (a rejection, a jump's confirmation, a reading above
+    /// `force_limit`, a protective mode, the tare while it collects, the first step on a
+    /// `Default` state) takes the full rule, in the documented order.
     #[inline]
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command {
         if state.steady && self.plausible(state, &sample) {

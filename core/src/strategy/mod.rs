@@ -142,7 +142,7 @@ pub trait Strategy {
     /// large state (the guard) builds it where it lies instead, so that a control loop that
     /// owns its state does not also hold a returned copy and its builder's temporaries on its
     /// stack (measured on the Cortex-M4F, `tests/firmware/run`: the supervised FOAIC's whole
-    /// loop 684 B of stack with `initial_state`, see `tests/firmware/BENCHMARKS-firmware.md`).
+    /// loop takes 684 B of stack with `initial_state`, 544 B with `init_state`).
     /// Not for the control period: call it when the axis starts.
     fn init_state(&self, state: &mut Self::State, f_r: f32) {
         *state = self.initial_state(f_r);
