@@ -11,9 +11,9 @@
 //! FOAIC (and its state) in the layout of the C object (tag word, then the value). The command
 //! comes back through uninitialised storage and is read as the core's `Command` without
 //! mapping the status back (a bare strategy's command has no rejection and no mode:
-//! [`unguarded`]). Every other method of `Strategy` (the initial command and state, `missed`,
-//! the anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's: a default
-//! method left unforwarded here would silently change what the guard does.
+//! [`unguarded`]). Every other method of `Strategy` (the initial command and state, both ways,
+//! `missed`, the anti-windup `command_limited`, `FINITE_WHEN_X_D_IS`) is the wrapped FOAIC's:
+//! a default method left unforwarded here would silently change what the guard does.
 //!
 //! The same holds one level up: `Guarded<FoaicViaExport>`'s step is inlined into
 //! `foaic_foaic_guarded_step` only if that is its one caller, so the guarded Cartesian objects
@@ -206,6 +206,11 @@ macro_rules! via_export {
                     tag: <$state_obj as Object>::TAG,
                     value: self.value.initial_state(f_r),
                 }
+            }
+
+            fn init_state(&self, state: &mut $state, f_r: f32) {
+                state.tag = <$state_obj as Object>::TAG;
+                self.value.init_state(&mut state.value, f_r);
             }
 
             fn missed(&self, state: &mut $state) -> Option<Command> {
