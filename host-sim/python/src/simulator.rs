@@ -347,6 +347,16 @@ impl PyScenario {
         Ok(PyArray1::from_vec(py, silent))
     }
 
+    /// The scenario's force sensor as the simulator's closed loop runs it (noise, bias, delay,
+    /// dropouts and faults, from its seed): a fresh `ForceSensor` at t = 0, for a plant written
+    /// in Python (the MuJoCo arm) to read its true force through.
+    fn sensor(&self) -> PyResult<PySensor> {
+        let file = &self.inner.file;
+        let inner = ForceSensor::new(file.sensor, &file.faults, file.sample_period)
+            .map_err(|e| config_error("sensor", e))?;
+        Ok(PySensor { inner })
+    }
+
     fn __repr__(&self) -> String {
         format!(
             "Scenario({:?}, origin={:?})",
@@ -510,6 +520,30 @@ pub fn compare<'py>(
     Ok(d)
 }
 
+/// The simulator's force sensor model of one scenario (`Scenario.sensor()`), stateful: call
+/// `read` once per control sample, in order, as the simulator's closed loop does.
+#[pyclass(module = "foaic.sim", name = "ForceSensor")]
+pub struct PySensor {
+    inner: ForceSensor,
+}
+
+#[pymethods]
+impl PySensor {
+    /// The reading at sample time `t` (s) for the true force `f_true` (N), N: delayed, biased,
+    /// noisy, dropped (the last reading held) and faulted as the scenario says; NaN under a
+    /// NaN fault. Advances the sensor's delay line and random stream by one sample.
+    fn read(&mut self, t: f64, f_true: f64) -> f64 {
+        self.inner.read(t, f_true)
+    }
+
+    /// Whether no sample arrives at sample time `t` (s) (a `silent` fault): the loop then calls
+    /// the controller's `missed()` instead of its `step` (the reading is still taken, so that
+    /// the delay line and the random stream advance as in the simulator).
+    fn silent(&self, t: f64) -> bool {
+        self.inner.silent(t)
+    }
+}
+
 /// The built-in scenarios: a dict name → one-line description, in the CLI's `list` order.
 #[pyfunction]
 pub fn scenarios(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
@@ -524,6 +558,7 @@ pub fn scenarios(py: Python<'_>) -> PyResult<Bound<'_, PyDict>> {
 /// Registers the simulator functions, `Scenario`, `COLUMNS` and `METRICS`.
 pub fn register(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyScenario>()?;
+    m.add_class::<PySensor>()?;
     m.add_function(wrap_pyfunction!(run, m)?)?;
     m.add_function(wrap_pyfunction!(compare, m)?)?;
     m.add_function(wrap_pyfunction!(scenarios, m)?)?;

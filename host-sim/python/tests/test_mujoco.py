@@ -99,7 +99,7 @@ def test_closed_loop_foaic_matches_the_two_link_plant(scenario):
     rs = sim.run(scenario, "foaic", "two-link")
     assert np.array_equal(mj["t"], rs["t"])
     late = mj["t"] >= 0.2
-    diff = mj["f_e"][late] - rs["f_e"][late]
+    diff = mj["f_true"][late] - rs["f_e"][late]
     f_r = rs["f_r"][late]
     rms = float(np.sqrt(np.mean(diff**2)))
     worst = float(np.max(np.abs(diff)))
@@ -107,15 +107,14 @@ def test_closed_loop_foaic_matches_the_two_link_plant(scenario):
     print(f"{scenario}: MuJoCo vs two-link after 0.2 s: RMS {rms:.3e} N "
           f"({100 * rms / f_r_rms:.4f} % of f_r), max {worst:.3e} N "
           f"({100 * worst / np.max(np.abs(f_r)):.4f} % of f_r); whole run max "
-          f"{np.max(np.abs(mj['f_e'] - rs['f_e'])):.3e} N")
+          f"{np.max(np.abs(mj['f_true'] - rs['f_e'])):.3e} N")
+    # An ideal sensor: the controller reads the true force.
+    assert np.array_equal(mj["f_e"], mj["f_true"])
     assert rms <= 0.005 * f_r_rms
     assert worst <= 0.02 * np.max(np.abs(f_r))
 
 
 def test_mujoco_plant_errors():
-    with pytest.raises(ValueError) as info:
-        mujoco_arm.run("fault-spike")
-    assert info.value.field == "scenario"
     with pytest.raises(ValueError) as info:
         mujoco_arm.run("plane-constant", contact="elastic")
     assert info.value.field == "contact"
@@ -173,7 +172,7 @@ def test_native_contact_calibrated_to_the_spring():
     mj = mujoco_arm.run("plane-constant", contact="native", solref=solref, solimp=solimp)
     rs = sim.run("plane-constant", "foaic", "two-link")
     late = mj["t"] >= 0.2
-    diff = mj["f_e"][late] - rs["f_e"][late]
+    diff = mj["f_true"][late] - rs["f_e"][late]
     rms, worst = float(np.sqrt(np.mean(diff**2))), float(np.max(np.abs(diff)))
     print(f"calibrated native contact vs two-link after 0.2 s: RMS {rms:.3e} N, max {worst:.3e} N")
     assert rms <= 0.005 * 12.0
@@ -199,4 +198,37 @@ def test_fault_overload_on_the_mujoco_arm():
           f"{mj['f_spring'].max():.1f} N, f_e < 0.5 N after {below[0] * 2e-4 * 1e3:.1f} ms")
     assert below.size and below[0] * 2e-4 <= 0.3
     assert foaic.MODES[mj["mode"][-1]] == "released-holding"
+    assert np.array_equal(mj["mode"], two["mode"])
+
+
+@pytest.mark.parametrize(
+    "scenario", ["fault-sensor-bias", "fault-spike", "fault-nan-burst", "fault-dropout"]
+)
+def test_sensor_faults_on_the_mujoco_arm(scenario):
+    """The scenario's sensor model (the simulator's, through ``Scenario.sensor()``) between the
+    MuJoCo arm and FOAIC behind the scenario's guard, against the simulator's two-link arm:
+    the same samples are NaN or silent (missing), the additive errors (fault-sensor-bias: 1 N
+    bias, 0.2 N noise from seed 11) are the same to rounding (bound 1e-12 N: (f + e) − f
+    against e rounds by about an ulp of the force, 7e-15 N at 50 N; measured 1.8e-15 N), and
+    the supervisor's modes agree sample for sample (the arms' true forces differ by far less
+    than any of the guard's thresholds: see the closed-loop test)."""
+    mj = mujoco_arm.run(scenario, "foaic")
+    two = sim.run(scenario, "foaic", "two-link")
+    missing = np.isnan(mj["f_e"])
+    assert np.array_equal(missing, np.isnan(two["f_meas"]))
+    if scenario in ("fault-nan-burst", "fault-dropout"):
+        assert missing.sum() >= 50
+    silent = sim.Scenario(scenario).sensor_silent()
+    assert not (silent & ~missing).any()
+    if scenario == "fault-sensor-bias":
+        err_mj = mj["f_e"] - mj["f_true"]
+        err_two = two["f_meas"] - two["f_e"]
+        worst = float(np.max(np.abs(err_mj - err_two)))
+        print(f"{scenario}: sensor error MuJoCo vs two-link, max difference {worst:.2e} N")
+        assert worst <= 1e-12
+        assert abs(float(np.mean(err_mj)) - 1.0) < 0.01
+    entered = sorted({foaic.MODES[m] for m in np.unique(mj["mode"])})
+    print(f"{scenario} on the MuJoCo arm: modes {entered}, "
+          f"x_d finite {bool(np.isfinite(mj['x_d']).all())}")
+    assert np.isfinite(mj["x_d"]).all()
     assert np.array_equal(mj["mode"], two["mode"])

@@ -380,6 +380,15 @@ class Scenario:
         """Contact force for the tool at x (m) moving at x_rate (m/s), N (≥ 0)."""
     def sensor_silent(self) -> BoolArray:
         """Per sample k = 0..steps: the sensor is silent (run calls missed() there)."""
+    def sensor(self) -> ForceSensor:
+        """The scenario's force sensor model at t = 0 (the simulator's, from its seed)."""
+
+class ForceSensor:
+    """The simulator's force sensor model of one scenario; stateful: read once per sample."""
+    def read(self, t: float, f_true: float) -> float:
+        """The reading at t (s) for the true force f_true (N), N (NaN under a NaN fault)."""
+    def silent(self, t: float) -> bool:
+        """No sample arrives at t (s): the loop calls missed() instead of step."""
 
 COLUMNS: list[str]
 METRICS: list[str]

@@ -215,24 +215,25 @@ def run(
     at x_e(t), ``solref`` (default ``(−k_e(0), −0)``, MuJoCo's "direct" stiffness and damping),
     and the controller reads MuJoCo's normal force.
 
-    Returns NumPy arrays ``t`` (s), ``f_r``, ``f_e`` (N; the force the controller read),
-    ``f_spring`` (N; the paper's spring at the same state), ``x``, ``x_d``, ``x_r``, ``y`` (m),
-    ``penetration`` (m; native: MuJoCo's), ``tau1``, ``tau2`` (N·m), ``saturated``,
-    ``safe_state`` (bool), ``mode`` (int8: the supervisor's mode as an index into
-    ``foaic.MODES``, −1 unguarded, as ``foaic.sim.run``'s). ``solimp``: the contact geoms' solimp (native only; default MuJoCo's).
-    Raises ``foaic.ConfigError`` for a scenario whose force sensor is not ideal (the sensor
-    model is the simulator's, not reproduced here).
+    The controller reads the true force (the spring's or MuJoCo's) through the scenario's
+    force sensor, the simulator's model (``Scenario.sensor()``: noise, bias, delay, dropouts and
+    faults from the same seed, read once per sample as in ``foaic.sim.run``); where the sensor
+    is silent (a ``silent`` fault) the loop calls the controller's ``missed()`` instead of its
+    ``step``, as the simulator does.
+
+    Returns NumPy arrays ``t`` (s), ``f_r``, ``f_true`` (N; the true contact force: the
+    spring's, or MuJoCo's normal force), ``f_e`` (N; the force the controller read: ``f_true``
+    through the sensor, NaN where the sensor is silent), ``f_spring`` (N; the paper's spring at
+    the same state), ``x``, ``x_d``, ``x_r``, ``y`` (m), ``penetration`` (m; native: MuJoCo's),
+    ``tau1``, ``tau2`` (N·m), ``saturated``, ``safe_state`` (bool), ``mode`` (int8: the
+    supervisor's mode as an index into ``foaic.MODES``, −1 unguarded, as ``foaic.sim.run``'s).
+    ``solimp``: the contact geoms' solimp (native only; default MuJoCo's).
     """
     sc = scenario if isinstance(scenario, Scenario) else Scenario(scenario, overrides)
-    if not sc.ideal_sensor:
-        raise config_error(
-            "scenario",
-            f"{sc.name} has a sensor model (noise, bias, delay, dropouts or faults); the "
-            "MuJoCo plant reads the true force only",
-        )
     if contact not in ("spring", "native"):
         raise config_error("contact", f"expected 'spring' or 'native', got {contact!r}")
     ctl = controller(sc, strategy)
+    sensor = sc.sensor()
     dt = sc.sample_period
     n = sc.steps
     native = contact == "native"
@@ -245,7 +246,8 @@ def run(
     cols = {
         k: np.zeros(n + 1)
         for k in (
-            "t", "f_r", "f_e", "f_spring", "x", "x_d", "x_r", "y", "penetration", "tau1", "tau2",
+            "t", "f_r", "f_true", "f_e", "f_spring", "x", "x_d", "x_r", "y", "penetration",
+            "tau1", "tau2",
         )
     }
     saturated = np.zeros(n + 1, dtype=bool)
@@ -256,13 +258,19 @@ def run(
         x, y, xd, _ = arm.tool()
         f_spring = sc.contact_force(t, x, xd)
         if native:
-            f_e, depth = arm.native_contact()
+            f_true, depth = arm.native_contact()
         else:
-            f_e, depth = f_spring, max(x - sc.x_e(t), 0.0)
+            f_true, depth = f_spring, max(x - sc.x_e(t), 0.0)
+        f_e = sensor.read(t, f_true)
         f_r = sc.f_r(t)
-        cmd = ctl.step(f_e, x, f_r)
+        if sensor.silent(t):
+            f_e = float("nan")
+            cmd = ctl.missed()
+        else:
+            cmd = ctl.step(f_e, x, f_r)
         for key, v in (
-            ("t", t), ("f_r", f_r), ("f_e", f_e), ("f_spring", f_spring), ("x", x),
+            ("t", t), ("f_r", f_r), ("f_true", f_true), ("f_e", f_e), ("f_spring", f_spring),
+            ("x", x),
             ("x_d", cmd.x_d), ("x_r", cmd.x_r), ("y", y), ("penetration", depth),
             ("tau1", arm.tau[0]), ("tau2", arm.tau[1]),
         ):

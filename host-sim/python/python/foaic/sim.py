@@ -7,7 +7,8 @@ loop on the ideal position loop or the two-link arm, returned as NumPy arrays.
 - :func:`compare` — every built-in scenario × strategy on both plants, in parallel (the CLI's
   ``summary.csv``);
 - :func:`scenarios`, :class:`Scenario` — the built-ins, and a loaded scenario whose schedules
-  (x_e(t), k_e(t), f_r(t), the contact force) a plant written in Python can evaluate;
+  (x_e(t), k_e(t), f_r(t), the contact force) and force sensor (:class:`ForceSensor`) a plant
+  written in Python can evaluate;
 - :func:`operator`, :func:`bode` — the core's Oustaloup operator s^α;
 - :func:`arm_model`, :func:`arm_inverse`, :func:`arm_free_motion` — the simulator's two-link arm.
 
@@ -21,6 +22,7 @@ from . import _foaic
 from ._foaic import (
     COLUMNS,
     METRICS,
+    ForceSensor,
     Scenario,
     arm_free_motion,
     arm_inverse,
@@ -35,6 +37,7 @@ from ._foaic import (
 __all__ = [
     "COLUMNS",
     "METRICS",
+    "ForceSensor",
     "Scenario",
     "arm_free_motion",
     "arm_inverse",
