@@ -47,6 +47,12 @@
 //! With shaping, tare and low-pass off (the paper's scenarios, [`crate::paper::guard`]) an
 //! accepted sample gives the strategy exactly the sample it would get unguarded and returns
 //! its command unchanged but for `status.mode`: the guarded traces are the unguarded ones.
+//!
+//! The step has a common path: a state that has started, is in Approach or Contact and is
+//! tared (one flag in the state) and a sample that passes one fused test of the checks above
+//! (with `|f_e| ≤ force_limit`, which also settles the overload rule's `f_e > force_limit`)
+//! go straight to the accepted sample's work. Every other sample takes the full rule in the
+//! order of the tables above; both give the same commands and states (unit-tested).
 
 use crate::error::{finite, ordered, positive, ConfigError};
 use crate::safety::{
@@ -98,7 +104,14 @@ pub struct Guarded<S> {
 }
 
 /// State of [`Guarded`].
+///
+/// `repr(C)`, in this field order: the wrapped strategy's state at offset 0, so that the step
+/// hands it to the strategy without an offset (measured on the Cortex-M4F, `tests/firmware/run`:
+/// 3 instructions fewer per guarded step); the 4-byte fields, then the 2-byte and the 1-byte
+/// ones, so that there is no padding but at the end (the same size as Rust's own layout, which
+/// the C interface's storage sizes state).
 #[derive(Debug, Clone, PartialEq, Default)]
+#[repr(C)]
 pub struct GuardedState<St> {
     /// The wrapped strategy's state.
     pub inner: St,
@@ -128,12 +141,23 @@ pub struct GuardedState<St> {
     tared: bool,
     filter_started: bool,
     clearing: bool,
+    /// `started`, in Approach or Contact, and tared (or no tare): the step's common path
+    /// applies (`refresh_steady` keeps it equal to that after every write of those fields;
+    /// `false` in a `Default` state, whose `started` is `false`).
+    steady: bool,
 }
 
 impl<St: Default> GuardedState<St> {
     /// Back to t = 0: leaves every protective mode, forgets the tare, resets the strategy.
     pub fn reset(&mut self) {
         *self = Self::default();
+    }
+
+    /// Sets `steady` from the fields it stands for; called after every write of `started`,
+    /// `mode` or `tared`, so that `steady` always equals its condition.
+    #[inline(always)]
+    fn refresh_steady(&mut self) {
+        self.steady = self.started && !self.mode.is_protective() && self.tared;
     }
 
     /// `true` while in a protective mode (overload, retracting, released-holding, faulted).
@@ -260,7 +284,7 @@ impl<S: Strategy> Guarded<S> {
                 }
                 let mut cmd = match state.last_sample {
                     Some(s) if state.missed_run < self.config.missed.hold_after && state.tared => {
-                        self.accepted(state, s)
+                        self.accepted::<false>(state, s)
                     }
                     _ => self.hold(state),
                 };
@@ -311,6 +335,7 @@ impl<S: Strategy> Guarded<S> {
         state.motion = FollowerState::at_rest(c.x_d);
         state.f_r = f_r;
         state.tared = self.config.tare.is_none();
+        state.refresh_steady();
     }
 
     /// One sample in a protective mode: the retraction goes on (Overload, Retracting) or holds
@@ -334,6 +359,7 @@ impl<S: Strategy> Guarded<S> {
             }
             log_transition(state.mode, next, event);
             state.mode = next;
+            state.refresh_steady();
         }
     }
 
@@ -486,19 +512,29 @@ impl<S: Strategy> Guarded<S> {
         cmd
     }
 
-    /// A sample that passed the checks (or the last one again, coasting).
+    /// A sample that passed the checks (or the last one again, coasting). `STEADY`: the
+    /// caller (the step's common path) has seen `state.steady` (so the tare is done) and
+    /// `|f_e| ≤ force_limit`, which leave out the tare's test and the overload rule's
+    /// `f_e > force_limit` (false then); the verdicts and the command are those of
+    /// `STEADY = false`.
     #[inline(always)]
-    fn accepted(&self, state: &mut GuardedState<S::State>, s: Sample) -> Command {
+    fn accepted<const STEADY: bool>(
+        &self,
+        state: &mut GuardedState<S::State>,
+        s: Sample,
+    ) -> Command {
         state.f_r = match &self.shaping {
             Some(sh) => sh.ramp(state.f_r, s.f_r),
             None => s.f_r,
         };
         let f = s.f_e - state.bias;
-        if f > self.config.overload.threshold(state.f_r) || s.f_e > self.config.force_limit {
+        if self.config.overload.exceeded(f, state.f_r)
+            || (!STEADY && s.f_e > self.config.force_limit)
+        {
             return self.protect(state, Event::Overload);
         }
         // Tared (or no tare) and no low-pass: the reading goes to the strategy as it is.
-        let f = if state.tared && self.low_pass.is_none() {
+        let f = if (STEADY || state.tared) && self.low_pass.is_none() {
             f
         } else {
             match self.tare_and_filter(state, s.f_e, f) {
@@ -542,6 +578,7 @@ impl<S: Strategy> Guarded<S> {
         } else {
             Mode::Approach
         };
+        // Approach ↔ Contact: `steady` is unchanged (it depends on the mode being one of them).
         #[cfg(feature = "defmt-log")]
         if next != state.mode {
             log_transition(
@@ -557,7 +594,9 @@ impl<S: Strategy> Guarded<S> {
         if !landed {
             match &self.shaping {
                 Some(sh) => {
-                    if !sh.motion.land(&mut state.motion, cmd.x_d) {
+                    // For a strategy whose command is finite with its `x_d`, the landing
+                    // was tried above (and changed nothing): the same inputs, the same no.
+                    if S::FINITE_WHEN_X_D_IS || !sh.motion.land(&mut state.motion, cmd.x_d) {
                         cmd.x_d = self.follow_limited(sh, state, cmd.x_d);
                     }
                 }
@@ -585,6 +624,7 @@ impl<S: Strategy> Guarded<S> {
                     TareStep::Bias(b) => {
                         state.bias = b;
                         state.tared = true;
+                        state.refresh_steady();
                     }
                     TareStep::Refused => {
                         return Err(self.protect(state, Event::Fault(Fault::TareRefused)));
@@ -646,6 +686,61 @@ impl<S: Strategy> Guarded<S> {
             state.last.x_d = x_d;
         }
     }
+    /// One sample by the full rule: the first-step work on a state not yet started, the
+    /// missed-sample count's reset, the protective modes, the plausibility checks in their
+    /// order, the tare; then `steady` for the next step. Out of line: a steady state's
+    /// plausible samples do not take it ([`Strategy::step`]).
+    #[inline(never)]
+    fn step_in_full(&self, state: &mut GuardedState<S::State>, sample: Sample) -> Command {
+        let cmd = self.step_rule(state, sample);
+        state.refresh_steady();
+        cmd
+    }
+
+    #[inline(always)]
+    fn step_rule(&self, state: &mut GuardedState<S::State>, sample: Sample) -> Command {
+        self.start(state, sample.f_r);
+        state.missed_run = 0;
+        if state.mode.is_protective() {
+            return self.step_protective(state, sample);
+        }
+        match self.check(state, &sample) {
+            Ok(()) => {
+                state.rejected_run = 0;
+                state.pending = None;
+                state.last_sample = Some(sample);
+                self.accepted::<false>(state, sample)
+            }
+            Err(why) => {
+                state.rejected_run = state.rejected_run.saturating_add(1);
+                if state.rejected_run >= self.config.max_rejected {
+                    return self.protect(state, Event::Fault(Fault::RejectedSamples));
+                }
+                let mut cmd = self.hold(state);
+                cmd.status.rejected = Some(why);
+                cmd
+            }
+        }
+    }
+
+    /// The common path's plausibility test: the six compares of [`Guarded::check`] with
+    /// `|f_e| ≤ force_limit` in place of `f_e ≥ −force_limit` (which it implies, as it implies
+    /// `f_e` finite: the first reading, with no last one, needs no other test). `true` proves
+    /// that every check passes (and that the overload rule's `f_e > force_limit` is false);
+    /// `false` leaves the verdict to the full rule. Changes nothing.
+    #[inline(always)]
+    fn plausible(&self, state: &GuardedState<S::State>, s: &Sample) -> bool {
+        let c = &self.config;
+        let in_range = s.f_r >= c.force_ref_bounds.0
+            && s.f_r <= c.force_ref_bounds.1
+            && s.x >= c.position_bounds.0
+            && s.x <= c.position_bounds.1
+            && s.f_e.abs() <= c.force_limit;
+        match state.last_sample {
+            Some(prev) => in_range && (s.f_e - prev.f_e).abs() <= c.max_force_step,
+            None => in_range,
+        }
+    }
 }
 
 /// Logs one transition of the state machine through defmt (feature `defmt-log`): `info` between
@@ -667,45 +762,45 @@ fn log_transition(from: Mode, to: Mode, event: Event) {
 impl<S: Strategy> Strategy for Guarded<S> {
     type State = GuardedState<S::State>;
 
+    /// The common path first (the module's "Cost"): a steady state (started, in Approach or
+    /// Contact, tared) and a sample that passes the fused check (`plausible`) go straight to
+    /// the accepted sample's work, which is then that of the full rule (`step_in_full`: its
+    /// tests of the first step, the mode and the tare are decided by `steady`; its checks
+    /// would pass). Everything else (a rejection, a jump's confirmation, a reading above
+    /// `force_limit`, a protective mode, the tare while it collects, the first step on a
+    /// `Default` state) takes the full rule, in the documented order.
     #[inline]
     fn step(&self, state: &mut Self::State, sample: Sample) -> Command {
-        self.start(state, sample.f_r);
-        state.missed_run = 0;
-        if state.mode.is_protective() {
-            return self.step_protective(state, sample);
+        if state.steady && self.plausible(state, &sample) {
+            state.missed_run = 0;
+            state.rejected_run = 0;
+            state.pending = None;
+            state.last_sample = Some(sample);
+            return self.accepted::<true>(state, sample);
         }
-        match self.check(state, &sample) {
-            Ok(()) => {
-                state.rejected_run = 0;
-                state.pending = None;
-                state.last_sample = Some(sample);
-                self.accepted(state, sample)
-            }
-            Err(why) => {
-                state.rejected_run = state.rejected_run.saturating_add(1);
-                if state.rejected_run >= self.config.max_rejected {
-                    return self.protect(state, Event::Fault(Fault::RejectedSamples));
-                }
-                let mut cmd = self.hold(state);
-                cmd.status.rejected = Some(why);
-                cmd
-            }
-        }
+        self.step_in_full(state, sample)
     }
 
     /// The state at t = 0 for the desired force `f_r`: the wrapped strategy's, with the first
     /// step's own work done (the initial command, the follower at rest there, the ramp at
     /// `f_r`), so that no step carries it. For the first sample's `f_r` the commands
-    /// are those of a `Default` state (whose first step does that work). Out of line, so that
-    /// its temporaries do not stay in the frame of the caller's control loop.
-    #[inline(never)]
+    /// are those of a `Default` state (whose first step does that work). Built in place by
+    /// [`Strategy::init_state`].
     fn initial_state(&self, f_r: f32) -> Self::State {
-        let mut state = GuardedState {
-            inner: self.inner.initial_state(f_r),
-            ..GuardedState::default()
-        };
-        self.begin(&mut state, f_r);
+        let mut state = GuardedState::default();
+        self.init_state(&mut state, f_r);
         state
+    }
+
+    /// [`Strategy::initial_state`] where `state` lies: every field back to its default
+    /// ([`GuardedState::reset`]), the wrapped strategy's state by its own `init_state`, then
+    /// the first step's work. Out of line, so that its temporaries do not stay in the frame
+    /// of the caller's control loop.
+    #[inline(never)]
+    fn init_state(&self, state: &mut Self::State, f_r: f32) {
+        state.reset();
+        self.inner.init_state(&mut state.inner, f_r);
+        self.begin(state, f_r);
     }
 
     fn initial_command(&self, f_r: f32) -> Command {
@@ -725,5 +820,154 @@ impl<const N: usize, const ON_MEASUREMENT: bool> Guarded<Foaic<N, ON_MEASUREMENT
     pub fn retune(&self, new: &Self, state: &mut GuardedState<FoaicState<N>>) {
         let last_df = self.last_force_error(state);
         self.inner.retune(&new.inner, &mut state.inner, last_df);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    //! The step's common path against the full rule: [`Strategy::step`] (the common path when
+    //! `steady` and [`Guarded::plausible`] allow it) and [`Guarded::step_in_full`] (the full
+    //! rule on every sample) give the same command and the same state on every sample of
+    //! long random runs through every rule (rejections, spikes, confirmed jumps, readings
+    //! above `force_limit`, overloads, retractions, missed samples, the tare, the low-pass,
+    //! resets), for each configuration; `steady` always equals its condition.
+    use super::*;
+    use crate::paper::{self, PaperSurface};
+    use crate::safety::TareConfig;
+
+    /// xorshift32: a reproducible sequence without a dependency.
+    struct Rng(u32);
+
+    impl Rng {
+        fn next(&mut self) -> u32 {
+            self.0 ^= self.0 << 13;
+            self.0 ^= self.0 >> 17;
+            self.0 ^= self.0 << 5;
+            self.0
+        }
+
+        /// Uniform in [0, 1).
+        fn unit(&mut self) -> f32 {
+            (self.next() >> 8) as f32 / (1u32 << 24) as f32
+        }
+    }
+
+    /// The paper's guard, with shaping, with shaping and a tare, with a tare and a low-pass.
+    fn configs() -> [GuardConfig; 4] {
+        let guard = paper::guard();
+        let shaped = GuardConfig {
+            shaping: Some(paper::shaping()),
+            ..guard
+        };
+        let tare = Some(TareConfig {
+            samples: 20,
+            max_std: 0.5,
+        });
+        [
+            guard,
+            shaped,
+            GuardConfig { tare, ..shaped },
+            GuardConfig {
+                tare,
+                force_low_pass: Some(300.0),
+                ..guard
+            },
+        ]
+    }
+
+    fn steady_condition<St>(s: &GuardedState<St>) -> bool {
+        s.started && !s.mode.is_protective() && s.tared
+    }
+
+    #[test]
+    fn common_path_is_the_full_rule() {
+        let foaic = Foaic::<5>::new(&paper::foaic(PaperSurface::Plane)).unwrap();
+        let mut rng = Rng(0x9e37_79b9);
+        let mut fast_steps = 0u32;
+        // Samples in each mode (in the order of `Mode`), then samples not yet tared.
+        let mut modes = [0u32; 7];
+        for (c, config) in configs().iter().enumerate() {
+            let guard = Guarded::new(foaic, config).unwrap();
+            for run in 0..40 {
+                let mut f_r = 12.0;
+                let mut fast = if run % 2 == 0 {
+                    guard.initial_state(f_r)
+                } else {
+                    GuardedState::default()
+                };
+                let mut full = fast.clone();
+                // The paper's plane at 0.3 m, 5000 N/m, with a sensor bias.
+                let (mut x, mut bias, mut x_e) = (guard.initial_command(f_r).x_d, 0.3, 0.3);
+                for k in 0..3000 {
+                    let event = rng.unit();
+                    if event < 0.001 || (fast.in_safe_state() && event < 0.004) {
+                        fast.reset();
+                        full.reset();
+                    }
+                    if event < 0.01 {
+                        f_r = rng.unit() * 620.0 - 10.0; // sometimes outside the bounds
+                    }
+                    if (0.01..0.013).contains(&event) {
+                        x_e = 0.3 + (rng.unit() - 0.5) * 0.004; // a level change of the force
+                    }
+                    if (0.013..0.015).contains(&event) {
+                        bias = rng.unit();
+                    }
+                    let noise = (rng.unit() - 0.5) * 0.2;
+                    let mut f_e = 5000.0 * (x - x_e).max(0.0) + bias + noise;
+                    // Bad readings in every run, ten times rarer in half of them (so that
+                    // some retractions see the 100 clean samples of a release).
+                    let reading = rng.unit() * if run % 4 < 2 { 1.0 } else { 10.0 };
+                    if reading < 0.01 {
+                        f_e = f32::NAN;
+                    } else if reading < 0.02 {
+                        f_e += 50.0; // a one-sample spike
+                    } else if reading < 0.022 {
+                        f_e = 1200.0 + rng.unit() * 100.0; // above force_limit
+                    } else if reading < 0.0225 {
+                        f_e = 450.0; // an overload when confirmed
+                    } else if reading < 0.025 {
+                        f_e = -1100.0; // below −force_limit
+                    } else if reading < 0.027 {
+                        f_e = f32::INFINITY;
+                    }
+                    let x_read = if rng.unit() < 0.005 { 1.5 } else { x };
+                    let (a, b) = if rng.unit() < 0.01 {
+                        (guard.step_missed(&mut fast), guard.step_missed(&mut full))
+                    } else {
+                        let sample = Sample {
+                            f_e,
+                            x: x_read,
+                            f_r,
+                        };
+                        if fast.steady {
+                            fast_steps += 1;
+                        }
+                        (
+                            guard.step(&mut fast, sample),
+                            guard.step_in_full(&mut full, sample),
+                        )
+                    };
+                    assert_eq!(a, b, "config {c}, run {run}, sample {k}: command");
+                    assert_eq!(fast, full, "config {c}, run {run}, sample {k}: state");
+                    assert_eq!(fast.steady, steady_condition(&fast), "config {c}: steady");
+                    x = a.x_d;
+                    modes[fast.mode as usize] += 1;
+                    if !fast.tared {
+                        modes[6] += 1;
+                    }
+                }
+            }
+        }
+        // Every mode and the tare were visited, and the common path was taken on most samples
+        // (about 200 000 of 480 000 with this seed), so the comparison covers each of them.
+        assert!(
+            modes.iter().all(|&n| n > 100),
+            "samples per mode, not tared: {modes:?}"
+        );
+        assert!(
+            fast_steps > 100_000,
+            "{fast_steps} samples on a steady state"
+        );
     }
 }

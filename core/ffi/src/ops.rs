@@ -55,6 +55,36 @@ where
     unsafe { storage::construct(state, "state", || Ok(St::Value::default())) }
 }
 
+/// Starts the state object `state` for the desired force `f_r` (N, finite): the strategy's
+/// `Strategy::initial_state(f_r)`, the state at t = 0 with the first step's own work done (the
+/// guard's initial command, follower at rest and ramp start), so that no step carries it. The
+/// commands are those of a reset state whose first sample has this `f_r`. The controller and
+/// `f_r` are checked before `state` is written: on error nothing is written.
+///
+/// # Safety
+/// `controller` is NULL or readable storage of its type; `state` is NULL or writable storage
+/// of its type; they do not overlap.
+pub(crate) unsafe fn initial_state<C: Object, St: Object>(
+    controller: *const C,
+    f_r: f32,
+    state: *mut St,
+) -> FoaicError
+where
+    C::Value: Strategy<State = St::Value>,
+{
+    // SAFETY: forwarded contract.
+    let c = match unsafe { storage::get(controller, "controller") } {
+        Ok(c) => c,
+        Err(e) => return e,
+    };
+    let f_r = match finite_f_r(f_r) {
+        Ok(f_r) => f_r,
+        Err(e) => return e,
+    };
+    // SAFETY: forwarded contract.
+    unsafe { storage::construct(state, "state", || Ok(c.initial_state(f_r))) }
+}
+
 /// One sample of the controller object `controller` on the state object `state`.
 ///
 /// # Safety
@@ -70,29 +100,136 @@ pub(crate) unsafe fn step<C: Object, St: Object>(
 where
     C::Value: Strategy<State = St::Value>,
 {
-    // One combined test on the success path (the three pointers non-null and aligned, then
-    // both tags); the exact error is found out of line. `verdict` is the return value, set
-    // before the test and overwritten only by an error, which returns at once: the compiler
-    // writes it to the caller's return slot first, so neither that slot's pointer nor the
-    // sample is held across the step or the error call (one callee-saved register less, no
-    // stack padding, no copy of `f_r`: 3 instructions per call on the M4F).
-    // SAFETY: the tags are read only once both pointers are non-null and aligned
-    // (short-circuit); readable by the forwarded contract.
+    // The tests of the success path: the three NULL tests one by one, each with an error path
+    // of its own (three `cbz` on the M4F; merged into one test they took five instructions),
+    // then one combined test (the three pointers aligned, both tags); each error path finds
+    // the first fault in the order controller, state, command (as `step_error` does, out of
+    // line, for the combined test). `verdict` is the return value, set before the tests and
+    // overwritten only by an error, which returns at once: the compiler writes it to the
+    // caller's return slot first, so neither that slot's pointer nor the sample is held
+    // across the step or the error call (one callee-saved register less, no stack padding,
+    // no copy of `f_r`: 3 instructions per call on the M4F).
     let mut verdict = FoaicError::OK;
-    if !(storage::usable3(controller, state, command)
+    if controller.is_null() {
+        verdict = FoaicError::new(FoaicCode::NullPointer, "controller");
+        return verdict;
+    }
+    if state.is_null() {
+        // SAFETY: forwarded contract.
+        verdict = unsafe { storage::inline_fault(controller, "controller") }
+            .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "state"));
+        return verdict;
+    }
+    if command.is_null() {
+        // SAFETY: forwarded contract.
+        verdict = unsafe {
+            storage::inline_fault(controller, "controller")
+                .or_else(|| storage::inline_fault(state.cast_const(), "state"))
+        }
+        .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "command"));
+        return verdict;
+    }
+    // SAFETY: the tags are read only once the pointers are non-null (above) and aligned
+    // (short-circuit); readable by the forwarded contract.
+    if !(storage::aligned3(controller, state, command)
         && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
     {
         // SAFETY: forwarded contract.
         verdict = unsafe { step_error(controller, state, command) };
         return verdict;
     }
-    // SAFETY: both objects checked non-null, aligned and constructed (tag) just above; the
-    // contract makes them readable, `state` exclusively writable.
+    // SAFETY: the three pointers checked just above; the rest is the forwarded contract.
+    unsafe { step_checked(controller, state, sample, command) };
+    verdict
+}
+
+/// [`step`] through a shared instance of the step after the tests: the same tests (and the
+/// same errors), then `checked` (the library's one out-of-line instance of that step, which
+/// the guarded and Cartesian objects call too: `via_export.rs`) as a tail call, its verdict
+/// (`OK`) the call's.
+///
+/// # Safety
+/// As [`step`]; `checked` has the contract of [`step_checked`] for these types.
+#[inline(always)]
+pub(crate) unsafe fn step_shared<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+    checked: CheckedStep<C, St>,
+) -> FoaicError {
+    // The tests of `step`, written out again: factored into one function shared by both, the
+    // plain call took one instruction more (measured).
+    if controller.is_null() {
+        return FoaicError::new(FoaicCode::NullPointer, "controller");
+    }
+    if state.is_null() {
+        // SAFETY: forwarded contract.
+        return unsafe { storage::inline_fault(controller, "controller") }
+            .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "state"));
+    }
+    if command.is_null() {
+        // SAFETY: forwarded contract.
+        return unsafe {
+            storage::inline_fault(controller, "controller")
+                .or_else(|| storage::inline_fault(state.cast_const(), "state"))
+        }
+        .unwrap_or(FoaicError::new(FoaicCode::NullPointer, "command"));
+    }
+    // SAFETY: the tags are read only once the pointers are non-null (above) and aligned
+    // (short-circuit); readable by the forwarded contract.
+    if !(storage::aligned3(controller, state, command)
+        && unsafe { storage::tagged(controller) && storage::tagged(state.cast_const()) })
+    {
+        // SAFETY: forwarded contract.
+        return unsafe { shared_step_error(controller, state, command) };
+    }
+    // SAFETY: the three pointers checked just above; the rest is the forwarded contract.
+    unsafe { checked(controller, state, sample, command) }
+}
+
+/// A shared, out-of-line instance of [`step_checked`] (`via_export.rs`): `OK` on the pointers
+/// [`step`]'s tests accept.
+pub(crate) type CheckedStep<C, St> =
+    unsafe extern "C" fn(*const C, *mut St, FoaicSample, *mut FoaicCommand) -> FoaicError;
+
+/// [`step_error`] out of line, for [`step_shared`]: only its error paths then need the frame
+/// of a call, the path through `checked` none.
+///
+/// # Safety
+/// As [`step`].
+#[cold]
+#[inline(never)]
+unsafe fn shared_step_error<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    command: *mut FoaicCommand,
+) -> FoaicError {
+    // SAFETY: forwarded contract.
+    unsafe { step_error(controller, state, command) }
+}
+
+/// The step once [`step`]'s tests passed: the strategy's step on the two objects' values, the
+/// command written to `command`.
+///
+/// # Safety
+/// `controller` and `state` are non-null, aligned and constructed objects of their types
+/// (their tags checked), readable (and for `state` exclusively writable), not overlapping each
+/// other or `command`; `command` is non-null, aligned and writable.
+#[inline(always)]
+pub(crate) unsafe fn step_checked<C: Object, St: Object>(
+    controller: *const C,
+    state: *mut St,
+    sample: FoaicSample,
+    command: *mut FoaicCommand,
+) where
+    C::Value: Strategy<State = St::Value>,
+{
+    // SAFETY: the contract: both objects constructed, `state` exclusively writable.
     let (c, s) = unsafe { (storage::value(controller), storage::value_mut(state)) };
     let out = FoaicCommand::from(c.step(s, sample.into()));
-    // SAFETY: `command` checked non-null and aligned, writable by the contract.
+    // SAFETY: `command` non-null, aligned and writable by the contract.
     unsafe { out.write_to(command) };
-    verdict
 }
 
 /// No new sample arrived in this period: the guarded controller's missed-sample rule
@@ -165,19 +302,32 @@ pub(crate) unsafe fn cartesian_new<C, A, W>(
 ) -> FoaicError
 where
     A: Object,
-    A::Value: Copy,
-    W: Strategy + From<A::Value>,
+    W: Strategy + FromAxis<A::Value>,
     C: Object<Value = Cartesian<W, AXES>>,
 {
     // SAFETY: forwarded contract.
     unsafe {
         storage::construct(out, "out", || {
             Ok(Cartesian::new([
-                W::from(*storage::get(axis_x, "axis_x")?),
-                W::from(*storage::get(axis_y, "axis_y")?),
-                W::from(*storage::get(axis_z, "axis_z")?),
+                W::from_axis(storage::get(axis_x, "axis_x")?)?,
+                W::from_axis(storage::get(axis_y, "axis_y")?)?,
+                W::from_axis(storage::get(axis_z, "axis_z")?)?,
             ]))
         })
+    }
+}
+
+/// How a Cartesian object takes a copy of a constructed single-axis controller `A` as one of
+/// its axes: the value itself, or the same controller in the type the Cartesian object holds
+/// (`via_export.rs`).
+pub(crate) trait FromAxis<A>: Sized {
+    /// The axis from the single-axis controller `axis`.
+    fn from_axis(axis: &A) -> Result<Self, FoaicError>;
+}
+
+impl<T: Copy> FromAxis<T> for T {
+    fn from_axis(axis: &T) -> Result<T, FoaicError> {
+        Ok(*axis)
     }
 }
 
@@ -248,6 +398,49 @@ where
     let out = c.initial_command(f_r).map(Into::into);
     // SAFETY: forwarded contract.
     unsafe { storage::write(commands.cast::<[FoaicCommand; AXES]>(), "commands", out) }
+}
+
+/// Starts the Cartesian state object `state` with axis `i` at the desired force `f_r[i]` (N,
+/// finite): [`initial_state`] per axis. On error nothing is written.
+///
+/// # Safety
+/// `controller` NULL or readable storage of its type; `f_r` NULL or three readable floats;
+/// `state` NULL or writable storage of its type; none overlapping.
+pub(crate) unsafe fn cartesian_initial_state<C, St, A>(
+    controller: *const C,
+    f_r: *const f32,
+    state: *mut St,
+) -> FoaicError
+where
+    A: Strategy,
+    C: Object<Value = Cartesian<A, AXES>>,
+    St: Object<Value = CartesianState<A::State, AXES>>,
+{
+    // SAFETY: forwarded contract.
+    let (c, f_r) = match unsafe {
+        (
+            storage::get(controller, "controller"),
+            storage::read_array::<f32, AXES>(f_r, "f_r"),
+        )
+    } {
+        (Ok(c), Ok(f)) => (c, *f),
+        (Err(e), _) | (_, Err(e)) => return e,
+    };
+    for f in f_r {
+        if let Err(e) = finite_f_r(f) {
+            return e;
+        }
+    }
+    // SAFETY: forwarded contract.
+    unsafe {
+        storage::construct(state, "state", || {
+            let mut out = CartesianState::<A::State, AXES>::default();
+            for ((st, axis), f) in out.axes.iter_mut().zip(c.axes()).zip(f_r) {
+                *st = axis.initial_state(f);
+            }
+            Ok(out)
+        })
+    }
 }
 
 /// No new sample arrived on any axis in this period: the missed-sample rule on each axis,
