@@ -366,6 +366,36 @@ where
     unsafe { storage::write(commands.cast::<[FoaicCommand; AXES]>(), "commands", out) }
 }
 
+/// The Cartesian controller and its three desired forces (N, each finite), as the calls that
+/// start at a desired force read them: the first error in the order controller, `f_r`, then
+/// the first non-finite axis.
+///
+/// # Safety
+/// `controller` NULL or readable storage of its type; `f_r` NULL or three readable floats.
+unsafe fn cartesian_references<'a, C, A>(
+    controller: *const C,
+    f_r: *const f32,
+) -> Result<(&'a Cartesian<A, AXES>, [f32; AXES]), FoaicError>
+where
+    A: Strategy,
+    C: Object<Value = Cartesian<A, AXES>>,
+{
+    // SAFETY: forwarded contract.
+    let (c, f_r) = match unsafe {
+        (
+            storage::get(controller, "controller"),
+            storage::read_array::<f32, AXES>(f_r, "f_r"),
+        )
+    } {
+        (Ok(c), Ok(f)) => (c, *f),
+        (Err(e), _) | (_, Err(e)) => return Err(e),
+    };
+    for f in f_r {
+        finite_f_r(f)?;
+    }
+    Ok((c, f_r))
+}
+
 /// The at-rest commands of the three axes for the desired forces `f_r[i]` (N, finite).
 ///
 /// # Safety
@@ -381,20 +411,10 @@ where
     C: Object<Value = Cartesian<A, AXES>>,
 {
     // SAFETY: forwarded contract.
-    let (c, f_r) = match unsafe {
-        (
-            storage::get(controller, "controller"),
-            storage::read_array::<f32, AXES>(f_r, "f_r"),
-        )
-    } {
-        (Ok(c), Ok(f)) => (c, *f),
-        (Err(e), _) | (_, Err(e)) => return e,
+    let (c, f_r) = match unsafe { cartesian_references::<C, A>(controller, f_r) } {
+        Ok(v) => v,
+        Err(e) => return e,
     };
-    for f in f_r {
-        if let Err(e) = finite_f_r(f) {
-            return e;
-        }
-    }
     let out = c.initial_command(f_r).map(Into::into);
     // SAFETY: forwarded contract.
     unsafe { storage::write(commands.cast::<[FoaicCommand; AXES]>(), "commands", out) }
@@ -417,20 +437,10 @@ where
     St: Object<Value = CartesianState<A::State, AXES>>,
 {
     // SAFETY: forwarded contract.
-    let (c, f_r) = match unsafe {
-        (
-            storage::get(controller, "controller"),
-            storage::read_array::<f32, AXES>(f_r, "f_r"),
-        )
-    } {
-        (Ok(c), Ok(f)) => (c, *f),
-        (Err(e), _) | (_, Err(e)) => return e,
+    let (c, f_r) = match unsafe { cartesian_references::<C, A>(controller, f_r) } {
+        Ok(v) => v,
+        Err(e) => return e,
     };
-    for f in f_r {
-        if let Err(e) = finite_f_r(f) {
-            return e;
-        }
-    }
     // SAFETY: forwarded contract.
     unsafe {
         storage::construct(state, "state", || {
