@@ -48,7 +48,7 @@ pub fn kutta3_step<const N: usize>(
 
 /// The third stage's state of Kutta's method, `y − h k1 + 2h k2`.
 #[inline(always)]
-pub fn kutta3_third<const N: usize>(
+fn kutta3_third<const N: usize>(
     y: &[f64; N],
     k1: &[f64; N],
     k2: &[f64; N],
@@ -63,7 +63,7 @@ pub fn kutta3_third<const N: usize>(
 
 /// The step of Kutta's method from its three slopes, `y + h/6 (k1 + 4 k2 + k3)`.
 #[inline(always)]
-pub fn kutta3_combine<const N: usize>(
+fn kutta3_combine<const N: usize>(
     y: &[f64; N],
     k1: &[f64; N],
     k2: &[f64; N],
@@ -79,7 +79,7 @@ pub fn kutta3_combine<const N: usize>(
 
 /// `a + s·k`.
 #[inline(always)]
-pub fn axpy<const N: usize>(a: &[f64; N], k: &[f64; N], s: f64) -> [f64; N] {
+fn axpy<const N: usize>(a: &[f64; N], k: &[f64; N], s: f64) -> [f64; N] {
     let mut out = *a;
     for (o, kk) in out.iter_mut().zip(k) {
         *o += s * kk;
