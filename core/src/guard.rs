@@ -686,6 +686,7 @@ impl<S: Strategy> Guarded<S> {
             state.last.x_d = x_d;
         }
     }
+
     /// One sample by the full rule: the first-step work on a state not yet started, the
     /// missed-sample count's reset, the protective modes, the plausibility checks in their
     /// order, the tare; then `steady` for the next step. Out of line: a steady state's

@@ -48,12 +48,7 @@ pub fn kutta3_step<const N: usize>(
 
 /// The third stage's state of Kutta's method, `y − h k1 + 2h k2`.
 #[inline(always)]
-fn kutta3_third<const N: usize>(
-    y: &[f64; N],
-    k1: &[f64; N],
-    k2: &[f64; N],
-    h: f64,
-) -> [f64; N] {
+fn kutta3_third<const N: usize>(y: &[f64; N], k1: &[f64; N], k2: &[f64; N], h: f64) -> [f64; N] {
     let mut y3 = *y;
     for ((o, a), b) in y3.iter_mut().zip(k1).zip(k2) {
         *o += h * (2.0 * b - a);
