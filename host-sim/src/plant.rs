@@ -32,6 +32,9 @@ impl PlantKind {
     }
 }
 
+/// How many runs the tuner advances side by side ([`Plant::advance_lanes`]).
+pub const LANES: usize = 2;
+
 /// Where the two-link arm works: the contact line y = `y_hold` and the elbow branch.
 pub const Y_HOLD: f64 = -1.0;
 
@@ -129,6 +132,21 @@ impl Plant {
         match self {
             Self::Ideal(_) => [0.0, 0.0],
             Self::TwoLink(p) => p.tau,
+        }
+    }
+
+    /// Advances each plant of `plants` as [`Plant::advance`] does (plant i from `t[i]` over one
+    /// control period `dt` holding `x_d[i]` against `envs[i]`), side by side: the lockstep runs
+    /// of the tuner. Each plant's result is bit for bit that of its own `advance`.
+    pub fn advance_lanes<const L: usize>(
+        plants: [&mut Plant; L],
+        t: [f64; L],
+        dt: f64,
+        x_d: [f64; L],
+        envs: [&Environment; L],
+    ) {
+        for (((p, t), x_d), env) in plants.into_iter().zip(t).zip(x_d).zip(envs) {
+            p.advance(t, dt, x_d, env);
         }
     }
 
