@@ -20,6 +20,12 @@
 //! (lc_i = l_i, I_i = 0), a1 = a2 = 1 m, g = 9.8 m/s². Its reach (0 to 2 m) covers the paper's
 //! contact axis x ∈ [0.25, 0.6] m on the line y = −1 m used by the simulator, with the elbow
 //! between 105° and 120°, far from both singularities (q2 = 0, π).
+//!
+//! The terms the plant evaluates at every integrator stage (the `_t` methods, [`Trig::near`],
+//! [`mul2`]) are generic over [`Lane`]: on `f64` they are the arm of one run, on
+//! [`crate::lanes::F64x2`] the same arithmetic for several runs side by side.
+
+use crate::lanes::Lane;
 
 /// Mass and geometry of the arm (SI units: kg, m, kg·m², m/s²).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -80,26 +86,39 @@ pub type Mat2 = [[f64; 2]; 2];
 /// more rounding than dividing each entry: ≤ 1 ulp).
 #[inline(always)]
 pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
+    let (x, solvable) = solve2_lanes(a, b);
+    solvable.then_some(x)
+}
+
+/// [`solve2`] lane by lane: the solution and, per lane, whether the matrix is regular (where
+/// it is not, the solution's lanes are meaningless).
+#[inline(always)]
+pub fn solve2_lanes<T: Lane>(a: &[[T; 2]; 2], b: [T; 2]) -> ([T; 2], T::Mask) {
     let [[a11, a12], [a21, a22]] = *a;
     let det = a11 * a22 - a12 * a21;
     // A NaN or infinite entry makes `det` non-finite, so the scale matters only for finite
     // entries, whose magnitudes a plain comparison orders (no NaN handling needed).
-    let larger = |x: f64, y: f64| if x > y { x } else { y };
+    let larger = |x: T, y: T| T::select(x.gt(y), x, y);
     let scale = larger(larger(a11.abs(), a12.abs()), larger(a21.abs(), a22.abs()));
     // Finite and above the bound, in two comparisons (each false for a NaN).
     let size = det.abs();
-    if !(size > 1e-12 * scale * scale && size < f64::INFINITY) {
-        return None;
-    }
-    let inv = 1.0 / det;
-    Some([
-        (b[0] * a22 - a12 * b[1]) * inv,
-        (a11 * b[1] - b[0] * a21) * inv,
-    ])
+    let solvable = T::and(
+        size.gt(T::splat(1e-12) * scale * scale),
+        size.lt(T::splat(f64::INFINITY)),
+    );
+    let inv = T::splat(1.0) / det;
+    (
+        [
+            (b[0] * a22 - a12 * b[1]) * inv,
+            (a11 * b[1] - b[0] * a21) * inv,
+        ],
+        solvable,
+    )
 }
 
 /// `a · v` for a 2×2 matrix.
-pub fn mul2(a: &Mat2, v: Vec2) -> Vec2 {
+#[inline(always)]
+pub fn mul2<T: Lane>(a: &[[T; 2]; 2], v: [T; 2]) -> [T; 2] {
     [
         a[0][0] * v[0] + a[0][1] * v[1],
         a[1][0] * v[0] + a[1][1] * v[1],
@@ -118,20 +137,21 @@ pub fn mul2_t(a: &Mat2, v: Vec2) -> Vec2 {
 /// kinematics and dynamics terms (the simulator's hot loop evaluates all of them together).
 /// The sines of both joints come first, then their cosines: [`Trig::near`] rotates both
 /// joints alike, and with this order the compiler loads each pair as one.
+/// Generic over [`Lane`] (default `f64`, one configuration).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Trig {
+pub struct Trig<T = f64> {
     /// sin q1.
-    pub s1: f64,
+    pub s1: T,
     /// sin q2.
-    pub s2: f64,
+    pub s2: T,
     /// cos q1.
-    pub c1: f64,
+    pub c1: T,
     /// cos q2.
-    pub c2: f64,
+    pub c2: T,
     /// sin(q1 + q2).
-    pub s12: f64,
+    pub s12: T,
     /// cos(q1 + q2).
-    pub c12: f64,
+    pub c12: T,
 }
 
 impl Trig {
@@ -142,16 +162,92 @@ impl Trig {
         Self::from_joints(s1, c1, s2, c2)
     }
 
+    /// [`Trig::near`] for the increments the short series do not cover (the lanes of a
+    /// multi-lane `near` redone one by one: for those, the short series as well).
+    #[inline(always)]
+    fn near_lane(&self, base: Vec2, q: Vec2) -> Self {
+        let (d1, d2) = (q[0] - base[0], q[1] - base[1]);
+        let (a1, a2) = (d1.abs(), d2.abs());
+        if (if a1 > a2 { a1 } else { a2 }) <= TINY_ANGLE {
+            return self.rotated(tiny_sin_cos(d1), tiny_sin_cos(d2));
+        }
+        if !(a1 <= SMALL_ANGLE && a2 <= SMALL_ANGLE) {
+            return Self::new(q);
+        }
+        self.rotated(small_sin_cos(d1), small_sin_cos(d2))
+    }
+}
+
+impl<T: Lane> Trig<T> {
+    /// [`Trig::new`] lane by lane.
+    #[inline(always)]
+    pub fn exact(q: [T; 2]) -> Self {
+        let mut out = Self::splat(f64::NAN);
+        for i in 0..T::WIDTH {
+            out.set_lane(i, Trig::new([q[0].lane(i), q[1].lane(i)]));
+        }
+        out
+    }
+
+    /// `v` in every term and lane.
+    #[inline(always)]
+    fn splat(v: f64) -> Self {
+        let v = T::splat(v);
+        Self {
+            s1: v,
+            s2: v,
+            c1: v,
+            c2: v,
+            s12: v,
+            c12: v,
+        }
+    }
+
+    /// Lane `i`'s terms (NaN for a lane that does not exist).
+    #[inline(always)]
+    pub fn lane(&self, i: usize) -> Trig {
+        Trig {
+            s1: self.s1.lane(i),
+            s2: self.s2.lane(i),
+            c1: self.c1.lane(i),
+            c2: self.c2.lane(i),
+            s12: self.s12.lane(i),
+            c12: self.c12.lane(i),
+        }
+    }
+
+    /// Sets lane `i`'s terms to `tr`'s.
+    #[inline(always)]
+    fn set_lane(&mut self, i: usize, tr: Trig) {
+        self.s1.set_lane(i, tr.s1);
+        self.s2.set_lane(i, tr.s2);
+        self.c1.set_lane(i, tr.c1);
+        self.c2.set_lane(i, tr.c2);
+        self.s12.set_lane(i, tr.s12);
+        self.c12.set_lane(i, tr.c12);
+    }
+
+    /// Both joints rotated by the sines and cosines of their increments.
+    #[inline(always)]
+    fn rotated(&self, (sd1, cd1): (T, T), (sd2, cd2): (T, T)) -> Self {
+        let rotate = |s: T, c: T, sd: T, cd: T| (s * cd + c * sd, c * cd - s * sd);
+        let (s1, c1) = rotate(self.s1, self.c1, sd1, cd1);
+        let (s2, c2) = rotate(self.s2, self.c2, sd2, cd2);
+        Self::from_joints(s1, c1, s2, c2)
+    }
+
     /// The sines and cosines of configuration `q` from those of a nearby configuration `base`
     /// (this `Trig` is `Trig::new(base)`): each joint is rotated by δ = q − base with sin δ and
     /// cos δ from their Taylor series, exact to rounding for |δ| ≤ [`SMALL_ANGLE`]; farther away
     /// it falls back to [`Trig::new`]. The integrator's stages of one servo sub-step move the joints by
     /// h·q̇ ≈ 1e-4 rad, so they need no `sincos` of their own (the simulator's hottest call).
     /// Agrees with `Trig::new(q)` within a few ulps (test `rotated_trig_matches_sincos`).
+    ///
+    /// Lane-wise, the common case (every lane's increments below [`TINY_ANGLE`]) is computed
+    /// for all lanes at once; otherwise each lane is computed on its own, as `f64`.
     #[inline(always)]
-    pub fn near(&self, base: Vec2, q: Vec2) -> Self {
+    pub fn near(&self, base: [T; 2], q: [T; 2]) -> Self {
         let (d1, d2) = (q[0] - base[0], q[1] - base[1]);
-        let rotate = |s: f64, c: f64, (sd, cd): (f64, f64)| (s * cd + c * sd, c * cd - s * sd);
         // The integrator's usual case first: both increments below TINY_ANGLE, one test and
         // the short series for both joints (what `small_sin_cos` computes for each of them),
         // straight-line code the compiler pairs across the joints.
@@ -159,22 +255,24 @@ impl Trig {
         // The larger magnitude by one comparison. (With a NaN increment the other joint's may
         // pass: that joint's terms are then rotated instead of taken from `sincos`, the NaN
         // joint's are NaN either way, and so are the kinematics and dynamics built on them.)
-        if (if a1 > a2 { a1 } else { a2 }) <= TINY_ANGLE {
-            let (s1, c1) = rotate(self.s1, self.c1, tiny_sin_cos(d1));
-            let (s2, c2) = rotate(self.s2, self.c2, tiny_sin_cos(d2));
-            return Self::from_joints(s1, c1, s2, c2);
+        if T::all(T::select(a1.gt(a2), a1, a2).le(T::splat(TINY_ANGLE))) {
+            return self.rotated(tiny_sin_cos(d1), tiny_sin_cos(d2));
         }
-        if !(d1.abs() <= SMALL_ANGLE && d2.abs() <= SMALL_ANGLE) {
-            return Self::new(q);
+        let mut out = *self;
+        for i in 0..T::WIDTH {
+            let lane = self.lane(i).near_lane(
+                [base[0].lane(i), base[1].lane(i)],
+                [q[0].lane(i), q[1].lane(i)],
+            );
+            out.set_lane(i, lane);
         }
-        let (s1, c1) = rotate(self.s1, self.c1, small_sin_cos(d1));
-        let (s2, c2) = rotate(self.s2, self.c2, small_sin_cos(d2));
-        Self::from_joints(s1, c1, s2, c2)
+        out
     }
 
     /// Completes the joint sines and cosines with those of q1 + q2 (angle-sum identities: one
     /// `sincos` fewer).
-    fn from_joints(s1: f64, c1: f64, s2: f64, c2: f64) -> Self {
+    #[inline(always)]
+    fn from_joints(s1: T, c1: T, s2: T, c2: T) -> Self {
         Self {
             s1,
             c1,
@@ -205,9 +303,13 @@ const C6: f64 = 1.0 / 30.0;
 
 /// The short series of [`small_sin_cos`], for |δ| ≤ [`TINY_ANGLE`].
 #[inline(always)]
-fn tiny_sin_cos(d: f64) -> (f64, f64) {
+fn tiny_sin_cos<T: Lane>(d: T) -> (T, T) {
     let d2 = d * d;
-    (d * (1.0 - d2 * S3), 1.0 - d2 * C2 * (1.0 - d2 * C4))
+    let one = T::splat(1.0);
+    (
+        d * (one - d2 * T::splat(S3)),
+        one - d2 * T::splat(C2) * (one - d2 * T::splat(C4)),
+    )
 }
 
 /// sin δ and cos δ for |δ| ≤ [`SMALL_ANGLE`] by their Taylor series (through δ³ and δ⁴ below
@@ -281,11 +383,17 @@ impl TwoLinkArm {
     /// True when `other` has the same parameters bit for bit (then every term of the two
     /// arms is the same arithmetic on the same numbers; `TwoLinkArm::new` is the only way
     /// to build one). Cheaper than `==`, which compares the derived products too.
+    #[inline]
     pub fn same_bits(&self, other: &Self) -> bool {
         let bits = |p: &ArmParams| {
             [p.l1, p.l2, p.lc1, p.lc2, p.m1, p.m2, p.i1, p.i2, p.g].map(f64::to_bits)
         };
-        bits(&self.params) == bits(&other.params)
+        // Or-ed differences: one test, no early exit (the arms are almost always the same).
+        bits(&self.params)
+            .into_iter()
+            .zip(bits(&other.params))
+            .fold(0, |acc, (a, b)| acc | (a ^ b))
+            == 0
     }
 
     /// Inertia matrix M0(q), kg·m².
@@ -295,10 +403,11 @@ impl TwoLinkArm {
 
     /// [`Self::inertia`] from precomputed trigonometry.
     #[inline(always)]
-    pub fn inertia_t(&self, tr: &Trig) -> Mat2 {
+    pub fn inertia_t<T: Lane>(&self, tr: &Trig<T>) -> [[T; 2]; 2] {
         let k = &self.dynamics;
-        let m12 = k.d + k.b * tr.c2;
-        [[k.a + k.two_b * tr.c2, m12], [m12, k.d]]
+        let d = T::splat(k.d);
+        let m12 = d + T::splat(k.b) * tr.c2;
+        [[T::splat(k.a) + T::splat(k.two_b) * tr.c2, m12], [m12, d]]
     }
 
     /// Coriolis and centrifugal torques C0(q, q̇) q̇, N·m.
@@ -308,10 +417,10 @@ impl TwoLinkArm {
 
     /// [`Self::coriolis`] from precomputed trigonometry.
     #[inline(always)]
-    pub fn coriolis_t(&self, tr: &Trig, qd: Vec2) -> Vec2 {
-        let h = self.dynamics.b * tr.s2;
+    pub fn coriolis_t<T: Lane>(&self, tr: &Trig<T>, qd: [T; 2]) -> [T; 2] {
+        let h = T::splat(self.dynamics.b) * tr.s2;
         [
-            -h * (2.0 * qd[0] * qd[1] + qd[1] * qd[1]),
+            -h * (T::splat(2.0) * qd[0] * qd[1] + qd[1] * qd[1]),
             h * qd[0] * qd[0],
         ]
     }
@@ -323,10 +432,10 @@ impl TwoLinkArm {
 
     /// [`Self::gravity`] from precomputed trigonometry.
     #[inline(always)]
-    pub fn gravity_t(&self, tr: &Trig) -> Vec2 {
+    pub fn gravity_t<T: Lane>(&self, tr: &Trig<T>) -> [T; 2] {
         let k = &self.dynamics;
-        let g2 = k.g2 * tr.c12;
-        [k.g1 * tr.c1 + g2, g2]
+        let g2 = T::splat(k.g2) * tr.c12;
+        [T::splat(k.g1) * tr.c1 + g2, g2]
     }
 
     /// Tool-tip position (x, y), m.
@@ -336,9 +445,9 @@ impl TwoLinkArm {
 
     /// [`Self::forward`] from precomputed trigonometry.
     #[inline(always)]
-    pub fn forward_t(&self, tr: &Trig) -> Vec2 {
-        let p = &self.params;
-        [p.l1 * tr.c1 + p.l2 * tr.c12, p.l1 * tr.s1 + p.l2 * tr.s12]
+    pub fn forward_t<T: Lane>(&self, tr: &Trig<T>) -> [T; 2] {
+        let (l1, l2) = (T::splat(self.params.l1), T::splat(self.params.l2));
+        [l1 * tr.c1 + l2 * tr.c12, l1 * tr.s1 + l2 * tr.s12]
     }
 
     /// Jacobian ∂(x, y)/∂q, m/rad.
@@ -348,20 +457,24 @@ impl TwoLinkArm {
 
     /// [`Self::jacobian`] from precomputed trigonometry.
     #[inline(always)]
-    pub fn jacobian_t(&self, tr: &Trig) -> Mat2 {
-        let p = &self.params;
+    pub fn jacobian_t<T: Lane>(&self, tr: &Trig<T>) -> [[T; 2]; 2] {
+        let (l1, l2) = (T::splat(self.params.l1), T::splat(self.params.l2));
         [
             self.jacobian_row_x_t(tr),
-            [p.l1 * tr.c1 + p.l2 * tr.c12, p.l2 * tr.c12],
+            [l1 * tr.c1 + l2 * tr.c12, l2 * tr.c12],
         ]
     }
 
     /// The first row of [`Self::jacobian_t`], ∂x/∂q, m/rad: the one the contact force along x
     /// acts through.
     #[inline(always)]
-    pub fn jacobian_row_x_t(&self, tr: &Trig) -> Vec2 {
+    pub fn jacobian_row_x_t<T: Lane>(&self, tr: &Trig<T>) -> [T; 2] {
         let p = &self.params;
-        [-p.l1 * tr.s1 - p.l2 * tr.s12, -p.l2 * tr.s12]
+        let (minus_l1, minus_l2) = (T::splat(-p.l1), T::splat(-p.l2));
+        [
+            minus_l1 * tr.s1 - T::splat(p.l2) * tr.s12,
+            minus_l2 * tr.s12,
+        ]
     }
 
     /// The velocity product J̇(q, q̇) q̇, m/s² (the part of the tip acceleration not due to q̈).
@@ -371,14 +484,15 @@ impl TwoLinkArm {
 
     /// [`Self::jacobian_dot_qd`] from precomputed trigonometry.
     #[inline(always)]
-    pub fn jacobian_dot_qd_t(&self, tr: &Trig, qd: Vec2) -> Vec2 {
+    pub fn jacobian_dot_qd_t<T: Lane>(&self, tr: &Trig<T>, qd: [T; 2]) -> [T; 2] {
         let p = &self.params;
+        let (minus_l1, l2) = (T::splat(-p.l1), T::splat(p.l2));
         let (s1, c1, s12, c12) = (tr.s1, tr.c1, tr.s12, tr.c12);
         let w1 = qd[0] * qd[0];
         let w12 = (qd[0] + qd[1]) * (qd[0] + qd[1]);
         [
-            -p.l1 * c1 * w1 - p.l2 * c12 * w12,
-            -p.l1 * s1 * w1 - p.l2 * s12 * w12,
+            minus_l1 * c1 * w1 - l2 * c12 * w12,
+            minus_l1 * s1 * w1 - l2 * s12 * w12,
         ]
     }
 
@@ -423,17 +537,30 @@ impl TwoLinkArm {
     /// product of its diagonal (degenerate parameters) or not a number.
     #[inline(always)]
     pub fn forward_dynamics_t(&self, tr: &Trig, qd: Vec2, tau: Vec2) -> Option<Vec2> {
+        let (qdd, regular) = self.forward_dynamics_lanes(tr, qd, tau);
+        regular.then_some(qdd)
+    }
+
+    /// [`Self::forward_dynamics_t`] lane by lane: q̈ and, per lane, whether M0 is regular
+    /// (where it is not, q̈'s lanes are meaningless).
+    #[inline(always)]
+    pub fn forward_dynamics_lanes<T: Lane>(
+        &self,
+        tr: &Trig<T>,
+        qd: [T; 2],
+        tau: [T; 2],
+    ) -> ([T; 2], T::Mask) {
         let c = self.coriolis_t(tr, qd);
         let g = self.gravity_t(tr);
         let [[m11, m12], [_, m22]] = self.inertia_t(tr);
         let det = m11 * m22 - m12 * m12;
         // One comparison, false for a NaN as well.
-        if det > 1e-12 * m11 * m22 {
-            let inv = 1.0 / det;
-            let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
-            Some([(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv])
-        } else {
-            None
-        }
+        let regular = det.gt(T::splat(1e-12) * m11 * m22);
+        let inv = T::splat(1.0) / det;
+        let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
+        (
+            [(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv],
+            regular,
+        )
     }
 }

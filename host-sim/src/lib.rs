@@ -24,6 +24,7 @@ pub mod contact;
 pub mod experiment;
 pub mod f64ref;
 pub mod integrator;
+pub mod lanes;
 pub mod metrics;
 pub mod operator;
 pub mod paper_results;

@@ -9,7 +9,8 @@
 
 use crate::arm::{mul2, ArmParams, Trig, TwoLinkArm, Vec2};
 use crate::contact::{Environment, SteadySchedules, SurfaceSample};
-use crate::servo::{ServoGains, TaskSpaceServo};
+use crate::lanes::{F64x2, F64x4, Lane};
+use crate::servo::{ServoGains, ServoLaw, TaskSpaceServo};
 use serde::{Deserialize, Serialize};
 
 /// Which plant to simulate.
@@ -138,6 +139,11 @@ impl Plant {
     /// Advances each plant of `plants` as [`Plant::advance`] does (plant i from `t[i]` over one
     /// control period `dt` holding `x_d[i]` against `envs[i]`), side by side: the lockstep runs
     /// of the tuner. Each plant's result is bit for bit that of its own `advance`.
+    ///
+    /// When every plant is a two-link arm with the same number of servo sub-steps and the same
+    /// arm parameters (for the plant and its servo's model), the `L` runs are computed in the
+    /// lanes of [`F64x2`] or [`F64x4`] (one packed operation for two runs; `L` = 2 or 4);
+    /// otherwise each plant by its own `advance`.
     pub fn advance_lanes<const L: usize>(
         plants: [&mut Plant; L],
         t: [f64; L],
@@ -145,9 +151,47 @@ impl Plant {
         x_d: [f64; L],
         envs: [&Environment; L],
     ) {
+        if let Some((arm, n)) = Self::side_by_side(&plants) {
+            let plants = plants.map(|p| match p {
+                Self::TwoLink(p) => Some(&mut **p),
+                Self::Ideal(_) => None,
+            });
+            // (`side_by_side` found no ideal plant: every lane is `Some`.)
+            let args = (arm, plants, t, dt, n, x_d, envs);
+            match L {
+                2 => TwoLinkPlant::advance_side_by_side::<F64x2, L>(args),
+                4 => TwoLinkPlant::advance_side_by_side::<F64x4, L>(args),
+                _ => {
+                    let (_, plants, ..) = args;
+                    for (((p, t), x_d), env) in plants.into_iter().zip(t).zip(x_d).zip(envs) {
+                        if let Some(p) = p {
+                            p.advance(t, dt, x_d, env);
+                        }
+                    }
+                }
+            }
+            return;
+        }
         for (((p, t), x_d), env) in plants.into_iter().zip(t).zip(x_d).zip(envs) {
             p.advance(t, dt, x_d, env);
         }
+    }
+
+    /// The arm and the sub-steps per period common to `plants`, when they are all two-link
+    /// plants with the same sub-steps and arm parameters (their own and their servos'
+    /// models), bit for bit; `None` otherwise.
+    fn side_by_side<const L: usize>(plants: &[&mut Plant; L]) -> Option<(TwoLinkArm, usize)> {
+        let mut common = None;
+        for plant in plants {
+            let Self::TwoLink(p) = &**plant else {
+                return None;
+            };
+            let (arm, n) = *common.get_or_insert((p.arm, p.substeps()));
+            if !(p.substeps() == n && p.arm.same_bits(&arm) && p.servo.arm.same_bits(&arm)) {
+                return None;
+            }
+        }
+        common
     }
 
     /// Advances from `t` over one control period `dt` holding the command `x_d`.
@@ -171,6 +215,29 @@ impl TwoLinkPlant {
     /// one step of Kutta's third-order method ([`crate::integrator::kutta3_step`]), whose
     /// first stage shares the servo's trigonometry and kinematics.
     fn advance(&mut self, t: f64, dt: f64, x_d: f64, env: &Environment) {
+        let (x_d, v_d) = self.set_point(dt, x_d);
+        let n = self.substeps();
+        let h = dt / n as f64;
+        // The servo's model is the plant's (exact model knowledge, as `Plant::new` builds
+        // them): then the servo and the integrator's stages read one copy of the arm, and the
+        // compiler shares what the servo and the first stage compute at the same state (the
+        // kinematics and M0, C0 q̇, G0). The same arithmetic either way.
+        if self.servo.arm.same_bits(&self.arm) {
+            self.substeps_f64::<true>(t, h, n, x_d, v_d, env);
+        } else {
+            self.substeps_f64::<false>(t, h, n, x_d, v_d, env);
+        }
+    }
+
+    /// The servo sub-steps per control period.
+    fn substeps(&self) -> usize {
+        self.servo.gains.substeps.max(1)
+    }
+
+    /// The set-point held over the period starting now and its feed-forward velocity, for the
+    /// command `x_d` (the last finite one if it is not finite).
+    #[inline(always)]
+    fn set_point(&mut self, dt: f64, x_d: f64) -> (f64, f64) {
         let x_d = if x_d.is_finite() { x_d } else { self.last_x_d };
         // Feed-forward velocity of the staircase set-point by a backward difference over one
         // control period. No acceleration feed-forward: the second difference of a staircase is
@@ -179,23 +246,13 @@ impl TwoLinkPlant {
         let vmax = self.servo.gains.max_feedforward_speed;
         let v_d = ((x_d - self.last_x_d) / dt).clamp(-vmax, vmax);
         self.last_x_d = x_d;
-        let n = self.servo.gains.substeps.max(1);
-        let h = dt / n as f64;
-        // The servo's model is the plant's (exact model knowledge, as `Plant::new` builds
-        // them): then the servo and the integrator's stages read one copy of the arm, and the
-        // compiler shares what the servo and the first stage compute at the same state (the
-        // kinematics and M0, C0 q̇, G0). The same arithmetic either way.
-        if self.servo.arm.same_bits(&self.arm) {
-            self.substeps::<true>(t, h, n, x_d, v_d, env);
-        } else {
-            self.substeps::<false>(t, h, n, x_d, v_d, env);
-        }
+        (x_d, v_d)
     }
 
     /// The `n` servo sub-steps of length `h` of one control period from `t`; `SAME_ARM` when
     /// the servo's arm model is the plant's, bit for bit.
     #[inline(always)]
-    fn substeps<const SAME_ARM: bool>(
+    fn substeps_f64<const SAME_ARM: bool>(
         &mut self,
         t: f64,
         h: f64,
@@ -206,13 +263,260 @@ impl TwoLinkPlant {
     ) {
         let arm = &self.arm;
         let servo_arm = if SAME_ARM { arm } else { &self.servo.arm };
-        let servo = &self.servo;
+        let end = kutta_substeps(
+            Period {
+                arm,
+                servo_arm,
+                law: self.servo.law(),
+                contact: Contact::new(env, t, h, n),
+                t,
+                h,
+                n,
+                x_d,
+                v_d,
+            },
+            self.state,
+            self.trig,
+        );
+        self.state = end.state;
+        self.trig = end.trig;
+        self.tau = end.tau;
+        self.torque_saturated = end.saturated;
+    }
+
+    /// [`Self::advance`] of the `L` plants of `plants` side by side: the same arithmetic with
+    /// each value holding the `L` runs' (`T`, of `L` lanes). The plants have the same number
+    /// of sub-steps `n`, and their arms and their servos' arms the same parameters, bit for
+    /// bit (so that the shared-arm path of `advance` is the one every lane takes).
+    #[inline(always)]
+    fn advance_side_by_side<T: Lane, const L: usize>(args: SideBySide<'_, '_, L>) {
+        let (arm, plants, t, dt, n, x_d, envs) = args;
+        let mut plants = plants;
+        let mut x_d = x_d.into_iter();
+        let set_points = plants.each_mut().map(|p| {
+            let x_d = x_d.next().unwrap_or(f64::NAN);
+            p.as_mut().map_or((x_d, 0.0), |p| p.set_point(dt, x_d))
+        });
+        let h = dt / n as f64;
+        let mut t_lanes = t.into_iter();
+        let contact = envs.map(|env| Contact::new(env, t_lanes.next().unwrap_or(f64::NAN), h, n));
+        let lanes = |f: fn(&TwoLinkPlant) -> f64| {
+            T::gather(|i| {
+                plants
+                    .get(i)
+                    .and_then(Option::as_ref)
+                    .map_or(f64::NAN, |p| f(p))
+            })
+        };
+        let of = |v: [f64; L]| T::gather(|i| v.get(i).copied().unwrap_or(f64::NAN));
+        let state = [
+            lanes(|p| p.state[0]),
+            lanes(|p| p.state[1]),
+            lanes(|p| p.state[2]),
+            lanes(|p| p.state[3]),
+        ];
+        let trig = Trig {
+            s1: lanes(|p| p.trig.s1),
+            s2: lanes(|p| p.trig.s2),
+            c1: lanes(|p| p.trig.c1),
+            c2: lanes(|p| p.trig.c2),
+            s12: lanes(|p| p.trig.s12),
+            c12: lanes(|p| p.trig.c12),
+        };
+        let laws = plants.each_ref().map(|p| {
+            p.as_ref()
+                .map_or(ServoLaw::splat(f64::NAN), |p| p.servo.law())
+        });
+        let contact = Lanes(contact);
+        let end = kutta_substeps(
+            Period {
+                arm: &arm,
+                servo_arm: &arm,
+                law: ServoLaw::lanes(&laws),
+                contact,
+                t: of(t),
+                h,
+                n,
+                x_d: of(set_points.map(|sp| sp.0)),
+                v_d: of(set_points.map(|sp| sp.1)),
+            },
+            state,
+            trig,
+        );
+        for (i, p) in plants.iter_mut().enumerate() {
+            if let Some(p) = p {
+                p.state = end.state.map(|v| v.lane(i));
+                p.trig = end.trig.lane(i);
+                p.tau = end.tau.map(|v| v.lane(i));
+                p.torque_saturated = T::mask_lane(end.saturated, i);
+            }
+        }
+    }
+}
+
+/// The arguments of [`TwoLinkPlant::advance_side_by_side`]: the common arm, the plants, their
+/// start times, the period, the sub-steps per period, the commands and the environments.
+type SideBySide<'p, 'e, const L: usize> = (
+    TwoLinkArm,
+    [Option<&'p mut TwoLinkPlant>; L],
+    [f64; L],
+    f64,
+    usize,
+    [f64; L],
+    [&'e Environment; L],
+);
+
+/// What one control period of the sub-steps depends on, in [`Lane`] numbers `T` (one run on
+/// `f64`, several side by side on [`F64x2`] or [`F64x4`]).
+struct Period<'a, T: Lane, C> {
+    /// The plant's arm.
+    arm: &'a TwoLinkArm,
+    /// The servo's model of it.
+    servo_arm: &'a TwoLinkArm,
+    /// The servo's law.
+    law: ServoLaw<T>,
+    /// The contact of each lane.
+    contact: C,
+    /// Start of the period, s.
+    t: T,
+    /// Sub-step, s.
+    h: f64,
+    /// Sub-steps per period.
+    n: usize,
+    /// The set-point held over the period, m.
+    x_d: T,
+    /// Its feed-forward velocity, m/s.
+    v_d: T,
+}
+
+/// Where one control period leaves the plant, in [`Lane`] numbers.
+struct PeriodEnd<T: Lane> {
+    state: [T; 4],
+    trig: Trig<T>,
+    tau: [T; 2],
+    saturated: T::Mask,
+}
+
+/// The sub-steps of one control period from `state` (whose trigonometry is `trig`).
+#[inline(always)]
+fn kutta_substeps<T: Lane, C: Contacts<T>>(
+    period: Period<'_, T, C>,
+    state: [T; 4],
+    trig: Trig<T>,
+) -> PeriodEnd<T> {
+    let Period {
+        arm,
+        servo_arm,
+        law,
+        contact,
+        t,
+        h,
+        n,
+        x_d,
+        v_d,
+    } = period;
+    let mut stages = Stages {
+        arm,
+        contact,
+        tau: [T::splat(0.0); 2],
+    };
+    let (mut state, mut trig) = (state, trig);
+    let mut saturated = T::mask(false);
+    let (half_h, sixth_h) = (0.5 * h, h / 6.0);
+    let (half_h, sixth_h, h, two, four) = (
+        T::splat(half_h),
+        T::splat(sixth_h),
+        T::splat(h),
+        T::splat(2.0),
+        T::splat(4.0),
+    );
+    // Stage times accumulate, so that a sub-step's last stage time is the next one's first
+    // and the surface is evaluated once for both.
+    let mut ts = t;
+    for i in 0..n {
+        let base = trig;
+        let [q1, q2, w1, w2] = state;
+        let q0 = [q1, q2];
+        let (tau, clipped) = law.torque(servo_arm, &base, [w1, w2], x_d, v_d, T::splat(0.0));
+        saturated = T::or(saturated, clipped);
+        stages.tau = tau;
+        // Kutta's third-order step ([`crate::integrator::kutta3_step`]) written out per
+        // coordinate, the same operations in the same order (bit for bit the generic
+        // step's result): k = (q̇, q̈) at each stage, y2 = y + h/2 k1,
+        // y3 = y + h (2 k2 − k1), y + h/6 ((k1 + 4 k2) + k3). The joint-rate half of each
+        // slope is the stage state's own rates; k1 + 4 k2 is formed as soon as k2 is known,
+        // so that k1 and k2 need not stay live through the third stage.
+        let a1 = stages.accel(ts, [w1, w2], &base);
+        let y2 = [
+            q1 + half_h * w1,
+            q2 + half_h * w2,
+            w1 + half_h * a1[0],
+            w2 + half_h * a1[1],
+        ];
+        let t2 = base.near(q0, [y2[0], y2[1]]);
+        let a2 = stages.accel(ts + half_h, [y2[2], y2[3]], &t2);
+        let k14 = [
+            w1 + four * y2[2],
+            w2 + four * y2[3],
+            a1[0] + four * a2[0],
+            a1[1] + four * a2[1],
+        ];
+        let y3 = [
+            q1 + h * (two * y2[2] - w1),
+            q2 + h * (two * y2[3] - w2),
+            w1 + h * (two * a2[0] - a1[0]),
+            w2 + h * (two * a2[1] - a1[1]),
+        ];
+        let t3 = base.near(q0, [y3[0], y3[1]]);
+        let a3 = stages.accel(ts + h, [y3[2], y3[3]], &t3);
+        state = [
+            q1 + sixth_h * (k14[0] + y3[2]),
+            q2 + sixth_h * (k14[1] + y3[3]),
+            w1 + sixth_h * (k14[2] + a3[0]),
+            w2 + sixth_h * (k14[3] + a3[1]),
+        ];
+        // The next sub-step's trigonometry: rotated from this one's (the joints moved by
+        // h·q̇ ≈ 1e-4 rad), except at the period's end, where `sincos` resets any drift.
+        let q = [state[0], state[1]];
+        trig = if i + 1 < n {
+            base.near(q0, q)
+        } else {
+            Trig::exact(q)
+        };
+        ts = ts + h;
+    }
+    PeriodEnd {
+        state,
+        trig,
+        tau: stages.tau,
+        saturated,
+    }
+}
+
+/// The contact force on the tip of one run during one control period: its environment and
+/// the surface samples of the period's stage times.
+struct Contact<'a> {
+    env: &'a Environment,
+    /// The environment's schedules over the control period (they step a few times per run).
+    steady: SteadySchedules,
+    /// The surface sample of the whole period when it does not change over it (a plane
+    /// without contact damping and no step of the schedules inside the period).
+    fixed: Option<SurfaceSample>,
+    /// The contact has damping (then the force depends on the tip's velocity).
+    damped: bool,
+    /// The surface at the last stage time.
+    surface: SurfaceSample,
+}
+
+impl<'a> Contact<'a> {
+    /// The contact of the period of `n` sub-steps of length `h` from `t`.
+    #[inline(always)]
+    fn new(env: &'a Environment, t: f64, h: f64, n: usize) -> Self {
         let steady = env.steady_from(t);
         // The last stage time of the period, accumulated as the loop does; the stage times
         // lie in [t, last] (h > 0), so one test here covers all of them.
         let last = (0..n).fold(t, |ts, _| ts + h);
-        let mut stages = Stages {
-            arm,
+        Self {
             env,
             steady,
             fixed: steady.fixed.filter(|_| h > 0.0 && last < steady.until),
@@ -224,103 +528,13 @@ impl TwoLinkPlant {
                 k_e: f64::NAN,
                 x_e_rate: f64::NAN,
             },
-            tau: [0.0; 2],
-        };
-        let (mut state, mut trig) = (self.state, self.trig);
-        let mut saturated = false;
-        let (half_h, sixth_h) = (0.5 * h, h / 6.0);
-        // Stage times accumulate, so that a sub-step's last stage time is the next one's first
-        // and the surface is evaluated once for both.
-        let mut ts = t;
-        for i in 0..n {
-            let base = trig;
-            let [q1, q2, w1, w2] = state;
-            let q0 = [q1, q2];
-            let (tau, clipped) = servo.torque_with(servo_arm, &base, [w1, w2], x_d, v_d, 0.0);
-            saturated |= clipped;
-            stages.tau = tau;
-            // Kutta's third-order step ([`crate::integrator::kutta3_step`]) written out per
-            // coordinate, the same operations in the same order (bit for bit the generic
-            // step's result): k = (q̇, q̈) at each stage, y2 = y + h/2 k1,
-            // y3 = y + h (2 k2 − k1), y + h/6 ((k1 + 4 k2) + k3). The joint-rate half of each
-            // slope is the stage state's own rates; k1 + 4 k2 is formed as soon as k2 is known,
-            // so that k1 and k2 need not stay live through the third stage.
-            let a1 = stages.accel(ts, [w1, w2], &base);
-            let y2 = [
-                q1 + half_h * w1,
-                q2 + half_h * w2,
-                w1 + half_h * a1[0],
-                w2 + half_h * a1[1],
-            ];
-            let t2 = base.near(q0, [y2[0], y2[1]]);
-            let a2 = stages.accel(ts + half_h, [y2[2], y2[3]], &t2);
-            let k14 = [
-                w1 + 4.0 * y2[2],
-                w2 + 4.0 * y2[3],
-                a1[0] + 4.0 * a2[0],
-                a1[1] + 4.0 * a2[1],
-            ];
-            let y3 = [
-                q1 + h * (2.0 * y2[2] - w1),
-                q2 + h * (2.0 * y2[3] - w2),
-                w1 + h * (2.0 * a2[0] - a1[0]),
-                w2 + h * (2.0 * a2[1] - a1[1]),
-            ];
-            let t3 = base.near(q0, [y3[0], y3[1]]);
-            let a3 = stages.accel(ts + h, [y3[2], y3[3]], &t3);
-            state = [
-                q1 + sixth_h * (k14[0] + y3[2]),
-                q2 + sixth_h * (k14[1] + y3[3]),
-                w1 + sixth_h * (k14[2] + a3[0]),
-                w2 + sixth_h * (k14[3] + a3[1]),
-            ];
-            // The next sub-step's trigonometry: rotated from this one's (the joints moved by
-            // h·q̇ ≈ 1e-4 rad), except at the period's end, where `sincos` resets any drift.
-            let q = [state[0], state[1]];
-            trig = if i + 1 < n {
-                base.near(q0, q)
-            } else {
-                Trig::new(q)
-            };
-            ts += h;
         }
-        self.state = state;
-        self.trig = trig;
-        self.tau = stages.tau;
-        self.torque_saturated = saturated;
     }
-}
 
-/// The right-hand side of the arm's equations of motion during one control period.
-struct Stages<'a> {
-    arm: &'a TwoLinkArm,
-    env: &'a Environment,
-    /// The environment's schedules over the control period (they step a few times per run).
-    steady: SteadySchedules,
-    /// The surface sample of the whole period when it does not change over it (a plane
-    /// without contact damping and no step of the schedules inside the period).
-    fixed: Option<SurfaceSample>,
-    /// The contact has damping (then the force depends on the tip's velocity).
-    damped: bool,
-    /// The surface at the last stage time.
-    surface: SurfaceSample,
-    /// The torque held over the current sub-step, N·m.
-    tau: Vec2,
-}
-
-impl Stages<'_> {
-    /// The joint accelerations q̈ at stage time `tt` for the joint rates `qd` and the
-    /// trigonometry `tr` of the stage's joint angles, under the held torque and the tip's
-    /// contact force (the joint-rate half of the state derivative is `qd` itself).
-    ///
-    /// The contact force acts along x only, so its joint torque Jᵀ [−f_e, 0] needs J's first
-    /// row alone: −f_e ∂x/∂q. (The full product adds ∂y/∂q · 0, which changes nothing but the
-    /// sign of a zero: bit for bit the same accelerations.)
+    /// The force f_e at stage time `tt` on the tip at `x` moving at `xd` (read only when the
+    /// contact is damped).
     #[inline(always)]
-    fn accel(&mut self, tt: f64, qd: Vec2, tr: &Trig) -> Vec2 {
-        let arm = self.arm;
-        let x = arm.forward_t(tr)[0];
-        let dx_dq = arm.jacobian_row_x_t(tr);
+    fn force(&mut self, tt: f64, x: f64, xd: f64) -> f64 {
         let surface = match self.fixed {
             Some(ref fixed) => fixed,
             _ => {
@@ -330,16 +544,93 @@ impl Stages<'_> {
                 &self.surface
             }
         };
+        self.env.force_at(surface, x, xd)
+    }
+}
+
+/// The contact forces of the lanes of `T`.
+trait Contacts<T: Lane> {
+    /// True when some lane's contact is damped (the tip velocity is needed).
+    fn damped(&self) -> bool;
+
+    /// The forces f_e at stage times `tt` on the tips at `x` moving at `xd`.
+    fn force(&mut self, tt: T, x: T, xd: T) -> T;
+}
+
+impl Contacts<f64> for Contact<'_> {
+    #[inline(always)]
+    fn damped(&self) -> bool {
+        self.damped
+    }
+
+    #[inline(always)]
+    fn force(&mut self, tt: f64, x: f64, xd: f64) -> f64 {
+        Contact::force(self, tt, x, xd)
+    }
+}
+
+/// The contacts of the lanes of a multi-lane [`Lane`] type, lane i's the i-th.
+struct Lanes<'a, const L: usize>([Contact<'a>; L]);
+
+/// Lane by lane: each run's surface and force law are its own.
+impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, L> {
+    #[inline(always)]
+    fn damped(&self) -> bool {
+        self.0.iter().any(|c| c.damped)
+    }
+
+    #[inline(always)]
+    fn force(&mut self, tt: T, x: T, xd: T) -> T {
+        let mut f = x;
+        for (i, c) in self.0.iter_mut().enumerate() {
+            f.set_lane(i, c.force(tt.lane(i), x.lane(i), xd.lane(i)));
+        }
+        f
+    }
+}
+
+/// The right-hand side of the arm's equations of motion during one control period.
+struct Stages<'a, T, C> {
+    arm: &'a TwoLinkArm,
+    /// The contact (of each lane).
+    contact: C,
+    /// The torque held over the current sub-step, N·m.
+    tau: [T; 2],
+}
+
+impl<T: Lane, C: Contacts<T>> Stages<'_, T, C> {
+    /// The joint accelerations q̈ at stage time `tt` for the joint rates `qd` and the
+    /// trigonometry `tr` of the stage's joint angles, under the held torque and the tip's
+    /// contact force (the joint-rate half of the state derivative is `qd` itself); NaN where
+    /// the inertia matrix is singular.
+    ///
+    /// The contact force acts along x only, so its joint torque Jᵀ [−f_e, 0] needs J's first
+    /// row alone: −f_e ∂x/∂q. (The full product adds ∂y/∂q · 0, which changes nothing but the
+    /// sign of a zero: bit for bit the same accelerations.)
+    #[inline(always)]
+    fn accel(&mut self, tt: T, qd: [T; 2], tr: &Trig<T>) -> [T; 2] {
+        let arm = self.arm;
+        let x = arm.forward_t(tr)[0];
+        let dx_dq = arm.jacobian_row_x_t(tr);
         // The contact's damping is the only use of the tip velocity.
-        let fe = if !self.damped {
-            self.env.force_at(surface, x, 0.0)
+        let xd = if self.contact.damped() {
+            dx_dq[0] * qd[0] + dx_dq[1] * qd[1]
         } else {
-            self.env
-                .force_at(surface, x, dx_dq[0] * qd[0] + dx_dq[1] * qd[1])
+            T::splat(0.0)
         };
+        let fe = self.contact.force(tt, x, xd);
         let tau = self.tau;
-        arm.forward_dynamics_t(tr, qd, [tau[0] + dx_dq[0] * -fe, tau[1] + dx_dq[1] * -fe])
-            .unwrap_or([f64::NAN, f64::NAN])
+        let (qdd, regular) =
+            arm.forward_dynamics_lanes(tr, qd, [tau[0] + dx_dq[0] * -fe, tau[1] + dx_dq[1] * -fe]);
+        if T::all(regular) {
+            qdd
+        } else {
+            let nan = T::splat(f64::NAN);
+            [
+                T::select(regular, qdd[0], nan),
+                T::select(regular, qdd[1], nan),
+            ]
+        }
     }
 }
 
@@ -351,7 +642,7 @@ mod tests {
 
     #[test]
     fn the_shared_arm_path_is_the_general_one_bit_for_bit() {
-        // `advance` takes `substeps::<true>` when the servo's arm is the plant's; the general
+        // `advance` takes `substeps_f64::<true>` when the servo's arm is the plant's; the general
         // path reads the servo's own copy. Both must compute the same numbers.
         let env = Scenario::load("stiffness-step").unwrap().environment;
         let Plant::TwoLink(mut shared) =
@@ -367,8 +658,8 @@ mod tests {
             let t = 3.8 + f64::from(k) * dt;
             // Into the surface at 0.3 m and out again: contact and free motion.
             let x_d = 0.302 + 0.004 * (20.0 * t).sin();
-            shared.substeps::<true>(t, h, n as usize, x_d, 0.0, &env);
-            general.substeps::<false>(t, h, n as usize, x_d, 0.0, &env);
+            shared.substeps_f64::<true>(t, h, n as usize, x_d, 0.0, &env);
+            general.substeps_f64::<false>(t, h, n as usize, x_d, 0.0, &env);
             assert_eq!(
                 shared.state.map(f64::to_bits),
                 general.state.map(f64::to_bits)

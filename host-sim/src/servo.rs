@@ -12,8 +12,12 @@
 //! disturbance that the stiffness K_p·Λ (Λ the task-space inertia, about 1–2 kg here) resists;
 //! with ω_n = 800 rad/s that is ≈ 6·10⁵–1.3·10⁶ N/m against k_e = 5000 N/m, a tracking error
 //! below 1 % of the penetration that the outer force loop removes.
+//!
+//! The law itself ([`ServoLaw`]) is generic over [`Lane`]: one servo on `f64`, or the servos of
+//! several runs side by side on [`crate::lanes::F64x2`].
 
-use crate::arm::{mul2, solve2, Trig, TwoLinkArm, Vec2};
+use crate::arm::{mul2, solve2_lanes, Trig, TwoLinkArm, Vec2};
+use crate::lanes::Lane;
 
 /// Gains and limits of the task-space computed-torque loop.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -90,20 +94,97 @@ impl TaskSpaceServo {
         v_d: f64,
         a_d: f64,
     ) -> (Vec2, bool) {
-        let kp = self.gains.omega_n * self.gains.omega_n;
-        let kd = 2.0 * self.gains.zeta * self.gains.omega_n;
+        self.law().torque(arm, tr, qd, x_d, v_d, a_d)
+    }
+
+    /// The gains and limits of the law as it evaluates them.
+    #[inline(always)]
+    pub fn law(&self) -> ServoLaw<f64> {
+        ServoLaw {
+            kp: self.gains.omega_n * self.gains.omega_n,
+            kd: 2.0 * self.gains.zeta * self.gains.omega_n,
+            y_hold: self.y_hold,
+            torque_limit: self.gains.torque_limit,
+        }
+    }
+}
+
+/// The computed-torque law with its gains in [`Lane`] numbers (from [`TaskSpaceServo::law`],
+/// or [`ServoLaw::lanes`] for several servos side by side).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ServoLaw<T> {
+    /// Stiffness K_p = ω_n², 1/s².
+    pub kp: T,
+    /// Damping K_d = 2 ζ ω_n, 1/s.
+    pub kd: T,
+    /// The line y = y_0 held, m.
+    pub y_hold: T,
+    /// Joint torque limits, N·m.
+    pub torque_limit: [T; 2],
+}
+
+impl ServoLaw<f64> {
+    /// `v` in every gain and limit.
+    pub const fn splat(v: f64) -> Self {
+        Self {
+            kp: v,
+            kd: v,
+            y_hold: v,
+            torque_limit: [v, v],
+        }
+    }
+}
+
+impl<T: Lane> ServoLaw<T> {
+    /// The laws `laws` side by side, lane i holding law i's (NaN in lanes beyond them).
+    #[inline(always)]
+    pub fn lanes(laws: &[ServoLaw<f64>]) -> Self {
+        let lane = |i: usize| laws.get(i).copied().unwrap_or(ServoLaw::splat(f64::NAN));
+        Self {
+            kp: T::gather(|i| lane(i).kp),
+            kd: T::gather(|i| lane(i).kd),
+            y_hold: T::gather(|i| lane(i).y_hold),
+            torque_limit: [
+                T::gather(|i| lane(i).torque_limit[0]),
+                T::gather(|i| lane(i).torque_limit[1]),
+            ],
+        }
+    }
+
+    /// [`TaskSpaceServo::torque_with`] lane by lane: the torques and, per lane, whether a
+    /// torque limit clipped the command.
+    #[inline(always)]
+    pub fn torque(
+        &self,
+        arm: &TwoLinkArm,
+        tr: &Trig<T>,
+        qd: [T; 2],
+        x_d: T,
+        v_d: T,
+        a_d: T,
+    ) -> ([T; 2], T::Mask) {
+        let (kp, kd) = (self.kp, self.kd);
         let tr = *tr;
         let p = arm.forward_t(&tr);
         let j = arm.jacobian_t(&tr);
         let pd = mul2(&j, qd);
         let a = [
             a_d + kd * (v_d - pd[0]) + kp * (x_d - p[0]),
-            kd * (0.0 - pd[1]) + kp * (self.y_hold - p[1]),
+            kd * (T::splat(0.0) - pd[1]) + kp * (self.y_hold - p[1]),
         ];
         let jdqd = arm.jacobian_dot_qd_t(&tr, qd);
         // Away from the singularities (the workspace keeps q2 within 100°–125°) J is invertible;
         // at a singularity the loop falls back to gravity compensation only.
-        let qdd = solve2(&j, [a[0] - jdqd[0], a[1] - jdqd[1]]).unwrap_or([0.0, 0.0]);
+        let (qdd, solvable) = solve2_lanes(&j, [a[0] - jdqd[0], a[1] - jdqd[1]]);
+        let qdd = if T::all(solvable) {
+            qdd
+        } else {
+            let zero = T::splat(0.0);
+            [
+                T::select(solvable, qdd[0], zero),
+                T::select(solvable, qdd[1], zero),
+            ]
+        };
         let mq = mul2(&arm.inertia_t(&tr), qdd);
         let c = arm.coriolis_t(&tr, qd);
         let g = arm.gravity_t(&tr);
@@ -112,15 +193,20 @@ impl TaskSpaceServo {
         // direction in joint space: clipping one joint would trade x tracking for y drift.
         // max(1, |τ1|/lim1, |τ2|/lim2) by comparisons: a NaN ratio loses each of them, as it
         // would in `f64::max`.
-        let [lim1, lim2] = self.gains.torque_limit;
+        let [lim1, lim2] = self.torque_limit;
+        let one = T::splat(1.0);
         let (r1, r2) = (tau[0].abs() / lim1, tau[1].abs() / lim2);
-        let ratio = if r1 > 1.0 { r1 } else { 1.0 };
-        let ratio = if r2 > ratio { r2 } else { ratio };
-        let clipped = ratio > 1.0;
-        let tau = if clipped {
-            [tau[0] / ratio, tau[1] / ratio]
-        } else {
+        let ratio = T::select(r1.gt(one), r1, one);
+        let ratio = T::select(r2.gt(ratio), r2, ratio);
+        let clipped = ratio.gt(one);
+        // Where no lane is clipped, no division.
+        let tau = if !T::any(clipped) {
             tau
+        } else {
+            [
+                T::select(clipped, tau[0] / ratio, tau[0]),
+                T::select(clipped, tau[1] / ratio, tau[1]),
+            ]
         };
         (tau, clipped)
     }

@@ -1,0 +1,271 @@
+//! `Plant::advance_lanes` against `Plant::advance`: plants stepped side by side must end every
+//! control period exactly where each one's own `advance` leaves it, bit for bit, whatever
+//! their scenarios, stiffnesses, commands and gains, and whichever branches their lanes take
+//! (the rotated trigonometry's three cases, fixed and sampled surfaces, contact damping,
+//! torque saturation, singular matrices, NaN states and commands), and when the lanes cannot
+//! be computed together (different sub-steps or arms, an ideal plant).
+
+#![allow(clippy::unwrap_used, clippy::expect_used, clippy::indexing_slicing)] // a failing test is meant to panic
+
+use foaic_sim::arm::{ArmParams, TwoLinkArm, SMALL_ANGLE};
+use foaic_sim::contact::Environment;
+use foaic_sim::plant::{Plant, PlantKind};
+use foaic_sim::scenario::Scenario;
+use foaic_sim::servo::ServoGains;
+
+/// One run of a lane: its plant, environment, start time and command.
+struct Case {
+    plant: Plant,
+    env: Environment,
+    t0: f64,
+    x_d: fn(usize, f64) -> f64,
+}
+
+fn env(name: &str) -> Environment {
+    Scenario::load(name).unwrap().environment
+}
+
+fn plant(gains: ServoGains) -> Plant {
+    Plant::new(PlantKind::TwoLink, 0.299, gains).unwrap()
+}
+
+fn case(name: &str, t0: f64, x_d: fn(usize, f64) -> f64) -> Case {
+    Case {
+        plant: plant(ServoGains::default()),
+        env: env(name),
+        t0,
+        x_d,
+    }
+}
+
+/// Into the surface at 0.3 m and out again: contact and free motion.
+fn press(_k: usize, t: f64) -> f64 {
+    0.302 + 0.004 * (20.0 * t).sin()
+}
+
+/// Steps of 5 cm every 10 ms: torque saturation and fast joints.
+fn jumps(k: usize, _t: f64) -> f64 {
+    if (k / 50).is_multiple_of(2) {
+        0.29
+    } else {
+        0.34
+    }
+}
+
+/// [`press`] with a NaN command every 97 periods.
+fn press_nan(k: usize, t: f64) -> f64 {
+    if k % 97 == 5 {
+        f64::NAN
+    } else {
+        press(k, t)
+    }
+}
+
+/// Steps of 20 cm every 10 periods (for the long periods of [`big_increments`]).
+fn far_jumps(k: usize, _t: f64) -> f64 {
+    if (k / 10).is_multiple_of(2) {
+        0.25
+    } else {
+        0.45
+    }
+}
+
+fn bits(v: &[f64]) -> Vec<u64> {
+    v.iter().map(|x| x.to_bits()).collect()
+}
+
+/// Everything a plant holds or shows, exactly (`Debug` prints every field, private ones
+/// included, with round-trip digits; the bits catch what it does not, a NaN's sign).
+fn snapshot(p: &Plant) -> (String, Vec<u64>) {
+    let mut v = vec![p.x(), p.x_rate(), p.y()];
+    v.extend(p.torques());
+    if let Plant::TwoLink(p) = p {
+        v.extend(p.state);
+        v.push(f64::from(u8::from(p.torque_saturated)));
+    }
+    (format!("{p:?}"), bits(&v))
+}
+
+/// Steps `cases` side by side and each alone over `periods` periods of `dt`, comparing after
+/// every period; returns the largest joint rate seen (rad/s), for the callers' coverage checks.
+fn check<const L: usize>(cases: [Case; L], dt: f64, periods: usize) -> f64 {
+    let mut lanes: Vec<Plant> = cases.iter().map(|c| c.plant.clone()).collect();
+    let mut alone: Vec<Plant> = cases.iter().map(|c| c.plant.clone()).collect();
+    let mut ts: [f64; L] = std::array::from_fn(|i| cases[i].t0);
+    let mut fastest: f64 = 0.0;
+    for k in 0..periods {
+        let x_d: [f64; L] = std::array::from_fn(|i| (cases[i].x_d)(k, ts[i]));
+        let envs: [&Environment; L] = std::array::from_fn(|i| &cases[i].env);
+        {
+            let mut it = lanes.iter_mut();
+            let plants: [&mut Plant; L] = std::array::from_fn(|_| it.next().unwrap());
+            Plant::advance_lanes(plants, ts, dt, x_d, envs);
+        }
+        for i in 0..L {
+            alone[i].advance(ts[i], dt, x_d[i], envs[i]);
+            assert_eq!(
+                snapshot(&lanes[i]),
+                snapshot(&alone[i]),
+                "lane {i} after period {k} (t = {})",
+                ts[i]
+            );
+            if let Plant::TwoLink(p) = &alone[i] {
+                fastest = fastest.max(p.state[2].abs()).max(p.state[3].abs());
+            }
+            ts[i] += dt;
+        }
+    }
+    fastest
+}
+
+const DT: f64 = 2e-4;
+
+#[test]
+fn plane_and_damped_sine_side_by_side() {
+    let mut damped = case("sine-constant", 1.0, press);
+    damped.env.damping = 50.0;
+    check([case("plane-constant", 0.0, press), damped], DT, 5000);
+}
+
+#[test]
+fn incline_and_complex_surfaces_with_nan_commands() {
+    check(
+        [
+            case("incline-constant", 0.0, jumps),
+            case("complex-variable", 0.3, press_nan),
+        ],
+        DT,
+        5000,
+    );
+}
+
+#[test]
+fn four_lanes_across_steps_of_stiffness_and_position_with_saturation() {
+    // From 3.99 s and 1.99 s: periods whose stage times straddle the schedules' steps at 4 s
+    // and 2 s (the fixed surface sample of a plane then gives way to sampling).
+    let mut weak = case("plane-constant", 0.5, jumps);
+    weak.plant = plant(ServoGains {
+        torque_limit: [30.0, 60.0],
+        omega_n: 1500.0,
+        zeta: 0.8,
+        ..ServoGains::default()
+    });
+    check(
+        [
+            case("stiffness-step", 3.99, press),
+            case("position-step", 3.99, jumps),
+            case("fault-contact-loss", 1.99, press),
+            weak,
+        ],
+        DT,
+        4000,
+    );
+}
+
+#[test]
+fn one_lane_is_the_scalar_plant() {
+    check([case("fault-stiffness-jump", 1.9, press)], DT, 2000);
+}
+
+#[test]
+fn big_increments_take_the_other_branches_of_the_rotated_trigonometry() {
+    // Periods of 20 ms (5 ms sub-steps) under a slow servo: joint increments per stage from
+    // below 1e-4 rad to beyond `SMALL_ANGLE`, in one lane while the other stays slow.
+    let slow = ServoGains {
+        omega_n: 40.0,
+        torque_limit: [1e5, 1e5],
+        max_feedforward_speed: 50.0,
+        ..ServoGains::default()
+    };
+    let fast = Case {
+        plant: plant(slow),
+        env: env("plane-constant"),
+        t0: 0.0,
+        x_d: far_jumps,
+    };
+    let still = Case {
+        plant: plant(slow),
+        env: env("plane-constant"),
+        t0: 0.0,
+        x_d: |_, _| 0.299,
+    };
+    let dt = 2e-2;
+    let h = dt / 4.0;
+    let fastest = check([fast, still], dt, 400);
+    // The fast lane's increments h·q̇ went past SMALL_ANGLE (sincos) and so through the range
+    // of the long series.
+    assert!(fastest * h > SMALL_ANGLE, "fastest joint {fastest} rad/s");
+}
+
+#[test]
+fn singular_and_nan_lanes_next_to_regular_ones() {
+    // A NaN joint rate: that lane's trigonometry, Jacobian and inertia are NaN (the servo's
+    // solve and the forward dynamics fail there only), the other lane runs on.
+    let mut nan = case("plane-constant", 0.0, press);
+    if let Plant::TwoLink(p) = &mut nan.plant {
+        p.state[3] = f64::NAN;
+    }
+    check([case("sine-variable", 0.0, press), nan], DT, 2000);
+
+    // Link 2 of zero length: the Jacobian is singular everywhere (the servo falls back to
+    // gravity compensation); no mass on link 2: the inertia matrix is singular (q̈ is NaN).
+    for params in [
+        ArmParams {
+            l2: 0.0,
+            ..ArmParams::lewis()
+        },
+        ArmParams {
+            m2: 0.0,
+            ..ArmParams::lewis()
+        },
+    ] {
+        let degenerate = |name: &str| {
+            let mut c = case(name, 0.0, press);
+            if let Plant::TwoLink(p) = &mut c.plant {
+                p.arm = TwoLinkArm::new(params);
+                p.servo.arm = p.arm;
+            }
+            c
+        };
+        check(
+            [degenerate("plane-constant"), degenerate("stiffness-step")],
+            DT,
+            500,
+        );
+    }
+}
+
+#[test]
+fn lanes_that_cannot_go_together_fall_back_to_their_own_advance() {
+    let eight = Case {
+        plant: plant(ServoGains {
+            substeps: 8,
+            ..ServoGains::default()
+        }),
+        ..case("plane-constant", 0.0, press)
+    };
+    check([case("plane-constant", 0.0, press), eight], DT, 1000);
+
+    let ideal = Case {
+        plant: Plant::new(PlantKind::Ideal, 0.299, ServoGains::default()).unwrap(),
+        ..case("plane-constant", 0.0, press)
+    };
+    check([ideal, case("sine-constant", 0.0, press_nan)], DT, 1000);
+
+    // A different arm, and a servo whose model is not the plant's.
+    let mut other_arm = case("plane-constant", 0.0, press);
+    let mut other_model = case("plane-constant", 0.0, press);
+    let heavier = TwoLinkArm::new(ArmParams {
+        m2: 1.5,
+        ..ArmParams::lewis()
+    });
+    if let Plant::TwoLink(p) = &mut other_arm.plant {
+        p.arm = heavier;
+        p.servo.arm = heavier;
+    }
+    if let Plant::TwoLink(p) = &mut other_model.plant {
+        p.servo.arm = heavier;
+    }
+    check([case("plane-constant", 0.0, press), other_arm], DT, 1000);
+    check([other_model, case("plane-constant", 0.0, press)], DT, 1000);
+}
