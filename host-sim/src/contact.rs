@@ -5,6 +5,7 @@
 //! pushes, never pulls); f_e = 0 otherwise. Positive f_e presses the tool: the force on the arm
 //! is −f_e along x.
 
+use crate::lanes::Lane;
 use crate::surface::{Schedule, SurfaceShape};
 
 /// A contact surface with its schedules.
@@ -123,6 +124,17 @@ impl Environment {
             0.0
         }
     }
+}
+
+/// [`Environment::force_at`] of contacts without damping, lane by lane: the surfaces at
+/// `x_e` (m) of stiffness `k_e` (N/m) against tools at `x` (m); the same operations, so the
+/// same bits in each lane.
+#[inline(always)]
+pub fn spring_force<T: Lane>(x_e: T, k_e: T, x: T) -> T {
+    let zero = T::splat(0.0);
+    let pen = x - x_e;
+    let f = k_e * pen;
+    T::select(pen.le(zero), zero, T::select(f.gt(zero), f, zero))
 }
 
 /// The environment's schedules at one instant (the integrator evaluates the force several times

@@ -8,7 +8,7 @@
 //! drives reject NaN set-points too); the trace still records what the controller commanded.
 
 use crate::arm::{mul2, ArmParams, Trig, TwoLinkArm, Vec2};
-use crate::contact::{Environment, SteadySchedules, SurfaceSample};
+use crate::contact::{spring_force, Environment, SteadySchedules, SurfaceSample};
 use crate::lanes::{F64x2, F64x4, Lane};
 use crate::servo::{ServoGains, ServoLaw, TaskSpaceServo};
 use serde::{Deserialize, Serialize};
@@ -158,17 +158,10 @@ impl Plant {
             });
             // (`side_by_side` found no ideal plant: every lane is `Some`.)
             let args = (arm, plants, t, dt, n, x_d, envs);
-            match L {
-                2 => TwoLinkPlant::advance_side_by_side::<F64x2, L>(args),
-                4 => TwoLinkPlant::advance_side_by_side::<F64x4, L>(args),
-                _ => {
-                    let (_, plants, ..) = args;
-                    for (((p, t), x_d), env) in plants.into_iter().zip(t).zip(x_d).zip(envs) {
-                        if let Some(p) = p {
-                            p.advance(t, dt, x_d, env);
-                        }
-                    }
-                }
+            if L == 2 {
+                TwoLinkPlant::advance_side_by_side::<F64x2, L>(args);
+            } else {
+                TwoLinkPlant::advance_side_by_side::<F64x4, L>(args);
             }
             return;
         }
@@ -177,10 +170,13 @@ impl Plant {
         }
     }
 
-    /// The arm and the sub-steps per period common to `plants`, when they are all two-link
-    /// plants with the same sub-steps and arm parameters (their own and their servos'
-    /// models), bit for bit; `None` otherwise.
+    /// The arm and the sub-steps per period common to `plants`, when there are 2 or 4 of them
+    /// (the lane types' widths), all two-link plants with the same sub-steps and arm
+    /// parameters (their own and their servos' models), bit for bit; `None` otherwise.
     fn side_by_side<const L: usize>(plants: &[&mut Plant; L]) -> Option<(TwoLinkArm, usize)> {
+        if !(L == 2 || L == 4) {
+            return None;
+        }
         let mut common = None;
         for plant in plants {
             let Self::TwoLink(p) = &**plant else {
@@ -327,7 +323,7 @@ impl TwoLinkPlant {
             p.as_ref()
                 .map_or(ServoLaw::splat(f64::NAN), |p| p.servo.law())
         });
-        let contact = Lanes(contact);
+        let contact = Lanes::<T, L>::new(contact);
         let end = kutta_substeps(
             Period {
                 arm: &arm,
@@ -535,7 +531,14 @@ impl<'a> Contact<'a> {
     /// contact is damped).
     #[inline(always)]
     fn force(&mut self, tt: f64, x: f64, xd: f64) -> f64 {
-        let surface = match self.fixed {
+        let env = self.env;
+        env.force_at(self.surface_at(tt), x, xd)
+    }
+
+    /// The surface at stage time `tt`.
+    #[inline(always)]
+    fn surface_at(&mut self, tt: f64) -> &SurfaceSample {
+        match self.fixed {
             Some(ref fixed) => fixed,
             _ => {
                 if self.surface.t != tt {
@@ -543,8 +546,7 @@ impl<'a> Contact<'a> {
                 }
                 &self.surface
             }
-        };
-        self.env.force_at(surface, x, xd)
+        }
     }
 }
 
@@ -569,23 +571,62 @@ impl Contacts<f64> for Contact<'_> {
     }
 }
 
-/// The contacts of the lanes of a multi-lane [`Lane`] type, lane i's the i-th.
-struct Lanes<'a, const L: usize>([Contact<'a>; L]);
+/// The contacts of the lanes of a multi-lane [`Lane`] type `T`, lane i's the i-th.
+struct Lanes<'a, T, const L: usize> {
+    contacts: [Contact<'a>; L],
+    /// Some lane's contact is damped.
+    damped: bool,
+    /// The surface position and stiffness of each lane, m and N/m, when every lane's sample is
+    /// fixed over the period.
+    fixed: Option<(T, T)>,
+}
 
-/// Lane by lane: each run's surface and force law are its own.
-impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, L> {
+impl<'a, T: Lane, const L: usize> Lanes<'a, T, L> {
+    /// The lanes of `contacts`.
+    #[inline(always)]
+    fn new(contacts: [Contact<'a>; L]) -> Self {
+        let lane = |i: usize| contacts.get(i).and_then(|c| c.fixed);
+        let fixed = contacts.iter().all(|c| c.fixed.is_some()).then(|| {
+            (
+                T::gather(|i| lane(i).map_or(f64::NAN, |s| s.x_e)),
+                T::gather(|i| lane(i).map_or(f64::NAN, |s| s.k_e)),
+            )
+        });
+        Self {
+            damped: contacts.iter().any(|c| c.damped),
+            contacts,
+            fixed,
+        }
+    }
+}
+
+/// Lane by lane: each run's surface and force law are its own. Without damping the force law
+/// is computed in the lanes, from each lane's surface sample.
+impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, T, L> {
     #[inline(always)]
     fn damped(&self) -> bool {
-        self.0.iter().any(|c| c.damped)
+        self.damped
     }
 
     #[inline(always)]
     fn force(&mut self, tt: T, x: T, xd: T) -> T {
-        let mut f = x;
-        for (i, c) in self.0.iter_mut().enumerate() {
-            f.set_lane(i, c.force(tt.lane(i), x.lane(i), xd.lane(i)));
+        if self.damped {
+            let mut f = x;
+            for (i, c) in self.contacts.iter_mut().enumerate() {
+                f.set_lane(i, c.force(tt.lane(i), x.lane(i), xd.lane(i)));
+            }
+            return f;
         }
-        f
+        let (x_e, k_e) = self.fixed.unwrap_or_else(|| {
+            let (mut x_e, mut k_e) = (x, x);
+            for (i, c) in self.contacts.iter_mut().enumerate() {
+                let s = c.surface_at(tt.lane(i));
+                x_e.set_lane(i, s.x_e);
+                k_e.set_lane(i, s.k_e);
+            }
+            (x_e, k_e)
+        });
+        spring_force(x_e, k_e, x)
     }
 }
 
