@@ -86,14 +86,30 @@ pub type Mat2 = [[f64; 2]; 2];
 /// more rounding than dividing each entry: ≤ 1 ulp).
 #[inline(always)]
 pub fn solve2(a: &Mat2, b: Vec2) -> Option<Vec2> {
-    let (x, solvable) = solve2_lanes(a, b);
-    solvable.then_some(x)
+    solvable(a).1.then(|| solve2_lanes(a, b, f64::NAN))
 }
 
-/// [`solve2`] lane by lane: the solution and, per lane, whether the matrix is regular (where
-/// it is not, the solution's lanes are meaningless).
+/// [`solve2`] lane by lane, `singular` in both entries of the lanes where `a` is singular.
 #[inline(always)]
-pub fn solve2_lanes<T: Lane>(a: &[[T; 2]; 2], b: [T; 2]) -> ([T; 2], T::Mask) {
+pub fn solve2_lanes<T: Lane>(a: &[[T; 2]; 2], b: [T; 2], singular: f64) -> [T; 2] {
+    let [[a11, a12], [a21, a22]] = *a;
+    let (det, solvable) = solvable(a);
+    T::where_else(
+        solvable,
+        || {
+            let inv = T::splat(1.0) / det;
+            [
+                (b[0] * a22 - a12 * b[1]) * inv,
+                (a11 * b[1] - b[0] * a21) * inv,
+            ]
+        },
+        singular,
+    )
+}
+
+/// The determinant of `a` and, per lane, whether [`solve2`] solves with it.
+#[inline(always)]
+fn solvable<T: Lane>(a: &[[T; 2]; 2]) -> (T, T::Mask) {
     let [[a11, a12], [a21, a22]] = *a;
     let det = a11 * a22 - a12 * a21;
     // A NaN or infinite entry makes `det` non-finite, so the scale matters only for finite
@@ -106,14 +122,7 @@ pub fn solve2_lanes<T: Lane>(a: &[[T; 2]; 2], b: [T; 2]) -> ([T; 2], T::Mask) {
         size.gt(T::splat(1e-12) * scale * scale),
         size.lt(T::splat(f64::INFINITY)),
     );
-    let inv = T::splat(1.0) / det;
-    (
-        [
-            (b[0] * a22 - a12 * b[1]) * inv,
-            (a11 * b[1] - b[0] * a21) * inv,
-        ],
-        solvable,
-    )
+    (det, solvable)
 }
 
 /// `a · v` for a 2×2 matrix.
@@ -328,6 +337,15 @@ fn small_sin_cos(d: f64) -> (f64, f64) {
     (s, c)
 }
 
+/// The determinant of the inertia matrix `m` and, per lane, whether it counts as regular: above
+/// 1e-12 of the product of the diagonal (one comparison, false for a NaN as well).
+#[inline(always)]
+fn regular<T: Lane>(m: &[[T; 2]; 2]) -> (T, T::Mask) {
+    let [[m11, m12], [_, m22]] = *m;
+    let det = m11 * m22 - m12 * m12;
+    (det, det.gt(T::splat(1e-12) * m11 * m22))
+}
+
 /// The two-link arm: its dynamics (eq. 44) and kinematics.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct TwoLinkArm {
@@ -537,30 +555,27 @@ impl TwoLinkArm {
     /// product of its diagonal (degenerate parameters) or not a number.
     #[inline(always)]
     pub fn forward_dynamics_t(&self, tr: &Trig, qd: Vec2, tau: Vec2) -> Option<Vec2> {
-        let (qdd, regular) = self.forward_dynamics_lanes(tr, qd, tau);
-        regular.then_some(qdd)
+        regular(&self.inertia_t(tr))
+            .1
+            .then(|| self.forward_dynamics_lanes(tr, qd, tau))
     }
 
-    /// [`Self::forward_dynamics_t`] lane by lane: q̈ and, per lane, whether M0 is regular
-    /// (where it is not, q̈'s lanes are meaningless).
+    /// [`Self::forward_dynamics_t`] lane by lane, NaN in the lanes where M0 is singular.
     #[inline(always)]
-    pub fn forward_dynamics_lanes<T: Lane>(
-        &self,
-        tr: &Trig<T>,
-        qd: [T; 2],
-        tau: [T; 2],
-    ) -> ([T; 2], T::Mask) {
+    pub fn forward_dynamics_lanes<T: Lane>(&self, tr: &Trig<T>, qd: [T; 2], tau: [T; 2]) -> [T; 2] {
         let c = self.coriolis_t(tr, qd);
         let g = self.gravity_t(tr);
-        let [[m11, m12], [_, m22]] = self.inertia_t(tr);
-        let det = m11 * m22 - m12 * m12;
-        // One comparison, false for a NaN as well.
-        let regular = det.gt(T::splat(1e-12) * m11 * m22);
-        let inv = T::splat(1.0) / det;
-        let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
-        (
-            [(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv],
+        let m = self.inertia_t(tr);
+        let [[m11, m12], [_, m22]] = m;
+        let (det, regular) = regular(&m);
+        T::where_else(
             regular,
+            || {
+                let inv = T::splat(1.0) / det;
+                let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
+                [(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv]
+            },
+            f64::NAN,
         )
     }
 }

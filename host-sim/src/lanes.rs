@@ -85,6 +85,22 @@ pub trait Lane:
         }
     }
 
+    /// `value()` in the lanes where `mask` holds, `otherwise` in the others. On one lane a
+    /// branch: `value` is computed only when needed (as an `Option`'s would be).
+    #[inline(always)]
+    fn where_else(
+        mask: Self::Mask,
+        value: impl FnOnce() -> [Self; 2],
+        otherwise: f64,
+    ) -> [Self; 2] {
+        let v = value();
+        if Self::all(mask) {
+            return v;
+        }
+        let o = Self::splat(otherwise);
+        [Self::select(mask, v[0], o), Self::select(mask, v[1], o)]
+    }
+
     /// Lane `i` set to `f(i)`, for every lane.
     #[inline(always)]
     fn gather(f: impl Fn(usize) -> f64) -> Self {
@@ -172,6 +188,15 @@ impl Lane for f64 {
     #[inline(always)]
     fn mask_lane(mask: bool, i: usize) -> bool {
         mask && i == 0
+    }
+
+    #[inline(always)]
+    fn where_else(mask: bool, value: impl FnOnce() -> [Self; 2], otherwise: f64) -> [Self; 2] {
+        if mask {
+            value()
+        } else {
+            [otherwise; 2]
+        }
     }
 }
 

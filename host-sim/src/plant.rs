@@ -661,17 +661,7 @@ impl<T: Lane, C: Contacts<T>> Stages<'_, T, C> {
         };
         let fe = self.contact.force(tt, x, xd);
         let tau = self.tau;
-        let (qdd, regular) =
-            arm.forward_dynamics_lanes(tr, qd, [tau[0] + dx_dq[0] * -fe, tau[1] + dx_dq[1] * -fe]);
-        if T::all(regular) {
-            qdd
-        } else {
-            let nan = T::splat(f64::NAN);
-            [
-                T::select(regular, qdd[0], nan),
-                T::select(regular, qdd[1], nan),
-            ]
-        }
+        arm.forward_dynamics_lanes(tr, qd, [tau[0] + dx_dq[0] * -fe, tau[1] + dx_dq[1] * -fe])
     }
 }
 

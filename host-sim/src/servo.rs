@@ -175,16 +175,7 @@ impl<T: Lane> ServoLaw<T> {
         let jdqd = arm.jacobian_dot_qd_t(&tr, qd);
         // Away from the singularities (the workspace keeps q2 within 100°–125°) J is invertible;
         // at a singularity the loop falls back to gravity compensation only.
-        let (qdd, solvable) = solve2_lanes(&j, [a[0] - jdqd[0], a[1] - jdqd[1]]);
-        let qdd = if T::all(solvable) {
-            qdd
-        } else {
-            let zero = T::splat(0.0);
-            [
-                T::select(solvable, qdd[0], zero),
-                T::select(solvable, qdd[1], zero),
-            ]
-        };
+        let qdd = solve2_lanes(&j, [a[0] - jdqd[0], a[1] - jdqd[1]], 0.0);
         let mq = mul2(&arm.inertia_t(&tr), qdd);
         let c = arm.coriolis_t(&tr, qd);
         let g = arm.gravity_t(&tr);
