@@ -103,7 +103,7 @@ pub fn solve2_lanes<T: Lane>(a: &[[T; 2]; 2], b: [T; 2], singular: f64) -> [T; 2
                 (a11 * b[1] - b[0] * a21) * inv,
             ]
         },
-        singular,
+        [T::splat(singular); 2],
     )
 }
 
@@ -575,7 +575,7 @@ impl TwoLinkArm {
                 let (b0, b1) = (tau[0] - c[0] - g[0], tau[1] - c[1] - g[1]);
                 [(b0 * m22 - m12 * b1) * inv, (m11 * b1 - b0 * m12) * inv]
             },
-            f64::NAN,
+            [T::splat(f64::NAN); 2],
         )
     }
 }

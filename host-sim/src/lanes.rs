@@ -91,14 +91,14 @@ pub trait Lane:
     fn where_else(
         mask: Self::Mask,
         value: impl FnOnce() -> [Self; 2],
-        otherwise: f64,
+        otherwise: [Self; 2],
     ) -> [Self; 2] {
         let v = value();
         if Self::all(mask) {
             return v;
         }
-        let o = Self::splat(otherwise);
-        [Self::select(mask, v[0], o), Self::select(mask, v[1], o)]
+        let [o0, o1] = otherwise;
+        [Self::select(mask, v[0], o0), Self::select(mask, v[1], o1)]
     }
 
     /// Lane `i` set to `f(i)`, for every lane.
@@ -191,11 +191,15 @@ impl Lane for f64 {
     }
 
     #[inline(always)]
-    fn where_else(mask: bool, value: impl FnOnce() -> [Self; 2], otherwise: f64) -> [Self; 2] {
+    fn where_else(
+        mask: bool,
+        value: impl FnOnce() -> [Self; 2],
+        otherwise: [Self; 2],
+    ) -> [Self; 2] {
         if mask {
             value()
         } else {
-            [otherwise; 2]
+            otherwise
         }
     }
 }

@@ -190,15 +190,7 @@ impl<T: Lane> ServoLaw<T> {
         let ratio = T::select(r1.gt(one), r1, one);
         let ratio = T::select(r2.gt(ratio), r2, ratio);
         let clipped = ratio.gt(one);
-        // Where no lane is clipped, no division.
-        let tau = if !T::any(clipped) {
-            tau
-        } else {
-            [
-                T::select(clipped, tau[0] / ratio, tau[0]),
-                T::select(clipped, tau[1] / ratio, tau[1]),
-            ]
-        };
+        let tau = T::where_else(clipped, || [tau[0] / ratio, tau[1] / ratio], tau);
         (tau, clipped)
     }
 }
