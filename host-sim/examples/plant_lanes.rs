@@ -1,11 +1,11 @@
 //! The two-link plants of L runs advanced side by side (`Plant::advance_lanes`, the tuner's
 //! lockstep runs) against one by one (`Plant::advance`), for BENCHMARKS.md:
-//! `cargo run --release -p foaic-sim --example plant_lanes -- MODE L [PERIODS]`, MODE `lanes`
-//! or `alone` (one pass, for callgrind's instruction counts), or `time` (both, alternately,
-//! 15 rounds each; prints the medians of the thread's CPU time and their ratio). L is 1, 2 or
-//! 4; PERIODS defaults to 25 000 (a 5 s run at 0.2 ms). Each lane runs the built-in
-//! `plane-constant` surface with its own command pressing into it and out again (contact and
-//! free motion).
+//! `cargo run --release -p foaic-sim --example plant_lanes -- MODE L [PERIODS [SCENARIO]]`,
+//! MODE `lanes` or `alone` (one pass, for callgrind's instruction counts), or `time` (both,
+//! alternately, 15 rounds each; prints the medians of the thread's CPU time and their ratio).
+//! L is 1, 2 or 4; PERIODS defaults to 25 000 (a 5 s run at 0.2 ms). Each lane runs the
+//! surface of the built-in SCENARIO (default `plane-constant`) with its own command pressing
+//! into it and out again (contact and free motion).
 
 use cpu_time::ThreadTime;
 use foaic_sim::contact::Environment;
@@ -74,13 +74,14 @@ fn main() -> ExitCode {
             .get(2)
             .map_or(Ok(25_000), |s| s.parse())
             .map_err(|e| format!("PERIODS: {e}"))?;
-        let env = Scenario::load("plane-constant")
+        let scenario = args.get(3).map_or("plane-constant", String::as_str);
+        let env = Scenario::load(scenario)
             .map_err(|e| e.to_string())?
             .environment;
         match mode {
             "lanes" | "alone" => {
                 let sum = run_l(l, &env, periods, mode == "lanes")?;
-                println!("{mode}, L = {l}, {periods} periods: sum of x = {sum}");
+                println!("{mode}, L = {l}, {periods} periods of {scenario}: sum of x = {sum}");
             }
             "time" => {
                 let (mut lanes, mut alone) = (Vec::new(), Vec::new());
@@ -93,8 +94,8 @@ fn main() -> ExitCode {
                 }
                 let (a, b) = (median(lanes), median(alone));
                 println!(
-                    "L = {l}, {periods} periods, thread CPU time, medians of 15: side by side \
-                     {a:.2} ms, one by one {b:.2} ms, ratio {:.3}",
+                    "L = {l}, {periods} periods of {scenario}, thread CPU time, medians of 15: \
+                     side by side {a:.2} ms, one by one {b:.2} ms, ratio {:.3}",
                     a / b
                 );
             }

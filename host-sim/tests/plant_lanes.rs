@@ -86,13 +86,24 @@ fn snapshot(p: &Plant) -> (String, Vec<u64>) {
     (format!("{p:?}"), bits(&v))
 }
 
+/// What the runs of [`check`] went through, for the callers' checks that a case was reached.
+struct Seen {
+    /// The largest joint rate per lane, rad/s.
+    fastest: Vec<f64>,
+    /// Per lane, whether a torque limit clipped the servo's command.
+    saturated: Vec<bool>,
+}
+
 /// Steps `cases` side by side and each alone over `periods` periods of `dt`, comparing after
-/// every period; returns the largest joint rate seen (rad/s), for the callers' coverage checks.
-fn check<const L: usize>(cases: [Case; L], dt: f64, periods: usize) -> f64 {
+/// every period.
+fn check<const L: usize>(cases: [Case; L], dt: f64, periods: usize) -> Seen {
     let mut lanes: Vec<Plant> = cases.iter().map(|c| c.plant.clone()).collect();
     let mut alone: Vec<Plant> = cases.iter().map(|c| c.plant.clone()).collect();
     let mut ts: [f64; L] = std::array::from_fn(|i| cases[i].t0);
-    let mut fastest: f64 = 0.0;
+    let mut seen = Seen {
+        fastest: vec![0.0; L],
+        saturated: vec![false; L],
+    };
     for k in 0..periods {
         let x_d: [f64; L] = std::array::from_fn(|i| (cases[i].x_d)(k, ts[i]));
         let envs: [&Environment; L] = std::array::from_fn(|i| &cases[i].env);
@@ -110,12 +121,13 @@ fn check<const L: usize>(cases: [Case; L], dt: f64, periods: usize) -> f64 {
                 ts[i]
             );
             if let Plant::TwoLink(p) = &alone[i] {
-                fastest = fastest.max(p.state[2].abs()).max(p.state[3].abs());
+                seen.fastest[i] = seen.fastest[i].max(p.state[2].abs()).max(p.state[3].abs());
+                seen.saturated[i] |= p.torque_saturated;
             }
             ts[i] += dt;
         }
     }
-    fastest
+    seen
 }
 
 const DT: f64 = 2e-4;
@@ -150,7 +162,7 @@ fn four_lanes_across_steps_of_stiffness_and_position_with_saturation() {
         zeta: 0.8,
         ..ServoGains::default()
     });
-    check(
+    let seen = check(
         [
             case("stiffness-step", 3.99, press),
             case("position-step", 3.99, jumps),
@@ -160,6 +172,9 @@ fn four_lanes_across_steps_of_stiffness_and_position_with_saturation() {
         DT,
         4000,
     );
+    // Every lane saturates (the first millimetres of the press, each jump), at different
+    // periods: clipped lanes next to unclipped ones.
+    assert_eq!(seen.saturated, [true; 4]);
 }
 
 #[test]
@@ -177,13 +192,13 @@ fn big_increments_take_the_other_branches_of_the_rotated_trigonometry() {
         max_feedforward_speed: 50.0,
         ..ServoGains::default()
     };
-    let fast = Case {
+    let fast = || Case {
         plant: plant(slow),
         env: env("plane-constant"),
         t0: 0.0,
         x_d: far_jumps,
     };
-    let still = Case {
+    let still = || Case {
         plant: plant(slow),
         env: env("plane-constant"),
         t0: 0.0,
@@ -191,10 +206,23 @@ fn big_increments_take_the_other_branches_of_the_rotated_trigonometry() {
     };
     let dt = 2e-2;
     let h = dt / 4.0;
-    let fastest = check([fast, still], dt, 400);
+    // The fast run in each lane in turn.
+    let seen = [
+        check([fast(), still()], dt, 400).fastest,
+        check([still(), fast()], dt, 400).fastest,
+        check([still(), still(), fast(), still()], dt, 400).fastest,
+    ];
     // The fast lane's increments h·q̇ went past SMALL_ANGLE (sincos) and so through the range
-    // of the long series.
-    assert!(fastest * h > SMALL_ANGLE, "fastest joint {fastest} rad/s");
+    // of the long series; the still lanes' stayed below TINY_ANGLE (1e-4 rad).
+    for (fastest, lane) in seen.iter().zip([0, 1, 2]) {
+        for (i, &w) in fastest.iter().enumerate() {
+            if i == lane {
+                assert!(w * h > SMALL_ANGLE, "lane {i}: fastest joint {w} rad/s");
+            } else {
+                assert!(w * h < 1e-4, "lane {i}: fastest joint {w} rad/s");
+            }
+        }
+    }
 }
 
 #[test]
