@@ -252,8 +252,8 @@ impl<T: Lane> Trig<T> {
     /// h·q̇ ≈ 1e-4 rad, so they need no `sincos` of their own (the simulator's hottest call).
     /// Agrees with `Trig::new(q)` within a few ulps (test `rotated_trig_matches_sincos`).
     ///
-    /// Lane-wise, the common case (every lane's increments below [`TINY_ANGLE`]) is computed
-    /// for all lanes at once; otherwise each lane is computed on its own, as `f64`.
+    /// Lane-wise, the common case (every lane's increments within the short series' range,
+    /// 1e-4 rad) is computed for all lanes at once; otherwise each lane on its own, as `f64`.
     #[inline(always)]
     pub fn near(&self, base: [T; 2], q: [T; 2]) -> Self {
         let (d1, d2) = (q[0] - base[0], q[1] - base[1]);

@@ -59,9 +59,6 @@ pub trait Lane:
     /// True when `mask` holds in every lane.
     fn all(mask: Self::Mask) -> bool;
 
-    /// True when `mask` holds in some lane.
-    fn any(mask: Self::Mask) -> bool;
-
     /// The lanes' values, lane 0 first.
     fn lanes(&self) -> &[f64];
 
@@ -167,11 +164,6 @@ impl Lane for f64 {
 
     #[inline(always)]
     fn all(mask: bool) -> bool {
-        mask
-    }
-
-    #[inline(always)]
-    fn any(mask: bool) -> bool {
         mask
     }
 
@@ -306,11 +298,6 @@ macro_rules! lanes_over_wide {
             #[inline(always)]
             fn all(mask: $w) -> bool {
                 mask.all()
-            }
-
-            #[inline(always)]
-            fn any(mask: $w) -> bool {
-                mask.any()
             }
 
             #[inline(always)]
