@@ -264,13 +264,13 @@ impl TwoLinkPlant {
                 arm,
                 servo_arm,
                 law: self.servo.law(),
-                contact: Contact::new(env, t, h, n),
                 t,
                 h,
                 n,
                 x_d,
                 v_d,
             },
+            Contact::new(env, t, h, n),
             self.state,
             self.trig,
         );
@@ -324,21 +324,24 @@ impl TwoLinkPlant {
                 .map_or(ServoLaw::splat(f64::NAN), |p| p.servo.law())
         });
         let contact = Lanes::<T, L>::new(contact);
-        let end = kutta_substeps(
-            Period {
-                arm: &arm,
-                servo_arm: &arm,
-                law: ServoLaw::lanes(&laws),
-                contact,
-                t: of(t),
-                h,
-                n,
-                x_d: of(set_points.map(|sp| sp.0)),
-                v_d: of(set_points.map(|sp| sp.1)),
-            },
-            state,
-            trig,
-        );
+        let period = Period {
+            arm: &arm,
+            servo_arm: &arm,
+            law: ServoLaw::lanes(&laws),
+            t: of(t),
+            h,
+            n,
+            x_d: of(set_points.map(|sp| sp.0)),
+            v_d: of(set_points.map(|sp| sp.1)),
+        };
+        // The usual period on its own loop: every lane a fixed spring (a plane without
+        // damping and no step of its schedules in the period).
+        let end = match contact.fixed {
+            Some((x_e, k_e)) if !contact.damped => {
+                kutta_substeps(period, Springs { x_e, k_e }, state, trig)
+            }
+            _ => kutta_substeps(period, contact, state, trig),
+        };
         for (i, p) in plants.iter_mut().enumerate() {
             if let Some(p) = p {
                 p.state = end.state.map(|v| v.lane(i));
@@ -364,15 +367,13 @@ type SideBySide<'p, 'e, const L: usize> = (
 
 /// What one control period of the sub-steps depends on, in [`Lane`] numbers `T` (one run on
 /// `f64`, several side by side on [`F64x2`] or [`F64x4`]).
-struct Period<'a, T: Lane, C> {
+struct Period<'a, T: Lane> {
     /// The plant's arm.
     arm: &'a TwoLinkArm,
     /// The servo's model of it.
     servo_arm: &'a TwoLinkArm,
     /// The servo's law.
     law: ServoLaw<T>,
-    /// The contact of each lane.
-    contact: C,
     /// Start of the period, s.
     t: T,
     /// Sub-step, s.
@@ -393,10 +394,12 @@ struct PeriodEnd<T: Lane> {
     saturated: T::Mask,
 }
 
-/// The sub-steps of one control period from `state` (whose trigonometry is `trig`).
+/// The sub-steps of one control period from `state` (whose trigonometry is `trig`) against
+/// `contact` (of each lane).
 #[inline(always)]
 fn kutta_substeps<T: Lane, C: Contacts<T>>(
-    period: Period<'_, T, C>,
+    period: Period<'_, T>,
+    contact: C,
     state: [T; 4],
     trig: Trig<T>,
 ) -> PeriodEnd<T> {
@@ -404,7 +407,6 @@ fn kutta_substeps<T: Lane, C: Contacts<T>>(
         arm,
         servo_arm,
         law,
-        contact,
         t,
         h,
         n,
@@ -597,6 +599,26 @@ impl<'a, T: Lane, const L: usize> Lanes<'a, T, L> {
             contacts,
             fixed,
         }
+    }
+}
+
+/// Every lane's contact an undamped spring fixed over the period.
+struct Springs<T> {
+    /// The surfaces' positions, m.
+    x_e: T,
+    /// Their stiffnesses, N/m.
+    k_e: T,
+}
+
+impl<T: Lane> Contacts<T> for Springs<T> {
+    #[inline(always)]
+    fn damped(&self) -> bool {
+        false
+    }
+
+    #[inline(always)]
+    fn force(&mut self, _tt: T, x: T, _xd: T) -> T {
+        spring_force(self.x_e, self.k_e, x)
     }
 }
 
