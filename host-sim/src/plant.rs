@@ -323,7 +323,7 @@ impl TwoLinkPlant {
             p.as_ref()
                 .map_or(ServoLaw::splat(f64::NAN), |p| p.servo.law())
         });
-        let contact = Lanes::<T, L>::new(contact);
+        let contact = Lanes::new(contact);
         let period = Period {
             arm: &arm,
             servo_arm: &arm,
@@ -336,11 +336,9 @@ impl TwoLinkPlant {
         };
         // The usual period on its own loop: every lane a fixed spring (a plane without
         // damping and no step of its schedules in the period).
-        let end = match contact.fixed {
-            Some((x_e, k_e)) if !contact.damped => {
-                kutta_substeps(period, Springs { x_e, k_e }, state, trig)
-            }
-            _ => kutta_substeps(period, contact, state, trig),
+        let end = match contact.springs() {
+            Some(springs) => kutta_substeps(period, springs, state, trig),
+            None => kutta_substeps(period, contact, state, trig),
         };
         for (i, p) in plants.iter_mut().enumerate() {
             if let Some(p) = p {
@@ -574,31 +572,34 @@ impl Contacts<f64> for Contact<'_> {
 }
 
 /// The contacts of the lanes of a multi-lane [`Lane`] type `T`, lane i's the i-th.
-struct Lanes<'a, T, const L: usize> {
+struct Lanes<'a, const L: usize> {
     contacts: [Contact<'a>; L],
     /// Some lane's contact is damped.
     damped: bool,
-    /// The surface position and stiffness of each lane, m and N/m, when every lane's sample is
-    /// fixed over the period.
-    fixed: Option<(T, T)>,
 }
 
-impl<'a, T: Lane, const L: usize> Lanes<'a, T, L> {
+impl<'a, const L: usize> Lanes<'a, L> {
     /// The lanes of `contacts`.
     #[inline(always)]
     fn new(contacts: [Contact<'a>; L]) -> Self {
-        let lane = |i: usize| contacts.get(i).and_then(|c| c.fixed);
-        let fixed = contacts.iter().all(|c| c.fixed.is_some()).then(|| {
-            (
-                T::gather(|i| lane(i).map_or(f64::NAN, |s| s.x_e)),
-                T::gather(|i| lane(i).map_or(f64::NAN, |s| s.k_e)),
-            )
-        });
         Self {
             damped: contacts.iter().any(|c| c.damped),
             contacts,
-            fixed,
         }
+    }
+
+    /// The lanes' springs when every lane's sample is fixed over the period (a fixed sample
+    /// has no damping).
+    #[inline(always)]
+    fn springs<T: Lane>(&self) -> Option<Springs<T>> {
+        let lane = |i: usize| self.contacts.get(i).and_then(|c| c.fixed);
+        self.contacts
+            .iter()
+            .all(|c| c.fixed.is_some())
+            .then(|| Springs {
+                x_e: T::gather(|i| lane(i).map_or(f64::NAN, |s| s.x_e)),
+                k_e: T::gather(|i| lane(i).map_or(f64::NAN, |s| s.k_e)),
+            })
     }
 }
 
@@ -624,7 +625,7 @@ impl<T: Lane> Contacts<T> for Springs<T> {
 
 /// Lane by lane: each run's surface and force law are its own. Without damping the force law
 /// is computed in the lanes, from each lane's surface sample.
-impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, T, L> {
+impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, L> {
     #[inline(always)]
     fn damped(&self) -> bool {
         self.damped
@@ -639,15 +640,12 @@ impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, T, L> {
             }
             return f;
         }
-        let (x_e, k_e) = self.fixed.unwrap_or_else(|| {
-            let (mut x_e, mut k_e) = (x, x);
-            for (i, c) in self.contacts.iter_mut().enumerate() {
-                let s = c.surface_at(tt.lane(i));
-                x_e.set_lane(i, s.x_e);
-                k_e.set_lane(i, s.k_e);
-            }
-            (x_e, k_e)
-        });
+        let (mut x_e, mut k_e) = (x, x);
+        for (i, c) in self.contacts.iter_mut().enumerate() {
+            let s = c.surface_at(tt.lane(i));
+            x_e.set_lane(i, s.x_e);
+            k_e.set_lane(i, s.k_e);
+        }
         spring_force(x_e, k_e, x)
     }
 }
