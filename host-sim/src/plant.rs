@@ -33,8 +33,10 @@ impl PlantKind {
     }
 }
 
-/// How many runs the tuner advances side by side ([`Plant::advance_lanes`]).
-pub const LANES: usize = 2;
+/// How many runs the tuner advances side by side ([`Plant::advance_lanes`]). 4 rather than 2:
+/// measured per run and 5 s of a plane (BENCHMARKS.md, the simulator section), 4 lanes take
+/// 0.52× the CPU time of one-by-one runs and 2 lanes 0.57×.
+pub const LANES: usize = 4;
 
 /// Where the two-link arm works: the contact line y = `y_hold` and the elbow branch.
 pub const Y_HOLD: f64 = -1.0;
