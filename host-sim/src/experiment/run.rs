@@ -145,50 +145,159 @@ pub fn run_with<C: Controller + ?Sized, S: RowSink + ?Sized>(
     plant: PlantKind,
     sink: &mut S,
 ) -> Result<Ended, RunError> {
-    let file = &scenario.file;
-    let dt = file.sample_period;
-    let steps = (file.duration / dt).round() as usize;
-    let env = &scenario.environment;
-    let start_error = |problem: String| RunError::Start {
-        scenario: scenario.name().to_owned(),
-        controller: label.to_owned(),
-        problem,
-    };
-    let failed = |step: usize, error: ControllerError| RunError::Controller {
-        scenario: scenario.name().to_owned(),
-        controller: label.to_owned(),
-        step,
-        t: step as f64 * dt,
-        error,
-        partial: Box::new(Trace {
-            scenario: file.name.clone(),
-            strategy: label.to_owned(),
-            plant,
-            error_window: file.error_window,
-            rows: Vec::new(),
-        }),
-    };
-    let f_r0 = scenario.reference.at(0.0);
-    let init = match controller.initial_command(f_r0 as f32) {
-        Ok(c) => c,
-        Err(e) => return Err(failed(0, e)),
-    };
-    let x0 = f64::from(init.x_r) - file.approach_distance;
-    let mut plant_state = Plant::new(plant, x0, scenario.servo).map_err(start_error)?;
-    let mut sensor = ForceSensor::new(file.sensor, &file.faults, dt).map_err(start_error)?;
-    for k in 0..=steps {
-        let t = k as f64 * dt;
-        let x = plant_state.x();
-        let surface = env.at(t);
-        let f_e = env.force_at(&surface, x, plant_state.x_rate());
-        let f_meas = sensor.read(t, f_e);
-        let f_r = scenario.reference.at(t);
-        // A silent sensor delivers no sample: the controller's missed-sample rule runs instead.
-        let silent = sensor.silent(t);
-        let result = if silent {
-            controller.missed()
+    let mut run = Loop::start(controller, label, scenario, plant, sink)?;
+    loop {
+        match run.sample()? {
+            Next::Hold { t, x_d } => run.advance(t, x_d),
+            Next::Ended(ended) => return Ok(ended),
+        }
+    }
+}
+
+/// Runs the loops of `runs` side by side, as [`run_with`] runs each: every loop samples, then
+/// their plants advance together through [`Plant::advance_lanes`] (the tuner's lockstep runs;
+/// each result is bit for bit that of the loop run alone). A loop that has ended waits for the
+/// others; while some have ended, the rest advance one by one.
+pub fn run_side_by_side<C: Controller + ?Sized, S: RowSink + ?Sized, const L: usize>(
+    mut runs: [Loop<'_, C, S>; L],
+) -> [Result<Ended, RunError>; L] {
+    let mut ended: [Option<Result<Ended, RunError>>; L] = [const { None }; L];
+    // The plants advance together only over one common period.
+    let dt = runs.first().map_or(f64::NAN, Loop::sample_period);
+    let same_period = runs
+        .iter()
+        .all(|r| r.sample_period().to_bits() == dt.to_bits());
+    loop {
+        let mut hold: [Option<(f64, f64)>; L] = [None; L];
+        for ((run, ended), hold) in runs.iter_mut().zip(&mut ended).zip(&mut hold) {
+            if ended.is_some() {
+                continue;
+            }
+            match run.sample() {
+                Ok(Next::Hold { t, x_d }) => *hold = Some((t, x_d)),
+                Ok(Next::Ended(e)) => *ended = Some(Ok(e)),
+                Err(e) => *ended = Some(Err(e)),
+            }
+        }
+        if same_period && hold.iter().all(Option::is_some) {
+            let t = hold.map(|h| h.map_or(f64::NAN, |(t, _)| t));
+            let x_d = hold.map(|h| h.map_or(f64::NAN, |(_, x_d)| x_d));
+            let envs = runs.each_ref().map(|r| &r.scenario.environment);
+            for run in &mut runs {
+                run.k += 1;
+            }
+            Plant::advance_lanes(runs.each_mut().map(|r| &mut r.plant), t, dt, x_d, envs);
+        } else if hold.iter().any(Option::is_some) {
+            for (run, hold) in runs.iter_mut().zip(hold) {
+                if let Some((t, x_d)) = hold {
+                    run.advance(t, x_d);
+                }
+            }
         } else {
-            controller.step(Sample {
+            break;
+        }
+    }
+    ended.map(|e| e.unwrap_or(Ok(Ended::Completed)))
+}
+
+/// What a [`Loop`] does after a sample.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Next {
+    /// Hold the command `x_d` (m) over the period from `t` (s): advance the plant.
+    Hold {
+        /// Time of the sample, s.
+        t: f64,
+        /// The command to hold, m.
+        x_d: f64,
+    },
+    /// The run has ended.
+    Ended(Ended),
+}
+
+/// One closed loop between two samples: what [`run_with`] drives from the first sample to the
+/// last, and [`run_side_by_side`] drives next to others. Per step k: [`Loop::sample`] (the force,
+/// the sensor, the controller, the row), then [`Loop::advance`] (the plant, holding x_d).
+pub struct Loop<'a, C: Controller + ?Sized, S: RowSink + ?Sized> {
+    controller: &'a mut C,
+    label: &'a str,
+    scenario: &'a Scenario,
+    plant_kind: PlantKind,
+    sink: &'a mut S,
+    plant: Plant,
+    sensor: ForceSensor,
+    /// The scenario's last step index (duration / T).
+    steps: usize,
+    /// The next step to sample.
+    k: usize,
+}
+
+impl<'a, C: Controller + ?Sized, S: RowSink + ?Sized> Loop<'a, C, S> {
+    /// The loop of `controller` (named `label`) through `scenario` on `plant`, its rows into
+    /// `sink`, before its first sample: the initial command placed the plant.
+    ///
+    /// # Errors
+    /// As [`run`].
+    pub fn start(
+        controller: &'a mut C,
+        label: &'a str,
+        scenario: &'a Scenario,
+        plant: PlantKind,
+        sink: &'a mut S,
+    ) -> Result<Self, RunError> {
+        let file = &scenario.file;
+        let dt = file.sample_period;
+        let start_error = |problem: String| RunError::Start {
+            scenario: scenario.name().to_owned(),
+            controller: label.to_owned(),
+            problem,
+        };
+        let f_r0 = scenario.reference.at(0.0);
+        let init = match controller.initial_command(f_r0 as f32) {
+            Ok(c) => c,
+            Err(e) => return Err(failed(scenario, label, plant, 0, e)),
+        };
+        let x0 = f64::from(init.x_r) - file.approach_distance;
+        let plant_state = Plant::new(plant, x0, scenario.servo).map_err(start_error)?;
+        let sensor = ForceSensor::new(file.sensor, &file.faults, dt).map_err(start_error)?;
+        Ok(Self {
+            controller,
+            label,
+            scenario,
+            plant_kind: plant,
+            sink,
+            plant: plant_state,
+            sensor,
+            steps: (file.duration / dt).round() as usize,
+            k: 0,
+        })
+    }
+
+    /// The control period T, s.
+    fn sample_period(&self) -> f64 {
+        self.scenario.file.sample_period
+    }
+
+    /// Samples step k: the true force from the plant, the sensor's reading, the controller's
+    /// command, the row into the sink. Then either the command to hold over the next period or,
+    /// after the last step or when the sink stopped the run, how the run ended.
+    ///
+    /// # Errors
+    /// [`RunError::Controller`] if the controller fails.
+    pub fn sample(&mut self) -> Result<Next, RunError> {
+        let k = self.k;
+        let t = k as f64 * self.sample_period();
+        let env = &self.scenario.environment;
+        let x = self.plant.x();
+        let surface = env.at(t);
+        let f_e = env.force_at(&surface, x, self.plant.x_rate());
+        let f_meas = self.sensor.read(t, f_e);
+        let f_r = self.scenario.reference.at(t);
+        // A silent sensor delivers no sample: the controller's missed-sample rule runs instead.
+        let silent = self.sensor.silent(t);
+        let result = if silent {
+            self.controller.missed()
+        } else {
+            self.controller.step(Sample {
                 f_e: f_meas as f32,
                 x: x as f32,
                 f_r: f_r as f32,
@@ -196,11 +305,11 @@ pub fn run_with<C: Controller + ?Sized, S: RowSink + ?Sized>(
         };
         let cmd = match result {
             Ok(c) => c,
-            Err(e) => return Err(failed(k, e)),
+            Err(e) => return Err(failed(self.scenario, self.label, self.plant_kind, k, e)),
         };
-        let tau = plant_state.torques();
-        let arm_saturated = matches!(&plant_state, Plant::TwoLink(p) if p.torque_saturated);
-        let flow = sink.record(&Row {
+        let tau = self.plant.torques();
+        let arm_saturated = matches!(&self.plant, Plant::TwoLink(p) if p.torque_saturated);
+        let flow = self.sink.record(&Row {
             t,
             f_r,
             f_e,
@@ -213,7 +322,7 @@ pub fn run_with<C: Controller + ?Sized, S: RowSink + ?Sized>(
             k_e_hat: f64::from(cmd.k_e_hat),
             x_e_hat: f64::from(cmd.x_e_hat),
             u: f64::from(cmd.u),
-            y: plant_state.y(),
+            y: self.plant.y(),
             tau1: tau[0],
             tau2: tau[1],
             in_contact: cmd.status.in_contact,
@@ -222,12 +331,48 @@ pub fn run_with<C: Controller + ?Sized, S: RowSink + ?Sized>(
             safe_state: cmd.status.safe_state(),
             mode: cmd.status.mode,
         });
-        if flow.is_break() {
-            return Ok(Ended::Stopped { step: k });
-        }
-        if k < steps {
-            plant_state.advance(t, dt, f64::from(cmd.x_d), env);
-        }
+        Ok(if flow.is_break() {
+            Next::Ended(Ended::Stopped { step: k })
+        } else if k < self.steps {
+            Next::Hold {
+                t,
+                x_d: f64::from(cmd.x_d),
+            }
+        } else {
+            Next::Ended(Ended::Completed)
+        })
     }
-    Ok(Ended::Completed)
+
+    /// Advances the plant over the period from `t` holding `x_d` (what [`Loop::sample`]
+    /// returned); the next sample is step k + 1.
+    pub fn advance(&mut self, t: f64, x_d: f64) {
+        let dt = self.sample_period();
+        self.plant.advance(t, dt, x_d, &self.scenario.environment);
+        self.k += 1;
+    }
+}
+
+/// The error of a controller that failed at step `step`, with an empty partial trace.
+fn failed(
+    scenario: &Scenario,
+    label: &str,
+    plant: PlantKind,
+    step: usize,
+    error: ControllerError,
+) -> RunError {
+    let file = &scenario.file;
+    RunError::Controller {
+        scenario: scenario.name().to_owned(),
+        controller: label.to_owned(),
+        step,
+        t: step as f64 * file.sample_period,
+        error,
+        partial: Box::new(Trace {
+            scenario: file.name.clone(),
+            strategy: label.to_owned(),
+            plant,
+            error_window: file.error_window,
+            rows: Vec::new(),
+        }),
+    }
 }

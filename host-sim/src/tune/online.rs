@@ -188,7 +188,9 @@ mod tests {
     use crate::experiment::{Gains, LoopModel};
     use crate::plant::PlantKind;
     use crate::scenario::Scenario;
-    use crate::tune::objective::Outcome;
+    use crate::tune::constraints::Constraints;
+    use crate::tune::cutoff::Cutoff;
+    use crate::tune::objective::{Aggregate, Objective, Outcome};
     use crate::tune::search::{tune, Evaluate, Normalization, Settings};
     use crate::tune::simulated::{
         outcome, outcome_of_foaic, run_foaic, with_stiffness, SimulatedCases,
@@ -289,5 +291,75 @@ mod tests {
         assert_eq!((exact.cut_short, exact.skipped), (0, 0));
         // And the cutoff did cut: otherwise this test would prove nothing.
         assert!(cut.cut_short + cut.skipped > 0, "{cut:?}");
+    }
+
+    #[test]
+    fn runs_side_by_side_are_the_runs_alone() {
+        // The tuner's lockstep lanes on the two-link arm: two surfaces at both ends of the
+        // stiffness range, the paper's gains and a loud set; each outcome equal to the bit to
+        // the run alone, and under a low threshold every run that completes equal to it too.
+        let scenarios: Vec<Scenario> = ["plane-constant", "sine-constant"]
+            .iter()
+            .map(|n| Scenario::builtin(n).unwrap().unwrap())
+            .collect();
+        let cases =
+            SimulatedCases::new(&scenarios, PlantKind::TwoLink, &[2000.0, 50_000.0]).unwrap();
+        assert_eq!(cases.lanes(), crate::plant::LANES);
+        let loud = Gains {
+            kp: 20.0,
+            ki: 50.0,
+            kd: 0.005,
+            lambda: 0.5,
+            mu: 0.5,
+        };
+        let constraints = Constraints::default();
+        let lanes: Vec<usize> = (0..crate::plant::LANES).collect();
+        let mut cut = 0;
+        for g in [cases.baseline(0), loud] {
+            for first in [0, 2] {
+                let chunk: Vec<usize> = lanes.iter().map(|l| (first + l) % 4).collect();
+                let alone: Vec<Outcome> =
+                    chunk.iter().map(|&c| cases.run(c, &g).unwrap()).collect();
+                for threshold in [f64::INFINITY, 1e-3] {
+                    let cutoff = Cutoff::new(threshold, Aggregate::Worst, 4);
+                    let cuts: Vec<_> = chunk
+                        .iter()
+                        .map(|&c| cutoff.case(c, Objective::Mse, 1e-3, &constraints))
+                        .collect();
+                    let together = cases.run_cut_each(&chunk, &g, &cuts);
+                    for (t, a) in together.into_iter().zip(&alone) {
+                        match t.unwrap() {
+                            Some(o) => assert_eq!(bits(&o), bits(a), "{g:?} {chunk:?}"),
+                            None => {
+                                assert!(threshold.is_finite(), "an exact run was cut");
+                                cut += 1;
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        // The low threshold did cut runs short: otherwise its half of the test proves nothing.
+        assert!(cut > 0);
+    }
+
+    #[test]
+    fn the_lanes_change_no_result() {
+        // A small two-link search with the cases side by side and with each case alone and
+        // whole: the same gains, cost and per-case figures.
+        let scenarios = vec![Scenario::builtin("incline-constant").unwrap().unwrap()];
+        let cases =
+            SimulatedCases::new(&scenarios, PlantKind::TwoLink, &[2000.0, 50_000.0]).unwrap();
+        let settings = Settings {
+            particles: 4,
+            iterations: 2,
+            polish_iterations: 4,
+            ..Settings::default()
+        };
+        let lanes = tune(&cases, &settings, None).unwrap();
+        let exact = tune(&Exact(&cases), &settings, None).unwrap();
+        assert_eq!(lanes.best, exact.best);
+        assert_eq!(lanes.cost.to_bits(), exact.cost.to_bits());
+        assert_eq!(lanes.cases, exact.cases);
     }
 }

@@ -110,4 +110,40 @@ impl Evaluate for Reuse<'_> {
             None => Ok(None),
         }
     }
+    fn lanes(&self) -> usize {
+        self.inner.lanes()
+    }
+    /// The kept outcomes answered here, the other runs handed on together.
+    fn run_cut_each(
+        &self,
+        cases: &[usize],
+        gains: &Gains,
+        cutoffs: &[CaseCutoff<'_>],
+    ) -> Vec<Result<Option<Outcome>>> {
+        let keys: Vec<Key> = cases.iter().map(|&c| Self::key(c, gains)).collect();
+        let kept: Vec<Result<Option<Outcome>>> = keys.iter().map(|k| self.kept(k)).collect();
+        let (todo, todo_cutoffs): (Vec<usize>, Vec<CaseCutoff<'_>>) = kept
+            .iter()
+            .zip(cases.iter().zip(cutoffs))
+            .filter(|(k, _)| matches!(k, Ok(None)))
+            .map(|(_, (&c, cutoff))| (c, *cutoff))
+            .unzip();
+        let mut fresh = self
+            .inner
+            .run_cut_each(&todo, gains, &todo_cutoffs)
+            .into_iter();
+        kept.into_iter()
+            .zip(keys)
+            .map(|(kept, key)| match kept? {
+                Some(o) => Ok(Some(o)),
+                None => match fresh.next() {
+                    Some(Ok(Some(o))) => self.keep(key, o).map(Some),
+                    Some(other) => other,
+                    None => Err(anyhow!(
+                        "the simulator answered fewer runs than it was given"
+                    )),
+                },
+            })
+            .collect()
+    }
 }

@@ -75,6 +75,26 @@ pub trait Evaluate: Sync {
         let _ = cutoff;
         self.run(case, gains).map(Some)
     }
+    /// How many runs of one candidate [`Evaluate::run_cut_each`] takes at once to its
+    /// advantage (the simulator's lockstep lanes). Default: 1.
+    fn lanes(&self) -> usize {
+        1
+    }
+    /// [`Evaluate::run_cut`] of each case of `cases` with `gains`, each under its own entry of
+    /// `cutoffs` (one per case, in order): the same results, possibly computed side by side.
+    /// Default: one after the other.
+    fn run_cut_each(
+        &self,
+        cases: &[usize],
+        gains: &Gains,
+        cutoffs: &[CaseCutoff<'_>],
+    ) -> Vec<Result<Option<Outcome>>> {
+        cases
+            .iter()
+            .zip(cutoffs)
+            .map(|(&case, cutoff)| self.run_cut(case, gains, cutoff))
+            .collect()
+    }
 }
 
 /// Settings of a tuning run.
@@ -170,6 +190,18 @@ impl Evaluate for Subset<'_> {
     }
     fn run_cut(&self, i: usize, gains: &Gains, cutoff: &CaseCutoff<'_>) -> Result<Option<Outcome>> {
         self.inner.run_cut(self.at(i), gains, cutoff)
+    }
+    fn lanes(&self) -> usize {
+        self.inner.lanes()
+    }
+    fn run_cut_each(
+        &self,
+        cases: &[usize],
+        gains: &Gains,
+        cutoffs: &[CaseCutoff<'_>],
+    ) -> Vec<Result<Option<Outcome>>> {
+        let inner: Vec<usize> = cases.iter().map(|&i| self.at(i)).collect();
+        self.inner.run_cut_each(&inner, gains, cutoffs)
     }
 }
 
@@ -282,33 +314,43 @@ impl<E: Evaluate + ?Sized> Problem<'_, E> {
             .collect()
     }
 
-    /// Runs every case with `g` in parallel under `cutoff`: `None` for a run it ended or never
-    /// started.
+    /// Runs every case with `g` in parallel under `cutoff`, [`Evaluate::lanes`] cases side by
+    /// side: `None` for a run it ended or never started.
     fn run_all_cut(&self, g: &Gains, cutoff: &Cutoff) -> Result<Vec<Option<Outcome>>> {
-        (0..self.eval.cases())
-            .into_par_iter()
-            .map(|c| {
+        let cases: Vec<usize> = (0..self.eval.cases()).collect();
+        let lanes = self.eval.lanes().max(1);
+        let chunks: Vec<Vec<Option<Outcome>>> = cases
+            .par_chunks(lanes)
+            .map(|chunk| {
                 if let Some(p) = &self.progress {
-                    p.inc(1);
+                    p.inc(chunk.len() as u64);
                 }
                 if cutoff.stopped() {
-                    self.skipped.fetch_add(1, Ordering::Relaxed);
-                    return Ok(None);
+                    self.skipped.fetch_add(chunk.len(), Ordering::Relaxed);
+                    return Ok(vec![None; chunk.len()]);
                 }
-                self.simulations.fetch_add(1, Ordering::Relaxed);
-                let norm = self.norm.get(c).copied().unwrap_or(1.0);
-                let case =
-                    cutoff.case(c, self.settings.objective, norm, &self.settings.constraints);
-                let o = self
-                    .eval
-                    .run_cut(c, g, &case)
-                    .with_context(|| format!("case `{}`", self.eval.case_name(c)))?;
-                if o.is_none() {
-                    self.cut_short.fetch_add(1, Ordering::Relaxed);
-                }
-                Ok(o)
+                self.simulations.fetch_add(chunk.len(), Ordering::Relaxed);
+                let cuts: Vec<CaseCutoff<'_>> = chunk
+                    .iter()
+                    .map(|&c| {
+                        let norm = self.norm.get(c).copied().unwrap_or(1.0);
+                        cutoff.case(c, self.settings.objective, norm, &self.settings.constraints)
+                    })
+                    .collect();
+                chunk
+                    .iter()
+                    .zip(self.eval.run_cut_each(chunk, g, &cuts))
+                    .map(|(&c, o)| {
+                        let o = o.with_context(|| format!("case `{}`", self.eval.case_name(c)))?;
+                        if o.is_none() {
+                            self.cut_short.fetch_add(1, Ordering::Relaxed);
+                        }
+                        Ok(o)
+                    })
+                    .collect()
             })
-            .collect()
+            .collect::<Result<_>>()?;
+        Ok(chunks.into_iter().flatten().collect())
     }
 
     /// The cost of `g` (module documentation), exact below `threshold`; at or above it, any

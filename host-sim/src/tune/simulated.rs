@@ -7,12 +7,12 @@
 //! [`Outcome`] is accumulated while they run ([`OnlineOutcome`], the same figures bit for bit),
 //! and a [`CaseCutoff`] may end them early.
 
-use crate::experiment::run::{run_with, Ended, RowSink, RunError};
+use crate::experiment::run::{run_side_by_side, run_with, Ended, Loop, RowSink, RunError};
 use crate::experiment::{
-    self, build_with, configs, run_choice, Choice, Controller, Gains, LoopModel, StrategyKind,
-    Trace, UseController,
+    self, build, build_with, configs, run_choice, BoxedController, Choice, Controller, Gains,
+    LoopModel, StrategyKind, Trace, UseController,
 };
-use crate::plant::PlantKind;
+use crate::plant::{PlantKind, LANES};
 use crate::scenario::Scenario;
 use crate::tune::cutoff::CaseCutoff;
 use crate::tune::objective::{itae, Outcome};
@@ -96,6 +96,64 @@ pub fn outcome_of_foaic(
         Ended::Completed => Some(sink.outcome()),
         Ended::Stopped { .. } => None,
     })
+}
+
+/// [`outcome_of_foaic`] of each of `cases` with `gains`, each under its own cutoff, the
+/// closed loops run side by side ([`run_side_by_side`]: their plants advance in lockstep
+/// lanes); each result is bit for bit the run's alone. `None` if a case cannot even start
+/// (a gain set its scenario rejects, a plant that cannot be placed): the caller runs the
+/// cases one by one then, and gets each case's own error.
+fn outcomes_side_by_side<const L: usize>(
+    cases: [&Case; L],
+    gains: &Gains,
+    cutoffs: [CaseCutoff<'_>; L],
+) -> Option<[Result<Option<Outcome>>; L]> {
+    let scenarios: [Scenario; L] = cases
+        .iter()
+        .map(|c| with_gains(&c.scenario, gains).ok())
+        .collect::<Option<Vec<_>>>()?
+        .try_into()
+        .ok()?;
+    let mut controllers: [BoxedController; L] = scenarios
+        .iter()
+        .map(|s| build(s, &configs(s), Choice::of(s, StrategyKind::Foaic)).ok())
+        .collect::<Option<Vec<_>>>()?
+        .try_into()
+        .ok()?;
+    let mut sinks: Vec<OnlineOutcome<'_>> = scenarios
+        .iter()
+        .zip(cutoffs)
+        .map(|(s, cutoff)| {
+            let file = &s.file;
+            let steps = (file.duration / file.sample_period).round() as usize;
+            OnlineOutcome::new(steps, file.sample_period, file.error_window, Some(cutoff))
+        })
+        .collect();
+    let label = StrategyKind::Foaic.name();
+    let loops: [Loop<'_, dyn Controller + Send, OnlineOutcome<'_>>; L] = controllers
+        .iter_mut()
+        .zip(&scenarios)
+        .zip(&mut sinks)
+        .zip(cases)
+        .map(|(((controller, s), sink), case)| {
+            Loop::start(&mut **controller, label, s, case.plant, sink).ok()
+        })
+        .collect::<Option<Vec<_>>>()?
+        .try_into()
+        .ok()?;
+    let ended = run_side_by_side(loops);
+    ended
+        .into_iter()
+        .zip(sinks)
+        .map(|(ended, sink)| {
+            Ok(match ended? {
+                Ended::Completed => Some(sink.outcome()),
+                Ended::Stopped { .. } => None,
+            })
+        })
+        .collect::<Vec<_>>()
+        .try_into()
+        .ok()
 }
 
 /// `scenario` with its surface stiffness set to `k_e` (N/m) and its stiffness steps scaled by
@@ -230,5 +288,39 @@ impl Evaluate for SimulatedCases {
     ) -> Result<Option<Outcome>> {
         let c = self.case(case)?;
         outcome_of_foaic(&c.scenario, c.plant, gains, Some(*cutoff))
+    }
+
+    /// [`LANES`] on the two-link arm (the plant whose lockstep lanes pay), else 1.
+    fn lanes(&self) -> usize {
+        if self.cases.iter().all(|c| c.plant == PlantKind::TwoLink) {
+            LANES
+        } else {
+            1
+        }
+    }
+
+    /// [`LANES`] cases at a time side by side ([`outcomes_side_by_side`]), any other number
+    /// one after the other.
+    fn run_cut_each(
+        &self,
+        cases: &[usize],
+        gains: &Gains,
+        cutoffs: &[CaseCutoff<'_>],
+    ) -> Vec<Result<Option<Outcome>>> {
+        let lanes: Option<([&Case; LANES], [CaseCutoff<'_>; LANES])> = (|| {
+            let c: Vec<&Case> = cases
+                .iter()
+                .map(|&i| self.case(i).ok())
+                .collect::<Option<_>>()?;
+            Some((c.try_into().ok()?, cutoffs.to_vec().try_into().ok()?))
+        })();
+        if let Some(outcomes) = lanes.and_then(|(c, cut)| outcomes_side_by_side(c, gains, cut)) {
+            return outcomes.into();
+        }
+        cases
+            .iter()
+            .zip(cutoffs)
+            .map(|(&case, cutoff)| self.run_cut(case, gains, cutoff))
+            .collect()
     }
 }
