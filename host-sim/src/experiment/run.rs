@@ -225,6 +225,8 @@ pub struct Loop<'a, C: Controller + ?Sized, S: RowSink + ?Sized> {
     sink: &'a mut S,
     plant: Plant,
     sensor: ForceSensor,
+    /// The control period T, s.
+    dt: f64,
     /// The scenario's last step index (duration / T).
     steps: usize,
     /// The next step to sample.
@@ -267,6 +269,7 @@ impl<'a, C: Controller + ?Sized, S: RowSink + ?Sized> Loop<'a, C, S> {
             sink,
             plant: plant_state,
             sensor,
+            dt,
             steps: (file.duration / dt).round() as usize,
             k: 0,
         })
@@ -274,7 +277,7 @@ impl<'a, C: Controller + ?Sized, S: RowSink + ?Sized> Loop<'a, C, S> {
 
     /// The control period T, s.
     fn sample_period(&self) -> f64 {
-        self.scenario.file.sample_period
+        self.dt
     }
 
     /// Samples step k: the true force from the plant, the sensor's reading, the controller's
@@ -285,7 +288,7 @@ impl<'a, C: Controller + ?Sized, S: RowSink + ?Sized> Loop<'a, C, S> {
     /// [`RunError::Controller`] if the controller fails.
     pub fn sample(&mut self) -> Result<Next, RunError> {
         let k = self.k;
-        let t = k as f64 * self.sample_period();
+        let t = k as f64 * self.dt;
         let env = &self.scenario.environment;
         let x = self.plant.x();
         let surface = env.at(t);
@@ -346,8 +349,8 @@ impl<'a, C: Controller + ?Sized, S: RowSink + ?Sized> Loop<'a, C, S> {
     /// Advances the plant over the period from `t` holding `x_d` (what [`Loop::sample`]
     /// returned); the next sample is step k + 1.
     pub fn advance(&mut self, t: f64, x_d: f64) {
-        let dt = self.sample_period();
-        self.plant.advance(t, dt, x_d, &self.scenario.environment);
+        self.plant
+            .advance(t, self.dt, x_d, &self.scenario.environment);
         self.k += 1;
     }
 }
