@@ -234,6 +234,20 @@ impl SimulatedCases {
             .get(i)
             .ok_or_else(|| anyhow!("no case {i} (of {})", self.cases.len()))
     }
+
+    /// [`outcomes_side_by_side`] of `L` cases (`None`: not `L` of them, or one cannot start).
+    fn side_by_side<const L: usize>(
+        &self,
+        cases: &[usize],
+        gains: &Gains,
+        cutoffs: &[CaseCutoff<'_>],
+    ) -> Option<[Result<Option<Outcome>>; L]> {
+        let c: Vec<&Case> = cases
+            .iter()
+            .map(|&i| self.case(i).ok())
+            .collect::<Option<_>>()?;
+        outcomes_side_by_side(c.try_into().ok()?, gains, cutoffs.to_vec().try_into().ok()?)
+    }
 }
 
 impl Evaluate for SimulatedCases {
@@ -299,28 +313,38 @@ impl Evaluate for SimulatedCases {
         }
     }
 
-    /// [`LANES`] cases at a time side by side ([`outcomes_side_by_side`]), any other number
-    /// one after the other.
+    /// The cases side by side, [`LANES`] at a time, then 2 at a time ([`outcomes_side_by_side`]:
+    /// the plants' lane widths are 2 and 4), a last odd one alone.
     fn run_cut_each(
         &self,
         cases: &[usize],
         gains: &Gains,
         cutoffs: &[CaseCutoff<'_>],
     ) -> Vec<Result<Option<Outcome>>> {
-        let lanes: Option<([&Case; LANES], [CaseCutoff<'_>; LANES])> = (|| {
-            let c: Vec<&Case> = cases
-                .iter()
-                .map(|&i| self.case(i).ok())
-                .collect::<Option<_>>()?;
-            Some((c.try_into().ok()?, cutoffs.to_vec().try_into().ok()?))
-        })();
-        if let Some(outcomes) = lanes.and_then(|(c, cut)| outcomes_side_by_side(c, gains, cut)) {
-            return outcomes.into();
+        let mut outcomes = Vec::with_capacity(cases.len());
+        let mut rest = (cases, cutoffs);
+        while !rest.0.is_empty() {
+            let width = [LANES, 2, 1]
+                .into_iter()
+                .find(|&w| w <= rest.0.len())
+                .unwrap_or(1);
+            let ((now, later), (cut_now, cut_later)) = (
+                rest.0.split_at(width),
+                rest.1.split_at(width.min(rest.1.len())),
+            );
+            let together = match width {
+                4 => self.side_by_side::<4>(now, gains, cut_now).map(Vec::from),
+                2 => self.side_by_side::<2>(now, gains, cut_now).map(Vec::from),
+                _ => None,
+            };
+            outcomes.extend(together.unwrap_or_else(|| {
+                now.iter()
+                    .zip(cut_now)
+                    .map(|(&case, cutoff)| self.run_cut(case, gains, cutoff))
+                    .collect()
+            }));
+            rest = (later, cut_later);
         }
-        cases
-            .iter()
-            .zip(cutoffs)
-            .map(|(&case, cutoff)| self.run_cut(case, gains, cutoff))
-            .collect()
+        outcomes
     }
 }
