@@ -33,10 +33,12 @@ impl PlantKind {
     }
 }
 
-/// How many runs the tuner advances side by side ([`Plant::advance_lanes`]). 4 rather than 2:
-/// measured per run and 5 s of a plane (BENCHMARKS.md, the simulator section), 4 lanes take
-/// 0.52× the CPU time of one-by-one runs and 2 lanes 0.57×.
-pub const LANES: usize = 4;
+/// How many runs the tuner advances side by side ([`Plant::advance_lanes`]; 2 or 4 are
+/// computed in lanes). 2: the plants alone, 4 lanes take 0.52× the CPU time of one-by-one
+/// runs and 2 lanes 0.57×, but the tuner's robust search took as long with 4 (57.4 s of CPU
+/// against 55.8 s, BENCHMARKS.md, the simulator section): its cutoff decides a candidate
+/// after fewer of its cases when they go two at a time (7092 runs against 7580).
+pub const LANES: usize = 2;
 
 /// Where the two-link arm works: the contact line y = `y_hold` and the elbow branch.
 pub const Y_HOLD: f64 = -1.0;
