@@ -313,7 +313,7 @@ impl Evaluate for SimulatedCases {
         }
     }
 
-    /// The cases side by side, [`LANES`] at a time, then 2 at a time ([`outcomes_side_by_side`]:
+    /// The cases side by side, [`LANES`] at a time, then 2 at a time (`outcomes_side_by_side`:
     /// the plants' lane widths are 2 and 4), a last odd one alone.
     fn run_cut_each(
         &self,
