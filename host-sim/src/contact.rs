@@ -92,10 +92,29 @@ impl Environment {
     /// only a few times per run.
     #[inline(always)]
     pub fn at_within(&self, steady: &SteadySchedules, t: f64) -> SurfaceSample {
-        if !(steady.from <= t && t < steady.until) {
-            return self.at(t);
+        self.at_within_offset(steady, t, self.shape.offset(t))
+    }
+
+    /// [`Self::at_within`] given the shape's offset at `t` (`offset` = `self.shape.offset(t)`,
+    /// computed once for the side-by-side plants whose surfaces have the same shape): the same
+    /// sample bit for bit.
+    #[inline(always)]
+    pub fn at_within_offset(&self, steady: &SteadySchedules, t: f64, offset: f64) -> SurfaceSample {
+        let (x0, k_e) = if steady.from <= t && t < steady.until {
+            (steady.x0, steady.k_e)
+        } else {
+            (self.position.at(t), self.k_e(t))
+        };
+        SurfaceSample {
+            t,
+            x_e: x0 + offset,
+            k_e,
+            x_e_rate: if self.damping == 0.0 {
+                0.0
+            } else {
+                self.x_e_rate(t)
+            },
         }
-        self.at_within_stretch(steady.x0, steady.k_e, t)
     }
 
     /// True contact force f_e for the tool at `x` moving at `xd`, N (≥ 0).

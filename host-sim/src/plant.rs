@@ -506,6 +506,8 @@ struct Contact<'a> {
     damped: bool,
     /// The surface at the last stage time.
     surface: SurfaceSample,
+    /// The shape's offset at that time, m (`surface.x_e` is the schedule's x0 plus it).
+    offset: f64,
 }
 
 impl<'a> Contact<'a> {
@@ -528,6 +530,7 @@ impl<'a> Contact<'a> {
                 k_e: f64::NAN,
                 x_e_rate: f64::NAN,
             },
+            offset: f64::NAN,
         }
     }
 
@@ -551,6 +554,28 @@ impl<'a> Contact<'a> {
                 &self.surface
             }
         }
+    }
+
+    /// [`Self::surface_at`], with the shape's offset taken from `shared` (a time and the offset
+    /// there of another lane's surface of the same shape) when its time is `tt`, bit for bit;
+    /// returns the sample and, unless it is fixed, its time and offset for the next lanes.
+    #[inline(always)]
+    fn surface_shared(
+        &mut self,
+        tt: f64,
+        shared: Option<(f64, f64)>,
+    ) -> (SurfaceSample, Option<(f64, f64)>) {
+        if let Some(fixed) = self.fixed {
+            return (fixed, None);
+        }
+        if self.surface.t != tt {
+            self.offset = match shared {
+                Some((t, offset)) if t.to_bits() == tt.to_bits() => offset,
+                _ => self.env.shape.offset(tt),
+            };
+            self.surface = self.env.at_within_offset(&self.steady, tt, self.offset);
+        }
+        (self.surface, Some((self.surface.t, self.offset)))
     }
 }
 
@@ -580,15 +605,25 @@ struct Lanes<'a, const L: usize> {
     contacts: [Contact<'a>; L],
     /// Some lane's contact is damped.
     damped: bool,
+    /// Per lane, the first lane before it whose surface has the same shape, bit for bit: the
+    /// shape's offset (a `sin`, and an `exp` on the complex surface) at a stage time both
+    /// share is computed once. The tuner's side-by-side runs are one surface at several
+    /// stiffnesses.
+    same_shape: [Option<usize>; L],
 }
 
 impl<'a, const L: usize> Lanes<'a, L> {
     /// The lanes of `contacts`.
     #[inline(always)]
     fn new(contacts: [Contact<'a>; L]) -> Self {
+        let shape = |i: usize| contacts.get(i).map(|c| &c.env.shape);
+        let same_shape = std::array::from_fn(|i| {
+            (0..i).find(|&j| matches!((shape(i), shape(j)), (Some(a), Some(b)) if a.same_bits(b)))
+        });
         Self {
             damped: contacts.iter().any(|c| c.damped),
             contacts,
+            same_shape,
         }
     }
 
@@ -645,8 +680,19 @@ impl<T: Lane, const L: usize> Contacts<T> for Lanes<'_, L> {
             return f;
         }
         let (mut x_e, mut k_e) = (x, x);
+        // Per lane, the time and shape offset of its sample at this stage.
+        let mut offsets: [Option<(f64, f64)>; L] = [None; L];
         for (i, c) in self.contacts.iter_mut().enumerate() {
-            let s = c.surface_at(tt.lane(i));
+            let shared = self
+                .same_shape
+                .get(i)
+                .copied()
+                .flatten()
+                .and_then(|j| offsets.get(j).copied().flatten());
+            let (s, offset) = c.surface_shared(tt.lane(i), shared);
+            if let Some(slot) = offsets.get_mut(i) {
+                *slot = offset;
+            }
             x_e.set_lane(i, s.x_e);
             k_e.set_lane(i, s.k_e);
         }

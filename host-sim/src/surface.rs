@@ -36,6 +36,20 @@ pub enum SurfaceShape {
 }
 
 impl SurfaceShape {
+    /// True when `other` is the same shape with the same parameters, bit for bit (then
+    /// [`Self::offset`] gives both the same value at any time).
+    pub fn same_bits(&self, other: &Self) -> bool {
+        let bits = |s: &Self| match *s {
+            Self::Plane => (0, [0; 3]),
+            Self::Incline { rate } => (1, [rate.to_bits(), 0, 0]),
+            Self::Sine { amplitude, period } => (2, [amplitude.to_bits(), period.to_bits(), 0]),
+            Self::Complex { rate, omega, decay } => {
+                (3, [rate.to_bits(), omega.to_bits(), decay.to_bits()])
+            }
+        };
+        bits(self) == bits(other)
+    }
+
     /// The offset added to x0 at time `t`, m.
     #[inline]
     pub fn offset(&self, t: f64) -> f64 {

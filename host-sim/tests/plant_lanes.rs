@@ -139,6 +139,51 @@ fn plane_and_damped_sine_side_by_side() {
     check([case("plane-constant", 0.0, press), damped], DT, 5000);
 }
 
+/// Into `sine-constant`'s surface (x_e = 0.3 + 0.01 sin(2πt/7) m) by 0–4 mm and out again.
+fn press_sine(_k: usize, t: f64) -> f64 {
+    0.3 + 0.01 * (2.0 * std::f64::consts::PI * t / 7.0).sin() + 0.002 * (1.0 + (20.0 * t).sin())
+}
+
+/// Into `complex-constant`'s surface (x_e = 0.3 + 0.015 t sin(πt/2) e^(−t/2) m) by 0–4 mm.
+fn press_complex(_k: usize, t: f64) -> f64 {
+    let x_e = 0.3 + 0.015 * t * (std::f64::consts::FRAC_PI_2 * t).sin() * (-0.5 * t).exp();
+    x_e + 0.002 * (1.0 + (20.0 * t).sin())
+}
+
+/// `case` pressed by `x_d`, with the surface's stiffness set to `k_e` and its base position
+/// moved by `dx0`.
+fn shifted(name: &str, t0: f64, x_d: fn(usize, f64) -> f64, k_e: f64, dx0: f64) -> Case {
+    let mut c = case(name, t0, x_d);
+    c.env.stiffness.initial = k_e;
+    c.env.position.initial += dx0;
+    c
+}
+
+#[test]
+fn lanes_of_one_surface_shape_share_its_offsets() {
+    // The tuner's side by side runs: one surface at several stiffnesses (the shape's offset at
+    // a common stage time computed once), beside a lane of the same shape at other times (no
+    // offset to share) and one moved by 1 mm (the same offset on another base position).
+    check(
+        [
+            shifted("sine-constant", 1.0, press_sine, 2000.0, 0.0),
+            shifted("sine-constant", 1.0, press_sine, 50_000.0, 0.0),
+            shifted("sine-constant", 1.5, press_sine, 5000.0, 0.0),
+            shifted("sine-constant", 1.0, press_sine, 5000.0, 1e-3),
+        ],
+        DT,
+        5000,
+    );
+    check(
+        [
+            shifted("complex-constant", 0.2, press_complex, 2000.0, 0.0),
+            shifted("complex-constant", 0.2, press_complex, 50_000.0, -1e-3),
+        ],
+        DT,
+        5000,
+    );
+}
+
 #[test]
 fn incline_and_complex_surfaces_with_nan_commands() {
     check(
