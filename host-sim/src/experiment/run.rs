@@ -292,7 +292,13 @@ impl<'a, C: Controller + ?Sized, S: RowSink + ?Sized> Loop<'a, C, S> {
         let env = &self.scenario.environment;
         let x = self.plant.x();
         let surface = env.at(t);
-        let f_e = env.force_at(&surface, x, self.plant.x_rate());
+        // The tool's velocity enters the force only through the contact's damping.
+        let x_rate = if env.damping == 0.0 {
+            0.0
+        } else {
+            self.plant.x_rate()
+        };
+        let f_e = env.force_at(&surface, x, x_rate);
         let f_meas = self.sensor.read(t, f_e);
         let f_r = self.scenario.reference.at(t);
         // A silent sensor delivers no sample: the controller's missed-sample rule runs instead.
