@@ -11,6 +11,9 @@
 //! [`run`] keeps every row in a [`Trace`]; [`run_with`] hands each row to a [`RowSink`]
 //! instead, which keeps what its caller needs (the tuner's figures, accumulated online) and may
 //! end the run early. Both run the same loop, so a sink sees exactly the rows `run` records.
+//! The loop itself is [`Loop`] (one sample, then the plant's advance over one period):
+//! [`run_with`] drives one to its end, [`run_side_by_side`] several at once, their plants
+//! advanced together in SIMD lanes (the tuner's runs; each loop's rows bit for bit its own).
 
 use super::controller::{Controller, ControllerError};
 use super::trace::{Row, Trace};
