@@ -89,12 +89,23 @@ pub trait Evaluate: Sync {
         gains: &Gains,
         cutoffs: &[CaseCutoff<'_>],
     ) -> Vec<Result<Option<Outcome>>> {
-        cases
-            .iter()
-            .zip(cutoffs)
-            .map(|(&case, cutoff)| self.run_cut(case, gains, cutoff))
-            .collect()
+        one_by_one(self, cases, gains, cutoffs)
     }
+}
+
+/// [`Evaluate::run_cut`] of each case of `cases` in turn, under its entry of `cutoffs`: what
+/// [`Evaluate::run_cut_each`] does by default.
+pub fn one_by_one<E: Evaluate + ?Sized>(
+    eval: &E,
+    cases: &[usize],
+    gains: &Gains,
+    cutoffs: &[CaseCutoff<'_>],
+) -> Vec<Result<Option<Outcome>>> {
+    cases
+        .iter()
+        .zip(cutoffs)
+        .map(|(&case, cutoff)| eval.run_cut(case, gains, cutoff))
+        .collect()
 }
 
 /// Settings of a tuning run.

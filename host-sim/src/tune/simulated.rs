@@ -17,7 +17,7 @@ use crate::scenario::Scenario;
 use crate::tune::cutoff::CaseCutoff;
 use crate::tune::objective::{itae, Outcome};
 use crate::tune::online::OnlineOutcome;
-use crate::tune::search::Evaluate;
+use crate::tune::search::{one_by_one, Evaluate};
 use anyhow::{anyhow, Result};
 
 /// `scenario` with `[controller.fopid]` set to `gains` ([`Scenario::edited`]: validated again).
@@ -337,12 +337,7 @@ impl Evaluate for SimulatedCases {
                 2 => self.side_by_side::<2>(now, gains, cut_now).map(Vec::from),
                 _ => None,
             };
-            outcomes.extend(together.unwrap_or_else(|| {
-                now.iter()
-                    .zip(cut_now)
-                    .map(|(&case, cutoff)| self.run_cut(case, gains, cutoff))
-                    .collect()
-            }));
+            outcomes.extend(together.unwrap_or_else(|| one_by_one(self, now, gains, cut_now)));
             rest = (later, cut_later);
         }
         outcomes
