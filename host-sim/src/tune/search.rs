@@ -793,27 +793,37 @@ fn tune_dyn(
         }
     }
 
-    // Global stage: particle swarms, one per start; the best goes on.
+    // Global stage: particle swarms, one per start; the best goes on. The swarms are
+    // independent: run side by side (each generation waits for its slowest particle, and a
+    // candidate's runs go two at a time in one task, so one swarm alone leaves a core idle at
+    // its generations' ends), then taken in start order, so the result does not depend on which
+    // finished first.
     let sb = &settings.search_box;
     let starts = settings.starts.max(1);
+    let swarms: Vec<Result<(Gains, f64, u64)>> = (0..starts)
+        .into_par_iter()
+        .map(|start| {
+            let seed = settings.seed.wrapping_add(start);
+            let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
+                .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(seed));
+            let res = Executor::new(Full::new(&problem), swarm)
+                .configure(|s| s.max_iters(settings.iterations))
+                .run()
+                .context("particle swarm")?;
+            let state = res.state();
+            let swarm_x = state
+                .get_best_param()
+                .map(|p| p.position.clone())
+                .ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
+            let g = sb
+                .decode(&swarm_x)
+                .ok_or_else(|| anyhow!("the swarm's best point {swarm_x:?} is not finite"))?;
+            Ok((g, state.get_best_cost(), seed))
+        })
+        .collect();
     let mut global: Option<(Gains, f64, String)> = None;
-    for start in 0..starts {
-        let seed = settings.seed.wrapping_add(start);
-        let swarm = ParticleSwarm::new((sb.lower(), sb.upper()), settings.particles)
-            .with_rng_generator(Xoshiro256PlusPlus::seed_from_u64(seed));
-        let res = Executor::new(Full::new(&problem), swarm)
-            .configure(|s| s.max_iters(settings.iterations))
-            .run()
-            .context("particle swarm")?;
-        let state = res.state();
-        let swarm_x = state
-            .get_best_param()
-            .map(|p| p.position.clone())
-            .ok_or_else(|| anyhow!("particle swarm returned no best point"))?;
-        let g = sb
-            .decode(&swarm_x)
-            .ok_or_else(|| anyhow!("the swarm's best point {swarm_x:?} is not finite"))?;
-        let c = state.get_best_cost();
+    for swarm in swarms {
+        let (g, c, seed) = swarm?;
         if global.as_ref().is_none_or(|(_, best, _)| c < *best) {
             let origin = if starts > 1 {
                 format!("swarm (seed {seed})")
