@@ -83,19 +83,30 @@ pub fn outcome_of_foaic(
     cutoff: Option<CaseCutoff<'_>>,
 ) -> Result<Option<Outcome>> {
     let s = with_gains(scenario, gains)?;
-    let file = &s.file;
-    let steps = (file.duration / file.sample_period).round() as usize;
-    let mut sink = OnlineOutcome::new(steps, file.sample_period, file.error_window, cutoff);
+    let mut sink = online_sink(&s, cutoff);
     let into = RunInto {
         scenario: &s,
         plant,
         sink: &mut sink,
     };
     let ended = build_with(&s, &configs(&s), Choice::of(&s, StrategyKind::Foaic), into)??;
-    Ok(match ended {
+    Ok(completed(ended, &sink))
+}
+
+/// The online figures of a run of `scenario` (a tuner's run keeps no trace), reporting to
+/// `cutoff` if given.
+fn online_sink<'a>(scenario: &Scenario, cutoff: Option<CaseCutoff<'a>>) -> OnlineOutcome<'a> {
+    let file = &scenario.file;
+    let steps = (file.duration / file.sample_period).round() as usize;
+    OnlineOutcome::new(steps, file.sample_period, file.error_window, cutoff)
+}
+
+/// The outcome of a run that ended as `ended` into `sink`: `None` if its cutoff stopped it.
+fn completed(ended: Ended, sink: &OnlineOutcome<'_>) -> Option<Outcome> {
+    match ended {
         Ended::Completed => Some(sink.outcome()),
         Ended::Stopped { .. } => None,
-    })
+    }
 }
 
 /// [`outcome_of_foaic`] of each of `cases` with `gains`, each under its own cutoff, the
@@ -123,11 +134,7 @@ fn outcomes_side_by_side<const L: usize>(
     let mut sinks: Vec<OnlineOutcome<'_>> = scenarios
         .iter()
         .zip(cutoffs)
-        .map(|(s, cutoff)| {
-            let file = &s.file;
-            let steps = (file.duration / file.sample_period).round() as usize;
-            OnlineOutcome::new(steps, file.sample_period, file.error_window, Some(cutoff))
-        })
+        .map(|(s, cutoff)| online_sink(s, Some(cutoff)))
         .collect();
     let label = StrategyKind::Foaic.name();
     let loops: [Loop<'_, dyn Controller + Send, OnlineOutcome<'_>>; L] = controllers
@@ -145,12 +152,7 @@ fn outcomes_side_by_side<const L: usize>(
     ended
         .into_iter()
         .zip(sinks)
-        .map(|(ended, sink)| {
-            Ok(match ended? {
-                Ended::Completed => Some(sink.outcome()),
-                Ended::Stopped { .. } => None,
-            })
-        })
+        .map(|(ended, sink)| Ok(completed(ended?, &sink)))
         .collect::<Vec<_>>()
         .try_into()
         .ok()
