@@ -7,13 +7,15 @@
 
 use foaic_sim::scenario::Scenario;
 
-/// One check: set `key` (a dotted path into the TOML) to `value` (TOML syntax); loading must
-/// fail naming `reported` as the key and saying `problem`.
+/// One check: set `key` (a dotted path into the TOML) to `value` (TOML syntax), with
+/// `controller.shaping = true` too when `shaped`; loading must fail naming `reported` as the
+/// key and saying `problem`.
 struct Case {
     key: &'static str,
     value: &'static str,
     reported: &'static str,
     problem: &'static str,
+    shaped: bool,
 }
 
 const fn case(
@@ -27,6 +29,20 @@ const fn case(
         value,
         reported,
         problem,
+        shaped: false,
+    }
+}
+
+/// A check of a set-point shaping limit, which only counts with `controller.shaping = true`.
+const fn shaped_case(
+    key: &'static str,
+    value: &'static str,
+    reported: &'static str,
+    problem: &'static str,
+) -> Case {
+    Case {
+        shaped: true,
+        ..case(key, value, reported, problem)
     }
 }
 
@@ -292,6 +308,58 @@ const CASES: &[Case] = &[
         "controller.derivative_rolloff",
         "must be a corner in rad/s or \"none\", got \"off\"",
     ),
+    // The guard's low-pass on the measured force.
+    case(
+        "controller.force_low_pass",
+        "0.0",
+        "controller.force_low_pass",
+        "must be a finite number > 0, got 0",
+    ),
+    case(
+        "controller.force_low_pass",
+        "nan",
+        "controller.force_low_pass",
+        "must be a finite number > 0, got NaN",
+    ),
+    // The guard's set-point shaping: the core's constructor checks each limit, the retraction
+    // bounds two from below, and a limit without `shaping = true` would be silently unused.
+    shaped_case(
+        "controller.shaping_max_velocity",
+        "0.0",
+        "controller.shaping_max_velocity",
+        "rejected by the core (`shaping.max_velocity` must be > 0; its limits are f32), got 0.0",
+    ),
+    shaped_case(
+        "controller.shaping_force_rate",
+        "nan",
+        "controller.shaping_force_rate",
+        "rejected by the core (`shaping.force_rate` is not finite; its limits are f32), got NaN",
+    ),
+    shaped_case(
+        "controller.shaping_max_acceleration",
+        // Finite as the file's f64, infinite as the core's f32.
+        "1e300",
+        "controller.shaping_max_acceleration",
+        "rejected by the core (`shaping.max_acceleration` is not finite; its limits are f32), got 1e300",
+    ),
+    shaped_case(
+        "controller.shaping_max_velocity",
+        "0.1",
+        "controller.shaping_max_velocity",
+        "must be at least the protective retraction's 0.2 m/s (`foaic::paper::retraction`, which runs through the same limits), got 0.1",
+    ),
+    shaped_case(
+        "controller.shaping_max_acceleration",
+        "1.0",
+        "controller.shaping_max_acceleration",
+        "must be at least the protective retraction's 2 m/s² (`foaic::paper::retraction`, which runs through the same limits), got 1",
+    ),
+    case(
+        "controller.shaping_force_rate",
+        "50.0",
+        "controller.shaping_force_rate",
+        "has no effect unless `controller.shaping = true`",
+    ),
     case(
         "controller.vic_sigma",
         "nan",
@@ -431,9 +499,15 @@ fn every_check_names_the_file_the_key_and_the_problem() {
     let mut wrong = Vec::new();
     for (i, c) in CASES.iter().enumerate() {
         let path = dir.path().join(format!("case-{i}.toml"));
-        std::fs::write(&path, with_key(&base.text, c.key, c.value)).unwrap();
+        let text = if c.shaped {
+            with_key(&base.text, "controller.shaping", "true")
+        } else {
+            base.text.clone()
+        };
+        std::fs::write(&path, with_key(&text, c.key, c.value)).unwrap();
         let file = path.to_str().unwrap();
-        let label = format!("{} = {}", c.key, c.value);
+        let shaped = if c.shaped { " (shaping = true)" } else { "" };
+        let label = format!("{} = {}{shaped}", c.key, c.value);
         let message = match Scenario::load(file) {
             Ok(_) => {
                 wrong.push(format!("{label}: accepted"));
