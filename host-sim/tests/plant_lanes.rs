@@ -70,12 +70,18 @@ fn far_jumps(k: usize, _t: f64) -> f64 {
     }
 }
 
+/// The bits of each value, every NaN as the one quiet NaN: Rust leaves the sign and payload of
+/// an arithmetic NaN unspecified, and they do differ between builds of the same code (SSE's
+/// default NaN is negative, a NaN folded at compile time positive; measured here when the
+/// test build went from incremental to not), so only "is a NaN" is the plant's.
 fn bits(v: &[f64]) -> Vec<u64> {
-    v.iter().map(|x| x.to_bits()).collect()
+    v.iter()
+        .map(|x| if x.is_nan() { f64::NAN } else { *x }.to_bits())
+        .collect()
 }
 
 /// Everything a plant holds or shows, exactly (`Debug` prints every field, private ones
-/// included, with round-trip digits; the bits catch what it does not, a NaN's sign).
+/// included, with round-trip digits; the bits catch what it does not, the sign of a zero).
 fn snapshot(p: &Plant) -> (String, Vec<u64>) {
     let mut v = vec![p.x(), p.x_rate(), p.y()];
     v.extend(p.torques());
