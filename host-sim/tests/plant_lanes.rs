@@ -279,12 +279,17 @@ fn big_increments_take_the_other_branches_of_the_rotated_trigonometry() {
 #[test]
 fn singular_and_nan_lanes_next_to_regular_ones() {
     // A NaN joint rate: that lane's trigonometry, Jacobian and inertia are NaN (the servo's
-    // solve and the forward dynamics fail there only), the other lane runs on.
-    let mut nan = case("plane-constant", 0.0, press);
-    if let Plant::TwoLink(p) = &mut nan.plant {
-        p.state[3] = f64::NAN;
-    }
-    check([case("sine-variable", 0.0, press), nan], DT, 2000);
+    // solve and the forward dynamics fail there only), the other lane runs on: beside a
+    // moving surface (the per-lane contact) and beside a plane (the loop of fixed springs).
+    let nan = || {
+        let mut c = case("plane-constant", 0.0, press);
+        if let Plant::TwoLink(p) = &mut c.plant {
+            p.state[3] = f64::NAN;
+        }
+        c
+    };
+    check([case("sine-variable", 0.0, press), nan()], DT, 2000);
+    check([case("plane-constant", 0.0, press), nan()], DT, 2000);
 
     // Link 2 of zero length: the Jacobian is singular everywhere (the servo falls back to
     // gravity compensation); no mass on link 2: the inertia matrix is singular (q̈ is NaN).
