@@ -247,7 +247,8 @@ pub fn missed() -> MissedConfig {
 ///   without it: the generated binding-limits tables of `ROBUSTNESS.md`; the bound on the
 ///   remaining oscillation is asserted by `core/tests/guard_limits.rs`). They
 ///   are not the preset: with the paper's FOAIC gains a 50 000 N/m contact still oscillates at
-///   such limits, and the paper's metrics were not measured with them;
+///   such limits (gains scaled by 5000 / k_e settle, `ROBUSTNESS.md`), and the paper's
+///   metrics were not measured with them;
 /// - both must be at least the retraction's (0.2 m/s, 2 m/s²).
 pub fn shaping() -> ShapingConfig {
     ShapingConfig {

@@ -3,10 +3,11 @@
 //! velocity and acceleration limits, on the paper's 1-D loop with ideal position control (the
 //! tool is where the previous command put it) against the plane of Section 5.2.2
 //! (`x_e = 0.3` m, `k_e = 5000` N/m, `f_r = 12` N), each with and without its conditioning.
-//! The table of `ROBUSTNESS.md` ("Binding `x_d` limits, measured") is generated from the same
-//! loop and settings by `cargo run --release -p foaic-sim -- robustness`
-//! (`host-sim/src/robustness/limits.rs`); `table_of_binding_limits` prints it here too, with
-//! the 50 000 N/m plane (`cargo test -p foaic --release --test guard_limits -- --nocapture`).
+//! The two tables of `ROBUSTNESS.md` ("Binding `x_d` limits, measured": this plane and one ten
+//! times stiffer) are generated from the same loop and settings by
+//! `cargo run --release -p foaic-sim -- robustness` (`host-sim/src/robustness/limits.rs`);
+//! `table_of_binding_limits` prints them here too, with the final errors
+//! (`cargo test -p foaic --release --test guard_limits -- --nocapture`).
 
 #![allow(clippy::unwrap_used, clippy::indexing_slicing)] // a failing test is meant to panic
 
@@ -78,6 +79,8 @@ struct Figures {
     overshoot: f64,
     /// Largest |f_e − f_r| over the last second, N.
     final_error: f64,
+    /// Speed at the first sample in contact, `(x_k − x_{k−1}) / T`, m/s (0 if never).
+    contact_speed: f64,
 }
 
 /// The guard of the paper's scenarios with shaping `(v_max, a_max)` on `x_d` (or off) and the
@@ -100,9 +103,15 @@ fn guard(limits: Option<(f32, f32)>) -> GuardConfig {
 /// `DURATION` s of the ideal 1-D loop on a plane of stiffness `k_e` (N/m), from rest at the
 /// initial command.
 fn run<S: Strategy>(s: &S, k_e: f64) -> Figures {
+    run_for(s, k_e, DURATION)
+}
+
+/// [`run`] for `duration` s.
+fn run_for<S: Strategy>(s: &S, k_e: f64, duration: f64) -> Figures {
     let mut st = S::State::default();
     let mut x = f64::from(s.initial_command(F_R as f32).x_d);
-    let n = (DURATION / T).round() as usize;
+    let (mut x_before, mut contact_speed) = (x, None);
+    let n = (duration / T).round() as usize;
     let last_second = n - (1.0 / T).round() as usize;
     let (mut lo, mut hi, mut sum, mut peak, mut fin) = (f64::MAX, f64::MIN, 0.0, 0.0f64, 0.0f64);
     for i in 0..n {
@@ -115,6 +124,10 @@ fn run<S: Strategy>(s: &S, k_e: f64) -> Figures {
                 f_r: F_R as f32,
             },
         );
+        if f_e > 0.0 && contact_speed.is_none() {
+            contact_speed = Some((x - x_before) / T);
+        }
+        x_before = x;
         sum += (f_e - F_R).abs();
         peak = peak.max(f_e - F_R);
         if i >= last_second {
@@ -129,6 +142,7 @@ fn run<S: Strategy>(s: &S, k_e: f64) -> Figures {
         mae: sum / n as f64,
         overshoot: 100.0 * peak / F_R,
         final_error: fin,
+        contact_speed: contact_speed.unwrap_or(0.0),
     }
 }
 
@@ -190,8 +204,9 @@ fn table_of_binding_limits() {
 }
 
 /// With binding limits every strategy settles without a sustained oscillation on the paper's
-/// plane, and CIC, AIC and VIC also on one ten times stiffer (FOAIC does not: it oscillates
-/// there with and without the conditioning, see `foaic::strategy::conditioning`); the
+/// plane, and CIC, AIC and VIC also on one ten times stiffer (FOAIC at the paper's gains does
+/// not: it oscillates there with and without the conditioning; at gains scaled to the
+/// stiffness it settles, `on_a_stiff_plane_foaic_at_scaled_gains_settles_at_binding_limits`); the
 /// overshoot is no larger than without the conditioning. Bounds:
 /// - peak-to-peak of f_e over the last second ≤ 0.01 N (1e-3 f_r). What is left there is
 ///   FOAIC's algebraic tail drifting in one direction on 5000 N/m (measured ≤ 3.7e-3 N) and
@@ -374,4 +389,82 @@ fn retune_after_a_limited_sample_is_bumpless() {
         unchanged.u
     );
     assert!((retuned.x_d - unchanged.x_d).abs() < 1e-6);
+}
+
+/// FOAIC at its plane preset with the FOPID gains k_p, k_i, k_d scaled by `scale`.
+fn foaic_scaled(scale: f32) -> Foaic<5> {
+    let mut c = paper::foaic(PaperSurface::Plane);
+    c.fopid.kp *= scale;
+    c.fopid.ki *= scale;
+    c.fopid.kd *= scale;
+    Foaic::<5>::new(&c).unwrap()
+}
+
+/// Length of a run on the stiff plane, s: at 2.5 m/s² FOAIC at scaled gains is still settling
+/// at 5 s (0.04 N peak to peak over the last second, measured); at 20 s what is left is f32
+/// steps of the position.
+const STIFF_DURATION: f64 = 20.0;
+
+/// On the plane ten times stiffer, FOAIC at gains scaled by `K_E / K_STIFF` (the force loop's
+/// gain the paper tuned on 5000 N/m) settles at every binding setting, where the paper's gains
+/// keep a limit cycle. Bounds, as in `binding_limits_make_no_limit_cycle`: ≤ 0.01 N peak to
+/// peak over the last second (measured ≤ 4.5e-3 N, three f32 steps of the position, k_e ·
+/// 2^−25 m each) and the final-second error inside the ±2 % band; the paper's gains > 1 N peak
+/// to peak (measured 6.1 to 59 N), so the comparison shows the scaling at work.
+#[test]
+fn on_a_stiff_plane_foaic_at_scaled_gains_settles_at_binding_limits() {
+    for &lim in &BINDING {
+        let g = guard(Some(lim));
+        let scaled = run_for(
+            &Guarded::new(foaic_scaled((K_E / K_STIFF) as f32), &g).unwrap(),
+            K_STIFF,
+            STIFF_DURATION,
+        );
+        assert!(scaled.p2p <= 0.01, "{lim:?}: {scaled:?}");
+        assert!(scaled.final_error <= 0.02 * F_R, "{lim:?}: {scaled:?}");
+        let paper = run_for(
+            &Guarded::new(foaic_scaled(1.0), &g).unwrap(),
+            K_STIFF,
+            STIFF_DURATION,
+        );
+        assert!(paper.p2p > 1.0, "{lim:?}: {paper:?}");
+    }
+}
+
+/// At a binding acceleration limit the contact overshoot is at least the stopping distance's:
+/// the follower changes the commanded speed by at most `a_max T` per period T, so a tool that
+/// first touches at `v_c` goes on at least `v_c²/(2 a_max) − v_c T` into the surface (the
+/// second term is the discrete sum's slack) and f_e peaks at no less than `k_e` times that.
+/// Every strategy (and FOAIC at scaled gains) at both 2.5 m/s² settings on 5000 and 50 000
+/// N/m, with the anti-windup; the floor itself must be reached (above f_r) on the stiff plane,
+/// so that the check is not empty.
+#[test]
+fn a_binding_acceleration_limit_costs_at_least_the_stopping_distance() {
+    let lims: Vec<_> = BINDING
+        .iter()
+        .copied()
+        .filter(|&(_, a)| a == 2.5)
+        .map(Some)
+        .collect();
+    for k_e in [K_E, K_STIFF] {
+        let check = |name: &str, lim: Option<(f32, f32)>, c: Figures| {
+            let a = f64::from(lim.unwrap().1);
+            let v = c.contact_speed;
+            let floor = k_e * (v * v / (2.0 * a) - v * T);
+            let peak = F_R * (1.0 + c.overshoot / 100.0);
+            assert!(
+                peak >= floor,
+                "{name} {lim:?} {k_e}: peak {peak} N < {floor} N"
+            );
+            if k_e == K_STIFF {
+                assert!(floor > F_R, "{name} {lim:?}: floor {floor} N");
+            }
+        };
+        each(&lims, k_e, |name, lim, c, _| check(name, lim, c));
+        for &lim in &lims {
+            let g = guard(lim);
+            let s = Guarded::new(foaic_scaled((K_E / k_e) as f32), &g).unwrap();
+            check("FOAIC scaled", lim, run(&s, k_e));
+        }
+    }
 }

@@ -83,9 +83,11 @@
 //! shorter. Measured (`core/tests/guard_limits.rs`, ideal 1-D loop, `f_r` = 12 N): on the
 //! paper's 5000 N/m plane no sustained oscillation for any of the four strategies at any of
 //! the settings of `ROBUSTNESS.md`; on a 50 000 N/m plane CIC, AIC and VIC settle too, but
-//! FOAIC still oscillates (59 N peak to peak at 0.25 m/s, 50 m/s²; 6 N at 2.5 m/s²), as it
-//! does unconditioned. That is not solved here: limits that tight on so stiff a contact need
-//! a FOAIC tuned slower than the paper's gains.
+//! FOAIC at the paper's gains still oscillates (59 N peak to peak at 0.25 m/s, 50 m/s²; 6 N
+//! at 2.5 m/s²). Its force loop's gain is k_e times the FOPID's, ten times the one the paper
+//! tuned: with the FOPID gains scaled by 5000 / 50 000 it settles at every setting
+//! (≤ 4.5e-3 N peak to peak), and it still needs the conditioning: unconditioned, it cycles
+//! at 32–34 N peak to peak at 2.5 m/s².
 //!
 //! # Bumpless, and what it costs
 //!

@@ -116,7 +116,8 @@ pub fn blocks() -> Result<(Vec<Block>, usize)> {
     let off = compare::run_all(&off_scenarios, &PLANTS, &ProgressBar::hidden())?;
     let on = compare::run_all(&on_scenarios, &PLANTS, &ProgressBar::hidden())?;
     let (sentence, shaping) = tables::shaping(&off_scenarios, &off, &on);
-    let ideal = limits::ideal_rows()?;
+    let (ideal, stiff) = rayon::join(limits::ideal_rows, limits::stiff_rows);
+    let (ideal, stiff) = (ideal?, stiff?);
     let limited_scenarios = load(&limits::compare_overrides())?;
     let (with, without) = rayon::join(
         || limits::compare(&limited_scenarios, &PLANTS, true),
@@ -133,7 +134,8 @@ pub fn blocks() -> Result<(Vec<Block>, usize)> {
         + 5 * faults.len()
         + off.len()
         + on.len()
-        + 2 * ideal.len()
+        + 2 * ideal.rows.len()
+        + 2 * stiff.rows.len()
         + with.len()
         + without.len();
     let blocks = vec![
@@ -164,6 +166,10 @@ pub fn blocks() -> Result<(Vec<Block>, usize)> {
         Block {
             name: "binding-limits-ideal",
             markdown: limits::ideal_table(&ideal).markdown(),
+        },
+        Block {
+            name: "binding-limits-stiff",
+            markdown: limits::ideal_table(&stiff).markdown(),
         },
         Block {
             name: "binding-limits-compare",
