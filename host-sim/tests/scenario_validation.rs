@@ -33,17 +33,10 @@ const fn case(
     }
 }
 
-/// A check of a set-point shaping limit, which only counts with `controller.shaping = true`.
-const fn shaped_case(
-    key: &'static str,
-    value: &'static str,
-    reported: &'static str,
-    problem: &'static str,
-) -> Case {
-    Case {
-        shaped: true,
-        ..case(key, value, reported, problem)
-    }
+/// `c` with `controller.shaping = true`: a check of a set-point shaping limit, which only
+/// counts with the shaping on.
+const fn shaped(c: Case) -> Case {
+    Case { shaped: true, ..c }
 }
 
 /// Every check, in the order the scenario module applies them.
@@ -323,37 +316,37 @@ const CASES: &[Case] = &[
     ),
     // The guard's set-point shaping: the core's constructor checks each limit, the retraction
     // bounds two from below, and a limit without `shaping = true` would be silently unused.
-    shaped_case(
+    shaped(case(
         "controller.shaping_max_velocity",
         "0.0",
         "controller.shaping_max_velocity",
         "rejected by the core (`shaping.max_velocity` must be > 0; its limits are f32), got 0.0",
-    ),
-    shaped_case(
+    )),
+    shaped(case(
         "controller.shaping_force_rate",
         "nan",
         "controller.shaping_force_rate",
         "rejected by the core (`shaping.force_rate` is not finite; its limits are f32), got NaN",
-    ),
-    shaped_case(
+    )),
+    shaped(case(
         "controller.shaping_max_acceleration",
         // Finite as the file's f64, infinite as the core's f32.
         "1e300",
         "controller.shaping_max_acceleration",
         "rejected by the core (`shaping.max_acceleration` is not finite; its limits are f32), got 1e300",
-    ),
-    shaped_case(
+    )),
+    shaped(case(
         "controller.shaping_max_velocity",
         "0.1",
         "controller.shaping_max_velocity",
         "must be at least the protective retraction's 0.2 m/s (`foaic::paper::retraction`, which runs through the same limits), got 0.1",
-    ),
-    shaped_case(
+    )),
+    shaped(case(
         "controller.shaping_max_acceleration",
         "1.0",
         "controller.shaping_max_acceleration",
         "must be at least the protective retraction's 2 m/s² (`foaic::paper::retraction`, which runs through the same limits), got 1",
-    ),
+    )),
     case(
         "controller.shaping_force_rate",
         "50.0",
