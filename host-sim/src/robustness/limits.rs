@@ -94,7 +94,8 @@ pub struct IdealFigures {
     /// The guard's mode at the last sample (`contact`, or a protective mode that ended the
     /// task: an overload retracts the tool, which then holds off the surface).
     pub final_mode: Option<Mode>,
-    /// Speed at the first sample in contact, `(x_k − x_{k−1}) / T`, m/s (0 if never).
+    /// Speed at the first sample in contact, `(x_k − x_{k−1}) / T`, m/s (0 if never, NaN if
+    /// in contact from the first sample; every run here starts 2.32 mm short of the plane).
     pub contact_speed: f64,
 }
 
