@@ -260,15 +260,20 @@ mod tests {
         }
     }
 
+    /// The built-in scenarios `names`.
+    fn builtins(names: &[&str]) -> Vec<Scenario> {
+        names
+            .iter()
+            .map(|n| Scenario::builtin(n).unwrap().unwrap())
+            .collect()
+    }
+
     #[test]
     fn the_cutoff_changes_no_result() {
         // Two surfaces over 2000–50000 N/m on the ideal plant, group-optimum normalization (so
         // the per-group searches run too), a small budget: with and without the cutoff the same
         // gains, cost and per-case figures, and the same runs asked for.
-        let scenarios: Vec<Scenario> = ["plane-constant", "sine-constant"]
-            .iter()
-            .map(|n| Scenario::builtin(n).unwrap().unwrap())
-            .collect();
+        let scenarios = builtins(&["plane-constant", "sine-constant"]);
         let cases = SimulatedCases::new(&scenarios, PlantKind::Ideal, &[2000.0, 50_000.0]).unwrap();
         let settings = Settings {
             particles: 6,
@@ -298,10 +303,7 @@ mod tests {
         // The tuner's lockstep lanes on the two-link arm: two surfaces at both ends of the
         // stiffness range, the paper's gains and a loud set; each outcome equal to the bit to
         // the run alone, and under a low threshold every run that completes equal to it too.
-        let scenarios: Vec<Scenario> = ["plane-constant", "sine-constant"]
-            .iter()
-            .map(|n| Scenario::builtin(n).unwrap().unwrap())
-            .collect();
+        let scenarios = builtins(&["plane-constant", "sine-constant"]);
         let cases =
             SimulatedCases::new(&scenarios, PlantKind::TwoLink, &[2000.0, 50_000.0]).unwrap();
         assert_eq!(cases.lanes(), crate::plant::LANES);
@@ -347,7 +349,7 @@ mod tests {
     fn the_lanes_change_no_result() {
         // A small two-link search with the cases side by side and with each case alone and
         // whole: the same gains, cost and per-case figures.
-        let scenarios = vec![Scenario::builtin("incline-constant").unwrap().unwrap()];
+        let scenarios = builtins(&["incline-constant"]);
         let cases =
             SimulatedCases::new(&scenarios, PlantKind::TwoLink, &[2000.0, 50_000.0]).unwrap();
         let settings = Settings {
