@@ -191,7 +191,7 @@ mod tests {
     use crate::tune::constraints::Constraints;
     use crate::tune::cutoff::Cutoff;
     use crate::tune::objective::{Aggregate, Objective, Outcome};
-    use crate::tune::search::{tune, Evaluate, Normalization, Settings};
+    use crate::tune::search::{tune, Evaluate, Normalization, Settings, TuneReport};
     use crate::tune::simulated::{
         outcome, outcome_of_foaic, run_foaic, with_stiffness, SimulatedCases,
     };
@@ -207,17 +207,22 @@ mod tests {
         ]
     }
 
-    #[test]
-    fn the_online_outcome_is_the_traces() {
-        // The paper's gains and a set that overshoots and saturates (kp = 20 at 50000 N/m), on
-        // both plants: every figure equal to the bit.
-        let loud = Gains {
+    /// A gain set that overshoots and saturates (kp = 20 at 50 000 N/m).
+    fn loud() -> Gains {
+        Gains {
             kp: 20.0,
             ki: 50.0,
             kd: 0.005,
             lambda: 0.5,
             mu: 0.5,
-        };
+        }
+    }
+
+    #[test]
+    fn the_online_outcome_is_the_traces() {
+        // The paper's gains and a set that overshoots and saturates (kp = 20 at 50000 N/m), on
+        // both plants: every figure equal to the bit.
+        let loud = loud();
         for (name, plant) in [
             ("plane-constant", PlantKind::Ideal),
             ("complex-constant", PlantKind::Ideal),
@@ -268,6 +273,20 @@ mod tests {
             .collect()
     }
 
+    /// `tune` of `cases` as they run (cutoff, lanes) and of their [`Exact`] runs, asserted to
+    /// find the same result: gains, cost to the bit, the start that found them, the
+    /// normalizers and the per-case figures. Returns both reports.
+    fn tuned_and_exact(cases: &SimulatedCases, settings: &Settings) -> (TuneReport, TuneReport) {
+        let tuned = tune(cases, settings, None).unwrap();
+        let exact = tune(&Exact(cases), settings, None).unwrap();
+        assert_eq!(tuned.best, exact.best);
+        assert_eq!(tuned.cost.to_bits(), exact.cost.to_bits());
+        assert_eq!(tuned.found_by, exact.found_by);
+        assert_eq!(tuned.normalizers, exact.normalizers);
+        assert_eq!(tuned.cases, exact.cases);
+        (tuned, exact)
+    }
+
     #[test]
     fn the_cutoff_changes_no_result() {
         // Two surfaces over 2000–50000 N/m on the ideal plant, group-optimum normalization (so
@@ -282,13 +301,7 @@ mod tests {
             normalization: Normalization::PerGroupOptimum,
             ..Settings::default()
         };
-        let cut = tune(&cases, &settings, None).unwrap();
-        let exact = tune(&Exact(&cases), &settings, None).unwrap();
-        assert_eq!(cut.best, exact.best);
-        assert_eq!(cut.cost.to_bits(), exact.cost.to_bits());
-        assert_eq!(cut.found_by, exact.found_by);
-        assert_eq!(cut.normalizers, exact.normalizers);
-        assert_eq!(cut.cases, exact.cases);
+        let (cut, exact) = tuned_and_exact(&cases, &settings);
         assert_eq!(
             cut.simulations + cut.skipped + cut.reused,
             exact.simulations + exact.reused
@@ -307,13 +320,7 @@ mod tests {
         let cases =
             SimulatedCases::new(&scenarios, PlantKind::TwoLink, &[2000.0, 50_000.0]).unwrap();
         assert_eq!(cases.lanes(), crate::plant::LANES);
-        let loud = Gains {
-            kp: 20.0,
-            ki: 50.0,
-            kd: 0.005,
-            lambda: 0.5,
-            mu: 0.5,
-        };
+        let loud = loud();
         let constraints = Constraints::default();
         let lanes: Vec<usize> = (0..crate::plant::LANES).collect();
         let mut cut = 0;
@@ -358,10 +365,6 @@ mod tests {
             polish_iterations: 4,
             ..Settings::default()
         };
-        let lanes = tune(&cases, &settings, None).unwrap();
-        let exact = tune(&Exact(&cases), &settings, None).unwrap();
-        assert_eq!(lanes.best, exact.best);
-        assert_eq!(lanes.cost.to_bits(), exact.cost.to_bits());
-        assert_eq!(lanes.cases, exact.cases);
+        tuned_and_exact(&cases, &settings);
     }
 }
