@@ -43,10 +43,17 @@ impl Environment {
     /// The schedules evaluated at `t`, for any number of [`Self::force_at`] calls at that time.
     #[inline]
     pub fn at(&self, t: f64) -> SurfaceSample {
+        self.sample(t, self.position.at(t), self.k_e(t), self.shape.offset(t))
+    }
+
+    /// The sample at `t` given the position schedule's `x0`, the stiffness `k_e` and the
+    /// shape's `offset` there (`x_e = x0 + offset`, as [`Self::x_e`] adds them).
+    #[inline(always)]
+    fn sample(&self, t: f64, x0: f64, k_e: f64, offset: f64) -> SurfaceSample {
         SurfaceSample {
             t,
-            x_e: self.x_e(t),
-            k_e: self.k_e(t),
+            x_e: x0 + offset,
+            k_e,
             x_e_rate: if self.damping == 0.0 {
                 0.0
             } else {
@@ -66,27 +73,13 @@ impl Environment {
             until: next_x0.min(next_k_e),
             x0,
             k_e,
-            fixed: fixed.then(|| self.at_within_stretch(x0, k_e, t)),
-        }
-    }
-
-    /// The sample at `t` given the schedules' values there.
-    #[inline(always)]
-    fn at_within_stretch(&self, x0: f64, k_e: f64, t: f64) -> SurfaceSample {
-        SurfaceSample {
-            t,
-            x_e: x0 + self.shape.offset(t),
-            k_e,
-            x_e_rate: if self.damping == 0.0 {
-                0.0
-            } else {
-                self.x_e_rate(t)
-            },
+            fixed: fixed.then(|| self.sample(t, x0, k_e, self.shape.offset(t))),
         }
     }
 
     /// [`Self::at`] for a `t` inside the stretch of `steady` without looking the schedules up
-    /// again (the surface's shape is still evaluated at `t`); outside it, [`Self::at`] itself.
+    /// again (the surface's shape is still evaluated at `t`); outside it, looked up as
+    /// [`Self::at`] does.
     /// The same sample bit for bit either way. The plant evaluates the surface at every stage
     /// time of its integrator, eight times per control period, while a step falls in a period
     /// only a few times per run.
@@ -105,16 +98,7 @@ impl Environment {
         } else {
             (self.position.at(t), self.k_e(t))
         };
-        SurfaceSample {
-            t,
-            x_e: x0 + offset,
-            k_e,
-            x_e_rate: if self.damping == 0.0 {
-                0.0
-            } else {
-                self.x_e_rate(t)
-            },
-        }
+        self.sample(t, x0, k_e, offset)
     }
 
     /// True contact force f_e for the tool at `x` moving at `xd`, N (≥ 0).
